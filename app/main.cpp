@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// tessera — 3D device simulation on boundary-first, well-fitted meshes.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "app/commands.hpp"
+#include "device/errors.hpp"
+
+int main(int argc, char** argv) {
+  using namespace tessera::app;
+  CLI::App cli{"tessera: 3D semiconductor device simulation with well-fitted meshes"};
+  cli.require_subcommand(1);
+  CommonArgs common;
+  std::string out_dir;
+  bool overwrite = false, resume = false;
+
+  auto add_common = [&](CLI::App* sub) {
+    sub->add_option("deck", common.deck, "input deck (TOML)")->required();
+    sub->add_option("--set", common.sets, "override a deck value or parameter: KEY=VALUE")
+        ->allow_extra_args(false);
+  };
+  CLI::App* check = cli.add_subcommand("check", "validate a deck");
+  add_common(check);
+  CLI::App* mesh = cli.add_subcommand("mesh", "mesh a deck's device and report its quality");
+  add_common(mesh);
+  mesh->add_option("-o,--output", out_dir, "output directory")->required();
+  CLI::App* run = cli.add_subcommand("run", "mesh, solve and sweep a deck");
+  add_common(run);
+  run->add_option("-o,--output", out_dir, "output directory")->required();
+  run->add_flag("--overwrite", overwrite, "replace results already in the output directory");
+  run->add_flag("--resume", resume, "continue the sweeps of an interrupted run");
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = cli.exit(e);
+    return code == 0 ? kDone : kBadInput;
+  }
+  try {
+    if (*check) return check_command(common);
+    if (*mesh) return mesh_command(common, out_dir);
+    if (*run) return run_command(common, out_dir, overwrite, resume, argc, argv);
+  } catch (const tessera::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tessera: internal error: %s\n", e.what());
+    return kInternal;
+  }
+  return kInternal;
+}

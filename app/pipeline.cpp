@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "app/pipeline.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+namespace tessera::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool is_result(const fs::path& p) {
+  const std::string name = p.filename().string();
+  return p.extension() == ".csv" || name == "run_report.json" || name == "mesh_report.json" ||
+         name == "results.h5" || name == "fields" || name == "state" || name == "mesh.vtu";
+}
+
+}  // namespace
+
+MeshedDevice mesh_device(const Deck& deck) {
+  MeshedDevice out;
+  auto t0 = std::chrono::steady_clock::now();
+  out.mesh = build_tensor_mesh(deck.device, deck.mesh);
+  const double t_mesh = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  const MeshQuality quality = verify_mesh(out.mesh, &out.flags);
+  const double t_verify = seconds_since(t0);
+  out.report = make_mesh_report(out.mesh, quality);
+  out.report.timings_s["tensor_mesh"] = t_mesh;
+  out.report.timings_s["verify"] = t_verify;
+  std::fprintf(stderr, "mesh: %ld nodes, %ld tetrahedra, %ld violations (%.2f s + %.2f s verify)\n",
+               out.report.nodes, out.report.tetrahedra, quality.violations(), t_mesh, t_verify);
+  return out;
+}
+
+void write_mesh_outputs(const fs::path& dir, const MeshedDevice& meshed) {
+  write_file_atomically(dir / "mesh_report.json", mesh_report_json(meshed.report) + "\n");
+  write_vtu(dir / "mesh.vtu", meshed.mesh, NodeFields{}, &meshed.flags);
+}
+
+void prepare_output_dir(const fs::path& dir, bool overwrite, bool resume) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(dir.string() + ": cannot create the output directory: " + ec.message());
+  std::vector<fs::path> results;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (is_result(entry.path())) results.push_back(entry.path());
+  if (results.empty() || resume) return;
+  if (!overwrite)
+    throw InputError(dir.string() +
+                     ": already holds results (e.g. " + results.front().filename().string() +
+                     "); pass --overwrite to replace them or --resume to continue");
+  for (const fs::path& p : results) fs::remove_all(p);
+}
+
+}  // namespace tessera::app

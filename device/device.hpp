@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// device/ — the device description as plain data: regions and their
+// geometry, materials and their parameters, doping profiles, contacts.
+//
+// Units: lengths in micrometres (µm), concentrations in cm^-3, energies in
+// eV, times in s, mobilities in cm^2/(V s), temperature in K.
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "device/errors.hpp"
+
+namespace tessera {
+
+using Vec3 = std::array<double, 3>;
+
+/// Axis-aligned box [lo, hi] in µm. A box may be flat along one axis
+/// (lo == hi), which is how a contact face is described.
+struct Box {
+  Vec3 lo{0, 0, 0};
+  Vec3 hi{0, 0, 0};
+  bool contains(const Vec3& p, double tol_um) const;
+  double volume() const;
+};
+
+enum class MaterialKind { semiconductor, insulator, conductor };
+
+/// Doping-dependent mobility of Masetti et al., IEEE TED 30 (1983) 764:
+/// mu = mu_min1 exp(-Pc/N) + (mu_max - mu_min2)/(1 + (N/Cr)^alpha)
+///      - mu1/(1 + (Cs/N)^beta),  N = total doping in cm^-3.
+struct MasettiParams {
+  double mu_max = 0, mu_min1 = 0, mu_min2 = 0, mu1 = 0;
+  double Pc = 0, Cr = 1, Cs = 1, alpha = 1, beta = 1;
+};
+
+/// Caughey–Thomas: mu = mu_min + (mu_max - mu_min)/(1 + (N/Nref)^alpha).
+struct CaugheyThomasParams {
+  double mu_min = 0, mu_max = 0, Nref = 1, alpha = 1;
+};
+
+struct CarrierParams {
+  double mu_constant = 0;  ///< cm^2/(V s), used by the constant model
+  MasettiParams masetti;
+  CaugheyThomasParams caughey_thomas;
+  double tau_srh = 1e-7;  ///< SRH lifetime, s
+};
+
+/// A material and every parameter the physics reads from it. The
+/// defaults for silicon are in material_defaults(); each is documented there.
+struct Material {
+  std::string name;
+  MaterialKind kind = MaterialKind::semiconductor;
+  double permittivity = 1;  ///< relative
+  // Semiconductor band parameters, at the device temperature.
+  double band_gap = 0;  ///< eV
+  double Nc = 0;        ///< cm^-3
+  double Nv = 0;        ///< cm^-3
+  std::optional<double> ni;  ///< cm^-3; when absent, sqrt(Nc Nv) exp(-Eg / 2kT)
+  double trap_level = 0;     ///< SRH trap energy above midgap level, eV
+  CarrierParams electrons, holes;
+};
+
+/// Built-in materials ("Si", "SiO2"); throws GeometryError for an unknown name.
+Material material_defaults(const std::string& name);
+bool is_known_material(const std::string& name);
+
+struct Region {
+  std::string name;
+  std::string material;  ///< key into DeviceSpec::materials
+  Box box;
+};
+
+enum class DopingSpecies { donor, acceptor };
+enum class ProfileShape { uniform, gaussian, erfc };
+
+/// A doping profile: the peak concentration inside `window`; outside it the
+/// profile decays with the distance d from the window — along `depth_axis`
+/// over `depth` and along the two other axes over `lateral` — as
+/// exp(-(d/len)^2) (gaussian) or erfc(d/len) (erfc). A zero length, and the
+/// uniform shape, make that edge abrupt. Profiles sum.
+struct DopingProfile {
+  std::string region;  ///< empty: every semiconductor region
+  DopingSpecies species = DopingSpecies::donor;
+  ProfileShape shape = ProfileShape::uniform;
+  double peak = 0;  ///< cm^-3
+  Box window;
+  int depth_axis = 2;
+  double depth = 0;    ///< µm
+  double lateral = 0;  ///< µm
+  double evaluate(const Vec3& p_um) const;
+};
+
+enum class ContactKind { ohmic };
+
+/// A contact: the boundary of the semiconductor that lies inside `box`.
+struct Contact {
+  std::string name;
+  ContactKind kind = ContactKind::ohmic;
+  Box box;
+};
+
+struct Doping {
+  double donors = 0;     ///< cm^-3
+  double acceptors = 0;  ///< cm^-3
+  double net() const { return donors - acceptors; }
+  double total() const { return donors + acceptors; }
+};
+
+struct DeviceSpec {
+  std::string name;
+  double temperature = 300.0;  ///< K
+  std::vector<Region> regions;
+  std::map<std::string, Material> materials;
+  std::vector<DopingProfile> doping;
+  std::vector<Contact> contacts;
+  std::map<std::string, double> parameters;  ///< named deck parameters, as used
+
+  /// Doping at a point of region `region` (index into regions).
+  Doping doping_at(const Vec3& p_um, int region) const;
+  const Material& material_of(int region) const;
+  int region_index(const std::string& name) const;  ///< -1 if absent
+  /// Bounding box of all regions.
+  Box bounds() const;
+  /// Throws GeometryError naming the offending object.
+  void validate() const;
+};
+
+}  // namespace tessera

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// discretization/ — the box (Voronoi control-volume) method on any
+// tetrahedral Mesh: per region, each node's control volume and each edge's
+// coupling (Voronoi face area / edge length), summed from the
+// per-tetrahedron pieces that mesher/ computes.
+//
+// Units: volumes in µm^3, couplings and lengths in µm. A node on an
+// interface has one part per region it touches.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "mesher/mesher.hpp"
+
+namespace tessera {
+
+/// What one region contributes to the box equations.
+struct RegionPart {
+  int region = -1;  ///< index into Mesh::regions
+  std::string name;
+  std::string material;
+  std::vector<int> nodes;              ///< global node indices, sorted
+  std::vector<double> node_volume;     ///< µm^3, parallel to nodes
+  std::vector<int> edges;              ///< global edge indices, sorted
+  std::vector<double> edge_coupling;   ///< µm, parallel to edges (may be < 0 on a bad mesh)
+};
+
+struct BoxContact {
+  std::string name;
+  std::vector<int> nodes;
+};
+
+struct BoxMesh {
+  int n_nodes = 0;
+  std::vector<Vec3> points;               ///< µm, copied from the mesh
+  std::vector<std::array<int, 2>> edges;  ///< node pairs, first < second
+  std::vector<double> edge_length;        ///< µm
+  std::vector<RegionPart> parts;          ///< one per mesh region with tetrahedra
+  std::vector<BoxContact> contacts;
+  /// Total control volume of a node over all regions, µm^3.
+  std::vector<double> node_volume;
+};
+
+BoxMesh build_box_mesh(const Mesh& mesh);
+
+}  // namespace tessera

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The [device] table and the [[region]] array, and the helpers the other
+// array readers share.
+#include <filesystem>
+
+#include "io/detail/deck_box.hpp"
+#include "io/detail/deck_materials.hpp"
+#include "io/detail/deck_sections.hpp"
+#include "io/detail/deck_suggest.hpp"
+
+namespace tessera::io_detail {
+
+std::string element_label(const std::string& array_key, const toml::table& element) {
+  std::string label = "[[" + array_key + "]]";
+  if (const auto* name = element.get_as<std::string>("name")) label += " '" + name->get() + "'";
+  return label;
+}
+
+std::string describe_location(const Location& where) {
+  if (!where.override_key.empty()) return "--set " + where.override_key;
+  return "line " + std::to_string(where.line);
+}
+
+bool check_unique_name(std::map<std::string, Location>& seen, const std::string& kind,
+                       const std::string& name, const toml::node& node, DeckProblems& problems) {
+  auto [first, inserted] = seen.emplace(name, problems.locate(node));
+  if (inserted) return true;
+  problems.add(node, "duplicate " + kind + " name '" + name + "' (first defined at " +
+                         describe_location(first->second) + "); names must be unique");
+  return false;
+}
+
+void report_empty_array(TableReader& root, const std::string& key, const std::string& noun,
+                        const std::string& needs) {
+  const toml::node* node = root.table().get(key);
+  const bool absent = node == nullptr;
+  const bool empty = node != nullptr && node->is_array() && node->as_array()->empty();
+  if (!absent && !empty) return;  // the wrong type is reported where it is read
+  root.problems().add(absent ? static_cast<const toml::node&>(root.table()) : *node,
+                      "the deck defines no " + noun + ": add a [[" + key + "]] " + needs);
+}
+
+void read_device_table(TableReader& root, const std::string& deck_path, DeviceDraft& draft) {
+  draft.spec.name = std::filesystem::path(deck_path).stem().string();
+  const toml::table* table = root.subtable("device");
+  if (table == nullptr) return;
+  TableReader device(root.values(), *table, root.child_name("device"));
+  if (std::optional<std::string> name = device.string("name")) draft.spec.name = *name;
+  device.number_into("temperature", draft.spec.temperature, Bound::positive);
+  device.report_key_problems();
+}
+
+namespace {
+
+/// Checks a region's material name, making sure a built-in one is in the
+/// spec's materials. False (after a report) if the name is unknown.
+bool use_material(TableReader& region, const std::string& material, DeviceDraft& draft) {
+  if (draft.spec.materials.count(material) != 0) return true;
+  if (is_known_material(material)) {
+    draft.spec.materials.emplace(material, material_defaults(material));
+    return true;
+  }
+  const std::vector<std::string> known = known_material_names(draft);
+  region.problems().add(*region.find("material"),
+                        region.describe("material") + ": unknown material '" + material + "'" +
+                            did_you_mean(material, known) + " (known materials: " +
+                            quoted_list(known) + "; define others in [materials.NAME])");
+  return false;
+}
+
+}  // namespace
+
+void read_regions(TableReader& root, DeviceDraft& draft) {
+  const std::vector<const toml::table*> tables = root.table_array("region");
+  if (tables.empty()) report_empty_array(root, "region", "region", "with name, material and box");
+  std::map<std::string, Location> seen;
+  for (const toml::table* table : tables) {
+    TableReader region(root.values(), *table, element_label("region", *table));
+    const std::optional<std::string> name = region.required_string("name");
+    const std::optional<std::string> material = region.required_string("material");
+    const std::optional<Box> box = read_box(region, "box", BoxShape::solid, true);
+    region.report_key_problems();
+    const bool material_ok = material && use_material(region, *material, draft);
+    // A region without a name cannot be referred to, so nothing more to check.
+    if (!name || !check_unique_name(seen, "region", *name, *region.find("name"), root.problems())) {
+      draft.region_left_out = true;
+      continue;
+    }
+    draft.spec.regions.push_back(Region{*name, material.value_or(""), box.value_or(Box{})});
+    if (!material_ok || !box) draft.incomplete_regions.insert(*name);
+  }
+}
+
+}  // namespace tessera::io_detail

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// [mesh] and its per-axis tables [mesh.x], [mesh.y], [mesh.z].
+#include "io/detail/deck_sections.hpp"
+
+namespace tessera::io_detail {
+
+namespace {
+
+const std::vector<std::string> kMeshTypes{"tensor"};
+const std::vector<std::string> kAxisKeys{"x", "y", "z"};
+
+std::vector<double> read_lines(TableReader& axis) {
+  std::vector<double> lines;
+  const toml::array* array = axis.array("lines");
+  if (array == nullptr) return lines;
+  for (const toml::node& node : *array) {
+    if (std::optional<double> line = axis.values().number(node, axis.describe("lines"))) {
+      lines.push_back(*line);
+    }
+  }
+  return lines;
+}
+
+std::vector<AxisGrading> read_grading(TableReader& axis) {
+  std::vector<AxisGrading> gradings;
+  for (const toml::table* table : axis.table_array("grading")) {
+    TableReader reader(axis.values(), *table, axis.describe("grading"));
+    AxisGrading grading;
+    const std::optional<double> at = reader.required_number("at");
+    const std::optional<double> h = reader.required_number("h", Bound::positive);
+    reader.number_into("ratio", grading.ratio, Bound::at_least_one);
+    reader.report_key_problems();
+    if (!at || !h) continue;
+    grading.at = *at;
+    grading.h = *h;
+    gradings.push_back(grading);
+  }
+  return gradings;
+}
+
+AxisOptions read_axis(TableReader& mesh, const std::string& key) {
+  AxisOptions options;
+  const toml::table* table = mesh.required_subtable(key);
+  if (table == nullptr) return options;
+  TableReader axis(mesh.values(), *table, mesh.child_name(key));
+  if (std::optional<double> spacing = axis.required_number("max_spacing", Bound::positive)) {
+    options.max_spacing = *spacing;
+  }
+  options.lines = read_lines(axis);
+  options.grading = read_grading(axis);
+  axis.report_key_problems();
+  return options;
+}
+
+}  // namespace
+
+MesherOptions read_mesh(TableReader& root) {
+  MesherOptions options;
+  const toml::table* table = root.required_subtable("mesh");
+  if (table == nullptr) return options;
+  TableReader mesh(root.values(), *table, root.child_name("mesh"));
+  mesh.choice("type", kMeshTypes, 0);
+  for (std::size_t axis = 0; axis < kAxisKeys.size(); ++axis) {
+    options.axes[axis] = read_axis(mesh, kAxisKeys[axis]);
+  }
+  mesh.report_key_problems();
+  return options;
+}
+
+}  // namespace tessera::io_detail

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// [[sweep]]: bias ramps of one contact, the others held.
+#include <algorithm>
+
+#include "io/detail/deck_sections.hpp"
+#include "io/detail/deck_suggest.hpp"
+
+namespace tessera::io_detail {
+
+namespace {
+
+std::vector<std::string> contact_names(const DeviceSpec& device) {
+  std::vector<std::string> names;
+  for (const Contact& contact : device.contacts) names.push_back(contact.name);
+  return names;
+}
+
+/// Checks that `name` is a contact of the device; reports at `node` if not.
+bool check_contact(TableReader& sweep, const std::string& what, const std::string& name,
+                   const Location& where, const DeviceSpec& device) {
+  const std::vector<std::string> names = contact_names(device);
+  if (std::find(names.begin(), names.end(), name) != names.end()) return true;
+  sweep.problems().add(where, what + ": unknown contact '" + name + "'" +
+                                  did_you_mean(name, names) + " (contacts: " +
+                                  quoted_list(names) + ")");
+  return false;
+}
+
+/// A step must be non-zero and lead from start towards stop.
+void check_step(TableReader& sweep, double start, double stop, double step) {
+  const toml::node& node = *sweep.find("step");
+  if (step == 0) {
+    sweep.problems().add(node, sweep.describe("step") + " must not be 0");
+  } else if ((stop - start) * step < 0) {
+    sweep.problems().add(node, sweep.describe("step") + " is " + format_number(step) +
+                                   ", which leads away from stop: from start " +
+                                   format_number(start) + " to stop " + format_number(stop) +
+                                   " the step must be " + (step > 0 ? "negative" : "positive"));
+  }
+}
+
+std::map<std::string, double> read_hold(TableReader& sweep, const std::string& swept,
+                                        const DeviceSpec& device) {
+  std::map<std::string, double> hold;
+  const toml::table* table = sweep.subtable("hold");
+  if (table == nullptr) return hold;
+  const std::string what = sweep.describe("hold");
+  for (auto&& [key, node] : *table) {
+    const std::string contact(key.str());
+    const Location where = sweep.problems().locate(key, node);
+    std::optional<double> voltage = sweep.values().number(node, what + " '" + contact + "'");
+    if (!check_contact(sweep, what, contact, where, device)) continue;
+    if (contact == swept) {
+      sweep.problems().add(where, what + ": '" + contact +
+                                      "' is the swept contact; it cannot also be held");
+      continue;
+    }
+    if (voltage) hold[contact] = *voltage;
+  }
+  return hold;
+}
+
+}  // namespace
+
+std::vector<SweepSpec> read_sweeps(TableReader& root, const DeviceSpec& device) {
+  std::vector<SweepSpec> sweeps;
+  std::map<std::string, Location> seen;
+  for (const toml::table* table : root.table_array("sweep")) {
+    TableReader sweep(root.values(), *table, element_label("sweep", *table));
+    SweepSpec spec;
+    const std::optional<std::string> name = sweep.required_string("name");
+    const std::optional<std::string> contact = sweep.required_string("contact");
+    const std::optional<double> start = sweep.required_number("start");
+    const std::optional<double> stop = sweep.required_number("stop");
+    const std::optional<double> step = sweep.required_number("step");
+    sweep.number_into("min_step", spec.min_step, Bound::positive);
+    if (contact) {
+      check_contact(sweep, sweep.describe("contact"), *contact,
+                    sweep.problems().locate(*sweep.find("contact")), device);
+    }
+    spec.hold = read_hold(sweep, contact.value_or(""), device);
+    sweep.report_key_problems();
+    if (start && stop && step) check_step(sweep, *start, *stop, *step);
+    if (name) check_unique_name(seen, "sweep", *name, *sweep.find("name"), root.problems());
+    spec.name = name.value_or("");
+    spec.contact = contact.value_or("");
+    spec.start = start.value_or(0);
+    spec.stop = stop.value_or(0);
+    spec.step = step.value_or(0);
+    sweeps.push_back(spec);
+  }
+  return sweeps;
+}
+
+}  // namespace tessera::io_detail

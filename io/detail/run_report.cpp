@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// run_report.json: what was run, with which parameters and constants, and
+// how each sweep went. Like mesh_report.json, a format other tools read.
+#include <string>
+
+#include "io/detail/json_report.hpp"
+#include "io/io.hpp"
+
+namespace tessera {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const char* mobility_name(MobilityModel model) {
+  switch (model) {
+    case MobilityModel::constant:
+      return "constant";
+    case MobilityModel::masetti:
+      return "masetti";
+    case MobilityModel::caughey_thomas:
+      return "caughey_thomas";
+  }
+  return "unknown";
+}
+
+const char* kind_name(MaterialKind kind) {
+  switch (kind) {
+    case MaterialKind::semiconductor:
+      return "semiconductor";
+    case MaterialKind::insulator:
+      return "insulator";
+    case MaterialKind::conductor:
+      return "conductor";
+  }
+  return "unknown";
+}
+
+// Only the parameters of the model in use: the others do not affect the run.
+// Mobilities in cm^2/(V s), Pc, Cr, Cs and Nref in cm^-3.
+Json mobility_parameters(MobilityModel model, const CarrierParams& c) {
+  switch (model) {
+    case MobilityModel::constant:
+      return {{"mu_constant", c.mu_constant}};
+    case MobilityModel::masetti: {
+      const auto& m = c.masetti;
+      return {{"mu_max", m.mu_max}, {"mu_min1", m.mu_min1}, {"mu_min2", m.mu_min2},
+              {"mu1", m.mu1},       {"Pc", m.Pc},           {"Cr", m.Cr},
+              {"Cs", m.Cs},         {"alpha", m.alpha},     {"beta", m.beta}};
+    }
+    case MobilityModel::caughey_thomas: {
+      const auto& m = c.caughey_thomas;
+      return {{"mu_min", m.mu_min}, {"mu_max", m.mu_max}, {"Nref", m.Nref}, {"alpha", m.alpha}};
+    }
+  }
+  return Json::object();
+}
+
+Json semiconductor_constants(const Material& m, const PhysicsOptions& physics, double T) {
+  Json out = Json::object();
+  out["band_gap_eV"] = m.band_gap;
+  out["Nc_cm3"] = m.Nc;
+  out["Nv_cm3"] = m.Nv;
+  // The value the physics uses, whether the deck fixed it or not.
+  out["ni_cm3"] = intrinsic_density(m, T);
+  out["ni_source"] = m.ni ? "deck" : "band_gap, Nc, Nv";
+  out["trap_level_eV"] = m.trap_level;
+  out["mobility"] = {{"model", mobility_name(physics.mobility)},
+                     {"electrons", mobility_parameters(physics.mobility, m.electrons)},
+                     {"holes", mobility_parameters(physics.mobility, m.holes)}};
+  out["srh"] = {{"tau_n_s", m.electrons.tau_srh}, {"tau_p_s", m.holes.tau_srh}};
+  return out;
+}
+
+Json constants_used(const DeviceSpec& device, const DeviceModel& model) {
+  Json materials = Json::object();
+  for (const auto& [name, m] : device.materials) {
+    Json entry = {{"kind", kind_name(m.kind)}, {"permittivity", m.permittivity}};
+    if (m.kind == MaterialKind::semiconductor) {
+      entry.update(semiconductor_constants(m, model.options, model.temperature));
+    }
+    materials[name] = std::move(entry);
+  }
+  return {{"thermal_voltage_V", model.Vt}, {"materials", std::move(materials)}};
+}
+
+Json parameters_object(const Deck& deck, const DeviceModel& model) {
+  Json out = Json::object();
+  for (const auto& [name, value] : deck.device.parameters) out[name] = value;
+  out["constants_used"] = constants_used(deck.device, model);
+  return out;
+}
+
+Json solver_object(const SolverOptions& solver) {
+  return {{"newton_max_iterations", solver.newton.max_iterations},
+          {"newton_current_relative", solver.newton.current_relative},
+          {"petsc_options", solver.petsc_options}};
+}
+
+const SweepSpec* find_spec(const std::vector<SweepSpec>& specs, const std::string& name) {
+  for (const auto& s : specs) {
+    if (s.name == name) return &s;
+  }
+  return nullptr;
+}
+
+Json sweep_object(const SweepSummary& summary, const SweepSpec* spec) {
+  const SweepResult& r = summary.result;
+  const long done = static_cast<long>(r.points.size());
+  Json out = Json::object();
+  out["name"] = r.name;
+  if (spec != nullptr) {
+    out["contact"] = spec->contact;
+    out["start_V"] = spec->start;
+    out["stop_V"] = spec->stop;
+    out["step_V"] = spec->step;
+  }
+  out["points_requested"] = r.points_requested;
+  out["points_done"] = done;
+  out["points_failed"] = r.points_failed;
+  out["completed"] = r.completed;
+  out["newton_iterations_total"] = r.newton_iterations_total;
+  // Per attempted point (done or failed), continuation steps included: the
+  // cost of a point, which is what a user tuning a sweep compares.
+  const long attempted = done + r.points_failed;
+  out["newton_iterations_per_point"] =
+      attempted > 0 ? Json(static_cast<double>(r.newton_iterations_total) / attempted)
+                    : Json(nullptr);
+  long steps = 0;
+  for (const auto& p : r.points) steps += p.continuation_steps;
+  out["continuation_steps_total"] = steps;
+  out["seconds"] = r.seconds;
+  out["figures"] = Json::object();
+  for (const auto& [name, value] : summary.figures) out["figures"][name] = value;
+  return out;
+}
+
+}  // namespace
+
+std::string run_report_json(const Deck& deck, const MeshReport& mesh_report,
+                            const DeviceModel& model, const std::vector<SweepSummary>& sweeps) {
+  Json out = Json::object();
+  out["format_version"] = detail::kReportFormatVersion;
+  out["deck"] = deck.path;
+  out["device"] = {{"name", deck.device.name}, {"temperature_K", model.temperature}};
+  out["mesh"] = detail::mesh_report_object(mesh_report);
+  out["parameters"] = parameters_object(deck, model);
+  out["physics"] = {{"mobility", mobility_name(model.options.mobility)},
+                    {"srh", model.options.srh}};
+  out["solver"] = solver_object(deck.solver);
+  out["sweeps"] = Json::array();
+  for (const auto& s : sweeps) {
+    out["sweeps"].push_back(sweep_object(s, find_spec(deck.sweeps, s.result.name)));
+  }
+  out["contacts"] = model.contact_names;
+  return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace tessera

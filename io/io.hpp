@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// io/ — reads decks into each stage's options and writes every output
+// file. No pipeline stage includes io/.
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "device/device.hpp"
+#include "discretization/discretization.hpp"
+#include "mesher/mesher.hpp"
+#include "physics/physics.hpp"
+#include "solver/solver.hpp"
+
+namespace tessera {
+
+/// A malformed deck. what() holds one line per problem, each
+/// "DECK:LINE:COL: message" (or "--set KEY: message" for an override).
+struct DeckError : InputError {
+  explicit DeckError(std::vector<std::string> problems);
+  std::vector<std::string> problems;
+};
+
+/// A file that cannot be read or written.
+struct IoError : InputError {
+  using InputError::InputError;
+};
+
+struct OutputOptions {
+  bool fields = true;  ///< VTU per converged point
+};
+
+/// Everything a deck says, split into each stage's options.
+struct Deck {
+  std::string path;
+  DeviceSpec device;
+  MesherOptions mesh;
+  PhysicsOptions physics;
+  SolverOptions solver;
+  std::vector<SweepSpec> sweeps;
+  OutputOptions output;
+};
+
+/// Parses and validates a TOML deck. `overrides` are "KEY=VALUE" strings
+/// from --set: a dotted path into the deck ("mesh.x.max_spacing",
+/// "sweep.iv.stop" — arrays of tables by name or index) or a bare
+/// parameter name. Throws DeckError listing every problem found.
+Deck load_deck(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// ---- writing -------------------------------------------------------------
+
+/// Writes `content` to a temporary file beside `path`, then renames it over
+/// `path`, so that `path` is never half-written. Throws IoError.
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+std::string mesh_report_json(const MeshReport& report, int indent = 2);
+
+struct SweepSummary {
+  SweepResult result;
+  std::map<std::string, double> figures;  ///< extracted figures, by name
+};
+
+/// run_report.json: the mesh report, the parameters used, per sweep the
+/// points done and failed, iterations, times and figures.
+std::string run_report_json(const Deck& deck, const MeshReport& mesh_report,
+                            const DeviceModel& model, const std::vector<SweepSummary>& sweeps);
+
+/// DIR/<sweep>.csv: header V(<c>)...,I(<c>)...,newton_iterations; one row
+/// per converged point, appended and flushed as it comes.
+class CsvCurveWriter {
+ public:
+  CsvCurveWriter(const std::filesystem::path& path, const std::vector<std::string>& contacts,
+                 bool append);
+  void append(const BiasPoint& point);
+
+ private:
+  std::ofstream out_;
+  std::filesystem::path path_;
+};
+
+/// Node fields written with a mesh.
+struct NodeFields {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> values;  ///< one value per node each
+};
+NodeFields device_fields(const DeviceModel& model, const std::vector<double>& state);
+
+/// An unstructured-grid VTU of the mesh: cell data region (and the mesh
+/// flags if given), point data from `fields`. Written atomically.
+void write_vtu(const std::filesystem::path& path, const Mesh& mesh, const NodeFields& fields,
+               const MeshFlags* flags = nullptr);
+
+/// A ParaView collection file listing (value, file) pairs; rewritten
+/// atomically after each point.
+void write_pvd(const std::filesystem::path& path,
+               const std::vector<std::pair<double, std::string>>& datasets);
+
+/// results.h5: /mesh (points, tets, regions), /fields/<sweep>/<point>/<name>,
+/// /curves/<sweep> (columns as in the CSV). Written atomically.
+struct StoredPoint {
+  BiasPoint point;
+  NodeFields fields;
+};
+struct StoredSweep {
+  std::string name;
+  std::vector<std::string> contacts;
+  std::vector<StoredPoint> points;
+};
+void write_results_h5(const std::filesystem::path& path, const Mesh& mesh,
+                      const std::vector<StoredSweep>& sweeps);
+
+}  // namespace tessera

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// mesh_report.json. The keys are a file format other tools read: change them
+// only together with format_version.
+#include <optional>
+
+#include "io/detail/json_report.hpp"
+#include "io/io.hpp"
+
+namespace tessera {
+namespace detail {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// A check that cannot run on this mesh (it needs the PLC of a foreign mesh)
+// is "n/a", so that it is never mistaken for a pass.
+Json count_or_na(const std::optional<long>& count) {
+  return count ? Json(*count) : Json("n/a");
+}
+
+Json quality_object(const MeshQuality& q) {
+  Json out = Json::object();
+  out["missing_boundary_faces"] = count_or_na(q.missing_boundary_faces);
+  out["non_delaunay_faces"] = q.non_delaunay_faces;
+  out["circumcenters_outside_region"] = q.circumcenters_outside_region;
+  out["face_circumcenters_outside_region"] = q.face_circumcenters_outside_region;
+  out["negative_couplings"] = q.negative_couplings;
+  out["isolated_boundary_nodes"] = count_or_na(q.isolated_boundary_nodes);
+  out["min_dihedral_deg"] = q.min_dihedral_deg;
+  out["max_radius_edge_ratio"] = q.max_radius_edge_ratio;
+  return out;
+}
+
+Json regions_object(const std::vector<RegionStats>& regions) {
+  Json out = Json::object();
+  for (const auto& r : regions) {
+    out[r.name] = {{"nodes", r.nodes}, {"tetrahedra", r.tetrahedra}, {"volume_um3", r.volume_um3}};
+  }
+  return out;
+}
+
+}  // namespace
+
+Json mesh_report_object(const MeshReport& report) {
+  Json out = Json::object();
+  out["format_version"] = kReportFormatVersion;
+  out["nodes"] = report.nodes;
+  out["tetrahedra"] = report.tetrahedra;
+  out["boundary_triangles"] = report.boundary_triangles;
+  out["regions"] = regions_object(report.regions);
+  out["quality"] = quality_object(report.quality);
+  // Per interface once the mesher places layers; an object already so that
+  // readers need no change then.
+  out["layers"] = Json::object();
+  out["timings_s"] = Json::object();
+  for (const auto& [stage, seconds] : report.timings_s) out["timings_s"][stage] = seconds;
+  return out;
+}
+
+}  // namespace detail
+
+std::string mesh_report_json(const MeshReport& report, int indent) {
+  // Names come from the deck; a stray invalid UTF-8 byte must not lose the report.
+  return detail::mesh_report_object(report).dump(indent, ' ', false,
+                                                 nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace tessera

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The individual checks behind verify_mesh, over precomputed topology.
+#include <vector>
+
+#include "mesher/detail/topology.hpp"
+#include "mesher/mesher.hpp"
+
+namespace tessera::detail {
+
+/// Region-wise dual-face areas of every edge, summed over tetrahedra.
+struct RegionCouplings {
+  EdgeTable edges;
+  std::vector<double> edge_length;
+  std::vector<std::vector<double>> area;  ///< [region][edge], µm^2
+};
+
+RegionCouplings region_couplings(const Mesh& mesh);
+
+/// A coupling counts as negative below -kCouplingTolerance * length^2 in
+/// area, since cospherical points give couplings that are zero up to
+/// rounding (DESIGN.md).
+inline constexpr double kCouplingTolerance = 1e-10;
+
+long count_non_delaunay(const Mesh& mesh, const FaceTable& faces, MeshFlags* flags);
+long count_circumcenters_outside(const Mesh& mesh, MeshFlags* flags);
+long count_face_circumcenters_outside(const Mesh& mesh, MeshFlags* flags);
+long count_negative_couplings(const Mesh& mesh, const RegionCouplings& c, MeshFlags* flags);
+void shape_statistics(const Mesh& mesh, MeshQuality& q, MeshFlags* flags);
+
+long count_missing_boundary_faces(const Mesh& mesh, const Plc& plc, const FaceTable& faces,
+                                  const EdgeTable& edges);
+long count_isolated_boundary_nodes(const Mesh& mesh, const Plc& plc, const RegionCouplings& c);
+
+/// Absolute length tolerance for geometric predicates: 1e-9 of the extent.
+double length_tolerance(const Mesh& mesh);
+
+}  // namespace tessera::detail

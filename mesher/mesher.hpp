@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// mesher/ — from a DeviceSpec to a labelled tetrahedral Mesh, and the checks
+// that prove a mesh fit for the box method (DESIGN.md, "The guarantees").
+//
+// Units: coordinates in µm. Tetrahedra are positively oriented
+// (det[b-a, c-a, d-a] > 0).
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "device/device.hpp"
+
+namespace tessera {
+
+struct MeshError : InputError {
+  using InputError::InputError;
+};
+
+using Tet = std::array<int, 4>;
+using Tri = std::array<int, 3>;
+
+/// A planar polygon of the piecewise linear complex; `regions` are the
+/// region indices on its two sides (-1 is the outside of the device).
+struct PlcPolygon {
+  std::vector<Vec3> vertices;  ///< in order around the polygon
+  std::array<int, 2> regions{-1, -1};
+};
+
+struct Plc {
+  std::vector<PlcPolygon> polygons;
+};
+
+struct MeshRegion {
+  std::string name;
+  std::string material;
+};
+
+struct MeshContact {
+  std::string name;
+  std::vector<int> nodes;  ///< sorted node indices
+};
+
+/// The mesh handed to discretization/. Owns its arrays; plain data.
+struct Mesh {
+  std::vector<Vec3> points;       ///< µm
+  std::vector<Tet> tets;          ///< positively oriented
+  std::vector<int> tet_region;    ///< index into regions
+  std::vector<MeshRegion> regions;
+  std::vector<MeshContact> contacts;
+  std::optional<Plc> plc;  ///< absent for a foreign (imported) mesh
+};
+
+// ---- tensor-product mesher --------------------------------------------
+
+/// Grading away from a plane: spacing `h` at `at`, growing by `ratio` per
+/// interval on both sides until the axis' max_spacing is reached.
+struct AxisGrading {
+  double at = 0;     ///< µm
+  double h = 0;      ///< µm
+  double ratio = 1.2;
+};
+
+struct AxisOptions {
+  double max_spacing = 0;          ///< µm, > 0
+  std::vector<double> lines;       ///< extra explicit lines, µm
+  std::vector<AxisGrading> grading;
+};
+
+struct MesherOptions {
+  std::array<AxisOptions, 3> axes;
+};
+
+/// Grid lines along one axis: region bounds, explicit lines, graded spacing.
+std::vector<double> axis_lines(double lo, double hi, const std::vector<double>& region_bounds,
+                               const AxisOptions& options);
+
+/// Boxes on a tensor-product grid, each split into six tetrahedra around one
+/// diagonal; regions, contacts and the PLC labelled. Throws MeshError.
+Mesh build_tensor_mesh(const DeviceSpec& device, const MesherOptions& options);
+
+// ---- Voronoi geometry of a tetrahedron --------------------------------
+
+/// Local edge numbering of a tetrahedron: edge k joins kTetEdges[k][0..1].
+inline constexpr std::array<std::array<int, 2>, 6> kTetEdges{
+    {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
+
+/// The pieces of the Voronoi diagram that one tetrahedron contributes: for
+/// each local edge the signed area of the dual face inside the tetrahedron
+/// (µm^2), and for each vertex the signed volume of its Voronoi cell inside
+/// it (µm^3). Signed areas sum with neighbours to the true Voronoi face.
+struct VoronoiPieces {
+  std::array<double, 6> edge_area{};
+  std::array<double, 6> edge_length{};
+  std::array<double, 4> vertex_volume{};
+};
+
+Vec3 circumcenter(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+Vec3 circumcenter(const Vec3& a, const Vec3& b, const Vec3& c);
+double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+VoronoiPieces voronoi_pieces(const std::array<Vec3, 4>& v);
+
+// ---- verification --------------------------------------------------------
+
+/// The six guarantees of DESIGN.md plus shape statistics. A check that needs
+/// the PLC is std::nullopt ("n/a") for a foreign mesh.
+struct MeshQuality {
+  std::optional<long> missing_boundary_faces;
+  long non_delaunay_faces = 0;
+  long circumcenters_outside_region = 0;
+  long face_circumcenters_outside_region = 0;
+  long negative_couplings = 0;
+  std::optional<long> isolated_boundary_nodes;
+  double min_dihedral_deg = 0;
+  double max_radius_edge_ratio = 0;
+  long violations() const;
+};
+
+/// Per-tetrahedron flags, for the VTU a user opens in ParaView.
+struct MeshFlags {
+  std::vector<unsigned char> non_delaunay;
+  std::vector<unsigned char> circumcenter_outside;
+  std::vector<unsigned char> face_circumcenter_outside;
+  std::vector<unsigned char> negative_coupling;
+  std::vector<double> radius_edge_ratio;
+  std::vector<double> min_dihedral_deg;
+};
+
+struct RegionStats {
+  std::string name;
+  long nodes = 0;
+  long tetrahedra = 0;
+  double volume_um3 = 0;
+};
+
+struct MeshReport {
+  long nodes = 0;
+  long tetrahedra = 0;
+  long boundary_triangles = 0;
+  std::vector<RegionStats> regions;
+  MeshQuality quality;
+  std::map<std::string, double> timings_s;
+};
+
+/// Runs every check. `flags` (optional) receives per-tetrahedron results.
+MeshQuality verify_mesh(const Mesh& mesh, MeshFlags* flags = nullptr);
+MeshReport make_mesh_report(const Mesh& mesh, const MeshQuality& quality);
+
+}  // namespace tessera

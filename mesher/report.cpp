@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
+
+#include "mesher/detail/topology.hpp"
+#include "mesher/mesher.hpp"
+
+namespace tessera {
+
+MeshReport make_mesh_report(const Mesh& mesh, const MeshQuality& quality) {
+  MeshReport r;
+  r.nodes = static_cast<long>(mesh.points.size());
+  r.tetrahedra = static_cast<long>(mesh.tets.size());
+  r.quality = quality;
+  const auto faces = detail::build_face_table(mesh.tets);
+  for (size_t f = 0; f < faces.faces.size(); ++f) {
+    const int t0 = faces.tets[f][0], t1 = faces.tets[f][1];
+    if (t1 < 0 || mesh.tet_region[t0] != mesh.tet_region[t1]) ++r.boundary_triangles;
+  }
+  for (size_t reg = 0; reg < mesh.regions.size(); ++reg) {
+    RegionStats s;
+    s.name = mesh.regions[reg].name;
+    std::vector<char> used(mesh.points.size(), 0);
+    for (size_t t = 0; t < mesh.tets.size(); ++t) {
+      if (mesh.tet_region[t] != static_cast<int>(reg)) continue;
+      ++s.tetrahedra;
+      const Tet& k = mesh.tets[t];
+      s.volume_um3 +=
+          signed_volume(mesh.points[k[0]], mesh.points[k[1]], mesh.points[k[2]], mesh.points[k[3]]);
+      for (int v : k) used[v] = 1;
+    }
+    s.nodes = std::count(used.begin(), used.end(), 1);
+    r.regions.push_back(s);
+  }
+  return r;
+}
+
+}  // namespace tessera

@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// verify_mesh: the six guarantees of DESIGN.md, computed for any mesh.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "mesher/detail/checks.hpp"
+#include "mesher/detail/point_locator.hpp"
+#include "mesher/detail/vec.hpp"
+
+namespace tessera {
+
+using namespace vec;
+
+long MeshQuality::violations() const {
+  return missing_boundary_faces.value_or(0) + non_delaunay_faces + circumcenters_outside_region +
+         face_circumcenters_outside_region + negative_couplings +
+         isolated_boundary_nodes.value_or(0);
+}
+
+namespace detail {
+
+double length_tolerance(const Mesh& mesh) {
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const Vec3& p : mesh.points)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
+  double extent = 0;
+  for (int a = 0; a < 3; ++a) extent = std::max(extent, hi[a] - lo[a]);
+  return 1e-9 * extent;
+}
+
+std::array<Vec3, 4> tet_points(const Mesh& mesh, const Tet& t) {
+  return {mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]};
+}
+
+RegionCouplings region_couplings(const Mesh& mesh) {
+  RegionCouplings c;
+  c.edges = build_edge_table(mesh.tets);
+  c.edge_length.resize(c.edges.edges.size());
+  for (size_t e = 0; e < c.edges.edges.size(); ++e)
+    c.edge_length[e] = norm(mesh.points[c.edges.edges[e][1]] - mesh.points[c.edges.edges[e][0]]);
+  c.area.assign(mesh.regions.size(), {});
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    auto& area = c.area[mesh.tet_region[t]];
+    if (area.empty()) area.assign(c.edges.edges.size(), 0.0);
+    const VoronoiPieces pieces = voronoi_pieces(tet_points(mesh, mesh.tets[t]));
+    for (int e = 0; e < 6; ++e) area[c.edges.tet_edges[t][e]] += pieces.edge_area[e];
+  }
+  return c;
+}
+
+long count_non_delaunay(const Mesh& mesh, const FaceTable& faces, MeshFlags* flags) {
+  long count = 0;
+  for (size_t f = 0; f < faces.faces.size(); ++f) {
+    const int t1 = faces.tets[f][0], t2 = faces.tets[f][1];
+    if (t2 < 0) continue;
+    const auto p = tet_points(mesh, mesh.tets[t1]);
+    const Vec3 c = circumcenter(p[0], p[1], p[2], p[3]);
+    const double r2 = norm2(p[0] - c);
+    const Vec3& e = mesh.points[mesh.tets[t2][faces.local[f][1]]];
+    // Strictly inside by more than rounding: cospherical points are legal.
+    if (r2 - norm2(e - c) > 1e-9 * r2) {
+      ++count;
+      if (flags) flags->non_delaunay[t1] = flags->non_delaunay[t2] = 1;
+    }
+  }
+  return count;
+}
+
+namespace {
+
+/// Inside the tetrahedron itself (the common case) or else anywhere in its region.
+bool in_own_region(const Mesh& mesh, const PointLocator& locator, int t, const Vec3& p) {
+  const auto l = barycentric(mesh, mesh.tets[t], p);
+  constexpr double tol = 1e-9;
+  if (l[0] >= -tol && l[1] >= -tol && l[2] >= -tol && l[3] >= -tol) return true;
+  return locator.in_region(p, mesh.tet_region[t], tol);
+}
+
+}  // namespace
+
+long count_circumcenters_outside(const Mesh& mesh, MeshFlags* flags) {
+  const PointLocator locator(mesh);
+  long count = 0;
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    const auto p = tet_points(mesh, mesh.tets[t]);
+    if (!in_own_region(mesh, locator, static_cast<int>(t), circumcenter(p[0], p[1], p[2], p[3]))) {
+      ++count;
+      if (flags) flags->circumcenter_outside[t] = 1;
+    }
+  }
+  return count;
+}
+
+long count_face_circumcenters_outside(const Mesh& mesh, MeshFlags* flags) {
+  const PointLocator locator(mesh);
+  long count = 0;
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    const auto p = tet_points(mesh, mesh.tets[t]);
+    for (const auto& f : kTetFaces) {
+      const Vec3 c = circumcenter(p[f[0]], p[f[1]], p[f[2]]);
+      if (!in_own_region(mesh, locator, static_cast<int>(t), c)) {
+        ++count;
+        if (flags) flags->face_circumcenter_outside[t] = 1;
+      }
+    }
+  }
+  return count;
+}
+
+long count_negative_couplings(const Mesh& mesh, const RegionCouplings& c, MeshFlags* flags) {
+  long count = 0;
+  std::vector<std::vector<char>> negative(c.area.size());
+  for (size_t r = 0; r < c.area.size(); ++r) {
+    negative[r].assign(c.area[r].size(), 0);
+    for (size_t e = 0; e < c.area[r].size(); ++e)
+      if (c.area[r][e] < -kCouplingTolerance * c.edge_length[e] * c.edge_length[e]) {
+        negative[r][e] = 1;
+        ++count;
+      }
+  }
+  if (flags)
+    for (size_t t = 0; t < mesh.tets.size(); ++t)
+      for (int e : c.edges.tet_edges[t])
+        if (negative[mesh.tet_region[t]][e]) flags->negative_coupling[t] = 1;
+  return count;
+}
+
+void shape_statistics(const Mesh& mesh, MeshQuality& q, MeshFlags* flags) {
+  q.min_dihedral_deg = 180;
+  q.max_radius_edge_ratio = 0;
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    const auto p = tet_points(mesh, mesh.tets[t]);
+    const Vec3 c = circumcenter(p[0], p[1], p[2], p[3]);
+    double shortest = 1e300;
+    for (const auto& e : kTetEdges) shortest = std::min(shortest, norm(p[e[1]] - p[e[0]]));
+    const double ratio = norm(p[0] - c) / shortest;
+    // Outward face normals; the dihedral angle at an edge is pi minus the
+    // angle between the normals of its two faces.
+    std::array<Vec3, 4> normal;
+    for (int f = 0; f < 4; ++f) {
+      const auto& v = kTetFaces[f];
+      normal[f] = normalized(cross(p[v[1]] - p[v[0]], p[v[2]] - p[v[0]]));
+      if (dot(normal[f], p[f] - p[v[0]]) > 0) normal[f] = -1.0 * normal[f];
+    }
+    double min_angle = 180;
+    for (const auto& e : kTetEdges) {
+      // The faces containing edge (i, j) are those opposite the other two vertices.
+      int others[2], m = 0;
+      for (int v = 0; v < 4; ++v)
+        if (v != e[0] && v != e[1]) others[m++] = v;
+      const double cosine = std::clamp(-dot(normal[others[0]], normal[others[1]]), -1.0, 1.0);
+      min_angle = std::min(min_angle, std::acos(cosine) * 180.0 / M_PI);
+    }
+    q.min_dihedral_deg = std::min(q.min_dihedral_deg, min_angle);
+    q.max_radius_edge_ratio = std::max(q.max_radius_edge_ratio, ratio);
+    if (flags) {
+      flags->radius_edge_ratio[t] = ratio;
+      flags->min_dihedral_deg[t] = min_angle;
+    }
+  }
+}
+
+}  // namespace detail
+
+MeshQuality verify_mesh(const Mesh& mesh, MeshFlags* flags) {
+  using namespace detail;
+  if (flags) {
+    const size_t n = mesh.tets.size();
+    *flags = MeshFlags{std::vector<unsigned char>(n, 0), std::vector<unsigned char>(n, 0),
+                       std::vector<unsigned char>(n, 0), std::vector<unsigned char>(n, 0),
+                       std::vector<double>(n, 0), std::vector<double>(n, 0)};
+  }
+  MeshQuality q;
+  const FaceTable faces = build_face_table(mesh.tets);
+  const RegionCouplings couplings = region_couplings(mesh);
+  q.non_delaunay_faces = count_non_delaunay(mesh, faces, flags);
+  q.circumcenters_outside_region = count_circumcenters_outside(mesh, flags);
+  q.face_circumcenters_outside_region = count_face_circumcenters_outside(mesh, flags);
+  q.negative_couplings = count_negative_couplings(mesh, couplings, flags);
+  shape_statistics(mesh, q, flags);
+  if (mesh.plc) {
+    q.missing_boundary_faces = count_missing_boundary_faces(mesh, *mesh.plc, faces, couplings.edges);
+    q.isolated_boundary_nodes = count_isolated_boundary_nodes(mesh, *mesh.plc, couplings);
+  }
+  return q;
+}
+
+}  // namespace tessera

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Scharfetter–Gummel particle fluxes along one edge, from node a to node b.
+#include "physics/physics.hpp"
+
+namespace tessera::detail {
+
+/// Φn = κ μn Vt [n_a B(-Δ) - n_b B(Δ)], Φp = κ μp Vt [p_a B(Δ) - p_b B(-Δ)],
+/// Δ = (ψ_b - ψ_a)/Vt: particles per second leaving a toward b.
+struct EdgeFlux {
+  double phi_n, dn_na, dn_nb, dn_psia, dn_psib;
+  double phi_p, dp_pa, dp_pb, dp_psia, dp_psib;
+  double magnitude;  ///< Σ |terms|, for the rounding floor
+};
+
+inline EdgeFlux sg_flux(const DeviceModel::Edge& e, double Vt, double psi_a, double psi_b,
+                        double n_a, double n_b, double p_a, double p_b) {
+  const double d = (psi_b - psi_a) / Vt;
+  const double bp = bernoulli(d), bm = bernoulli(-d);
+  const double dbp = bernoulli_derivative(d), dbm = bernoulli_derivative(-d);
+  const double gn = e.coupling * e.mu_n * Vt, gp = e.coupling * e.mu_p * Vt;
+  EdgeFlux f;
+  f.phi_n = gn * (n_a * bm - n_b * bp);
+  f.dn_na = gn * bm;
+  f.dn_nb = -gn * bp;
+  // dΦ/dΔ, and dΔ/dψ_b = 1/Vt = -dΔ/dψ_a.
+  const double dn_dd = gn * (-n_a * dbm - n_b * dbp);
+  f.dn_psib = dn_dd / Vt;
+  f.dn_psia = -f.dn_psib;
+  f.phi_p = gp * (p_a * bp - p_b * bm);
+  f.dp_pa = gp * bp;
+  f.dp_pb = -gp * bm;
+  const double dp_dd = gp * (p_a * dbp + p_b * dbm);
+  f.dp_psib = dp_dd / Vt;
+  f.dp_psia = -f.dp_psib;
+  f.magnitude = gn * (n_a * bm + n_b * bp) + gp * (p_a * bp + p_b * bm);
+  return f;
+}
+
+/// SRH net recombination rate and its derivatives (cm^-3 s^-1).
+struct SrhRate {
+  double r, dr_dn, dr_dp;
+};
+
+inline SrhRate srh_rate(double n, double p, double ni, double tau_n, double tau_p, double n1,
+                        double p1) {
+  const double num = n * p - ni * ni;
+  const double den = tau_p * (n + n1) + tau_n * (p + p1);
+  return {num / den, (p * den - num * tau_p) / (den * den), (n * den - num * tau_n) / (den * den)};
+}
+
+}  // namespace tessera::detail

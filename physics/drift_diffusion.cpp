@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Coupled Poisson + electron + hole continuity on the box mesh.
+// Unknown layout: ψ_v at v (all nodes), then n_s at N + s and p_s at
+// N + S + s for semiconductor slot s.
+#include <algorithm>
+#include <cmath>
+
+#include "physics/detail/poisson_terms.hpp"
+#include "physics/detail/sg_flux.hpp"
+
+namespace tessera {
+
+namespace {
+
+class DriftDiffusion final : public NonlinearSystem {
+ public:
+  DriftDiffusion(const DeviceModel& model, Tolerances tol)
+      : m_(model), tol_(tol), N_(model.mesh.n_nodes), S_(static_cast<int>(model.semi_nodes.size())) {}
+
+  int n_unknowns() const override { return N_ + 2 * S_; }
+
+  void assemble(const std::vector<double>& x, Assembly& out) const override {
+    out.reset(n_unknowns());
+    detail::add_poisson_fluxes(m_, x, out);
+    add_space_charge(x, out);
+    add_continuity_fluxes(x, out);
+    add_recombination(x, out);
+    detail::add_contact_potential_rows(m_, x, out);
+    add_contact_density_rows(x, out);
+  }
+
+  std::vector<double> apply_update(const std::vector<double>& x,
+                                   const std::vector<double>& dx) const override {
+    // One factor for the whole step bounds the potential change; densities
+    // then follow the step, compressed exponentially below a tenth of
+    // their value so they stay positive (C1 at the switch).
+    const double big = detail::max_abs(dx, 0, N_);
+    const double lambda = std::min(1.0, kMaxPsiStepVt * m_.Vt / std::max(big, 1e-300));
+    std::vector<double> y(x);
+    for (int i = 0; i < N_; ++i) y[i] += lambda * dx[i];
+    for (int i = N_; i < N_ + 2 * S_; ++i) {
+      const double s = 1.0 + lambda * dx[i] / x[i];
+      constexpr double tau = 0.1;
+      y[i] = s >= tau ? x[i] * s : x[i] * tau * std::exp((s - tau) / tau);
+    }
+    return y;
+  }
+
+  double update_measure(const std::vector<double>& x, const std::vector<double>& dx) const override {
+    double m = detail::max_abs(dx, 0, N_) / tol_.psi;
+    for (int i = N_; i < N_ + 2 * S_; ++i)
+      m = std::max(m, std::abs(dx[i]) / (x[i] + kDensityFloor) / tol_.density_relative);
+    return m;
+  }
+
+  std::vector<double> terminal_currents(const std::vector<double>& x) const override {
+    std::vector<double> current(m_.contact_names.size(), 0.0);
+    double unused = 0;
+    contact_balance(x, current, unused);
+    return current;
+  }
+
+  double current_rounding_floor(const std::vector<double>& x) const override {
+    std::vector<double> current(m_.contact_names.size(), 0.0);
+    double magnitude = 0;
+    contact_balance(x, current, magnitude);
+    return 64 * 2.2e-16 * magnitude;
+  }
+
+ private:
+  static constexpr double kMaxPsiStepVt = 10.0;
+  static constexpr double kDensityFloor = 1.0;  // cm^-3
+
+  int n_of(int s) const { return N_ + s; }
+  int p_of(int s) const { return N_ + S_ + s; }
+
+  void add_space_charge(const std::vector<double>& x, Assembly& out) const {
+    for (int s = 0; s < S_; ++s) {
+      const int v = m_.semi_nodes[s];
+      if (m_.node_contact[v] >= 0) continue;
+      const double qV = constants::q * m_.semi_volume_cm3[s];
+      out.residual[v] -= qV * (x[p_of(s)] - x[n_of(s)] + m_.net_doping[v]);
+      out.add(v, p_of(s), -qV);
+      out.add(v, n_of(s), qV);
+    }
+  }
+
+  detail::EdgeFlux flux(const std::vector<double>& x, const DeviceModel::Edge& e) const {
+    const int sa = m_.semi_index[e.a], sb = m_.semi_index[e.b];
+    return detail::sg_flux(e, m_.Vt, x[e.a], x[e.b], x[n_of(sa)], x[n_of(sb)], x[p_of(sa)],
+                           x[p_of(sb)]);
+  }
+
+  /// Adds ±Φ to the continuity rows of one end of an edge (sign +1: the
+  /// flux leaves this end).
+  void add_edge_end(int node, int sign, const DeviceModel::Edge& e, const detail::EdgeFlux& f,
+                    Assembly& out) const {
+    if (m_.node_contact[node] >= 0) return;
+    const int sa = m_.semi_index[e.a], sb = m_.semi_index[e.b];
+    const int row_n = n_of(m_.semi_index[node]), row_p = p_of(m_.semi_index[node]);
+    out.residual[row_n] += sign * f.phi_n;
+    out.add(row_n, n_of(sa), sign * f.dn_na);
+    out.add(row_n, n_of(sb), sign * f.dn_nb);
+    out.add(row_n, e.a, sign * f.dn_psia);
+    out.add(row_n, e.b, sign * f.dn_psib);
+    out.residual[row_p] += sign * f.phi_p;
+    out.add(row_p, p_of(sa), sign * f.dp_pa);
+    out.add(row_p, p_of(sb), sign * f.dp_pb);
+    out.add(row_p, e.a, sign * f.dp_psia);
+    out.add(row_p, e.b, sign * f.dp_psib);
+  }
+
+  void add_continuity_fluxes(const std::vector<double>& x, Assembly& out) const {
+    for (const auto& e : m_.semi_edges) {
+      const detail::EdgeFlux f = flux(x, e);
+      add_edge_end(e.a, +1, e, f, out);
+      add_edge_end(e.b, -1, e, f, out);
+    }
+  }
+
+  detail::SrhRate recombination(const std::vector<double>& x, int s) const {
+    if (!m_.options.srh) return {0, 0, 0};
+    const int v = m_.semi_nodes[s];
+    return detail::srh_rate(x[n_of(s)], x[p_of(s)], m_.ni[v], m_.semi_tau_n[s], m_.semi_tau_p[s],
+                            m_.semi_n1[s], m_.semi_p1[s]);
+  }
+
+  void add_recombination(const std::vector<double>& x, Assembly& out) const {
+    for (int s = 0; s < S_; ++s) {
+      if (m_.node_contact[m_.semi_nodes[s]] >= 0) continue;
+      const detail::SrhRate r = recombination(x, s);
+      const double V = m_.semi_volume_cm3[s];
+      for (int row : {n_of(s), p_of(s)}) {
+        out.residual[row] += V * r.r;
+        out.add(row, n_of(s), V * r.dr_dn);
+        out.add(row, p_of(s), V * r.dr_dp);
+      }
+    }
+  }
+
+  /// Ohmic contacts: charge neutrality and equilibrium densities.
+  void add_contact_density_rows(const std::vector<double>& x, Assembly& out) const {
+    for (const auto& nodes : m_.contact_nodes)
+      for (int v : nodes) {
+        const int s = m_.semi_index[v];
+        out.residual[n_of(s)] = x[n_of(s)] - m_.n_equilibrium(v);
+        out.add(n_of(s), n_of(s), 1.0);
+        out.residual[p_of(s)] = x[p_of(s)] - m_.p_equilibrium(v);
+        out.add(p_of(s), p_of(s), 1.0);
+      }
+  }
+
+  /// Terminal currents from the continuity balance at the contact nodes:
+  /// the carriers a contact must supply, I = q (r_p - r_n), positive into
+  /// the device. `magnitude` collects the scale of the cancelling terms.
+  void contact_balance(const std::vector<double>& x, std::vector<double>& current,
+                       double& magnitude) const {
+    for (const auto& e : m_.semi_edges) {
+      const int ca = m_.node_contact[e.a], cb = m_.node_contact[e.b];
+      if (ca < 0 && cb < 0) continue;
+      const detail::EdgeFlux f = flux(x, e);
+      if (ca >= 0) current[ca] += constants::q * (f.phi_p - f.phi_n);
+      if (cb >= 0) current[cb] -= constants::q * (f.phi_p - f.phi_n);
+      magnitude += constants::q * f.magnitude;
+    }
+    // Recombination at a contact node removes one electron and one hole,
+    // so it cancels in r_p - r_n and needs no term here.
+  }
+
+  const DeviceModel& m_;
+  Tolerances tol_;
+  int N_, S_;
+};
+
+}  // namespace
+
+std::unique_ptr<NonlinearSystem> make_drift_diffusion(const DeviceModel& model, Tolerances tol) {
+  return std::make_unique<DriftDiffusion>(model, tol);
+}
+
+}  // namespace tessera

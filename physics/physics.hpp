@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// physics/ — the box-method equations of a device: Poisson everywhere,
+// electron and hole continuity with Scharfetter–Gummel fluxes in
+// semiconductors. Each system hands residuals and Jacobian entries to a
+// generic sparse Assembly (rows, columns, values); solver/ owns the
+// linear algebra.
+//
+// Units inside physics: lengths in cm, densities in cm^-3, potentials in V,
+// currents in A. Unknown vectors hold ψ in V and n, p in cm^-3.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "device/device.hpp"
+#include "discretization/discretization.hpp"
+
+namespace tessera {
+
+namespace constants {
+inline constexpr double q = 1.602176634e-19;         ///< C
+inline constexpr double k_B = 1.380649e-23;          ///< J/K
+inline constexpr double eps0 = 8.8541878128e-14;     ///< F/cm
+inline double thermal_voltage(double T) { return k_B * T / q; }  ///< V
+}  // namespace constants
+
+enum class MobilityModel { constant, masetti, caughey_thomas };
+
+struct PhysicsOptions {
+  MobilityModel mobility = MobilityModel::masetti;
+  bool srh = true;
+};
+
+/// Sparse residual/Jacobian sink. Duplicate (row, col) entries add up.
+struct Assembly {
+  std::vector<double> residual;
+  std::vector<int> rows, cols;
+  std::vector<double> values;
+  void reset(int n) {
+    residual.assign(n, 0.0);
+    rows.clear();
+    cols.clear();
+    values.clear();
+  }
+  void add(int r, int c, double v) {
+    rows.push_back(r);
+    cols.push_back(c);
+    values.push_back(v);
+  }
+};
+
+/// A nonlinear system F(x) = 0 that solver/'s Newton method drives.
+class NonlinearSystem {
+ public:
+  virtual ~NonlinearSystem() = default;
+  virtual int n_unknowns() const = 0;
+  /// Residual and Jacobian at x.
+  virtual void assemble(const std::vector<double>& x, Assembly& out) const = 0;
+  /// x + dx, damped so that potentials move by a bounded amount and
+  /// densities stay positive. Returns the new state.
+  virtual std::vector<double> apply_update(const std::vector<double>& x,
+                                           const std::vector<double>& dx) const = 0;
+  /// Size of an update in units of the tolerance: converged when <= 1.
+  virtual double update_measure(const std::vector<double>& x,
+                                const std::vector<double>& dx) const = 0;
+  /// Terminal currents (A) at x, one per contact; empty if not meaningful.
+  virtual std::vector<double> terminal_currents(const std::vector<double>& x) const = 0;
+  /// Scale of the edge fluxes summed into the terminal currents (A), so a
+  /// current below ~1e-13 of it is rounding.
+  virtual double current_rounding_floor(const std::vector<double>& x) const = 0;
+};
+
+struct Tolerances {
+  double psi = 1e-7 /*V*/;
+  double density_relative = 1e-7;
+};
+
+/// Node-wise data of a device on a box mesh, shared by the systems below.
+struct DeviceModel {
+  DeviceModel(const DeviceSpec& device, const BoxMesh& mesh, const PhysicsOptions& options);
+
+  const BoxMesh& mesh;
+  PhysicsOptions options;
+  double temperature = 300;
+  double Vt = 0;                       ///< thermal voltage, V
+  std::vector<double> net_doping;      ///< cm^-3 per node (semiconductor nodes)
+  std::vector<double> total_doping;    ///< cm^-3 per node
+  std::vector<double> ni;              ///< cm^-3 per node (0 off semiconductor)
+  std::vector<int> semi_index;         ///< node -> semiconductor unknown slot or -1
+  std::vector<int> semi_nodes;         ///< slot -> node
+  std::vector<double> contact_voltage; ///< V, per contact
+  std::vector<std::vector<int>> contact_nodes;
+  std::vector<int> node_contact;       ///< node -> contact index or -1
+  std::vector<std::string> contact_names;
+  std::vector<double> semi_volume_cm3;  ///< per semiconductor slot
+
+  /// Per edge of the semiconductor parts: node pair and ε-weighted data.
+  struct Edge {
+    int a, b;          ///< global nodes
+    double coupling;   ///< cm (area/length), this region's piece
+    double mu_n, mu_p; ///< cm^2/(V s)
+  };
+  std::vector<Edge> semi_edges;
+  struct PoissonEdge {
+    int a, b;
+    double eps_coupling;  ///< F (ε0 ε_r · area/length in cm)
+  };
+  std::vector<PoissonEdge> poisson_edges;
+  std::vector<double> semi_tau_n, semi_tau_p, semi_n1, semi_p1;  ///< per slot
+
+  /// Equilibrium carrier densities of a neutral, ohmic node at zero bias.
+  double n_equilibrium(int node) const;
+  double p_equilibrium(int node) const;
+  /// Built-in potential ψ (V) of an ohmic node at zero applied voltage.
+  double psi_builtin(int node) const;
+  int contact_index(const std::string& name) const;  ///< -1 if absent
+};
+
+/// Nonlinear Poisson with Boltzmann carriers at the contacts' Fermi levels:
+/// unknowns ψ per node. Used to start every run.
+std::unique_ptr<NonlinearSystem> make_equilibrium_poisson(const DeviceModel& model,
+                                                          Tolerances tol = {});
+
+/// Coupled Poisson + electron + hole continuity: unknowns ψ (all nodes),
+/// then n and p per semiconductor slot.
+std::unique_ptr<NonlinearSystem> make_drift_diffusion(const DeviceModel& model,
+                                                      Tolerances tol = {});
+
+/// Coupled state from an equilibrium-Poisson solution ψ.
+std::vector<double> drift_diffusion_state_from_potential(const DeviceModel& model,
+                                                         const std::vector<double>& psi);
+
+/// Views into a coupled drift-diffusion state.
+struct FieldView {
+  std::vector<double> psi;  ///< V per node
+  std::vector<double> n;    ///< cm^-3 per node (0 off semiconductor)
+  std::vector<double> p;    ///< cm^-3 per node
+};
+FieldView split_state(const DeviceModel& model, const std::vector<double>& x);
+
+// Material models, exposed for tests and reports.
+double mobility(MobilityModel model, const CarrierParams& params, double total_doping);
+double bernoulli(double x);        ///< x / (e^x - 1)
+double bernoulli_derivative(double x);
+double intrinsic_density(const Material& m, double T);
+
+}  // namespace tessera

@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/detail/linear_solver.hpp"
+
+#include <petscksp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace tessera::detail {
+
+namespace {
+
+/// Compressed rows of an Assembly, duplicates summed, each row scaled by
+/// its largest entry (the residual with it) so that Poisson and continuity
+/// rows, whose natural units differ by many orders, weigh alike.
+struct Csr {
+  std::vector<PetscInt> row_start, cols;
+  std::vector<PetscScalar> values, rhs;
+};
+
+Csr compress(const Assembly& a, int n) {
+  std::vector<size_t> order(a.rows.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::sort(order.begin(), order.end(), [&](size_t i, size_t j) {
+    return a.rows[i] != a.rows[j] ? a.rows[i] < a.rows[j] : a.cols[i] < a.cols[j];
+  });
+  Csr m;
+  m.row_start.assign(n + 1, 0);
+  int last_row = -1, last_col = -1;
+  for (size_t k : order) {
+    if (a.rows[k] == last_row && a.cols[k] == last_col) {
+      m.values.back() += a.values[k];
+      continue;
+    }
+    last_row = a.rows[k];
+    last_col = a.cols[k];
+    m.cols.push_back(last_col);
+    m.values.push_back(a.values[k]);
+    ++m.row_start[last_row + 1];
+  }
+  for (int r = 0; r < n; ++r) m.row_start[r + 1] += m.row_start[r];
+  m.rhs.resize(n);
+  for (int r = 0; r < n; ++r) {
+    double scale = 0;
+    for (PetscInt k = m.row_start[r]; k < m.row_start[r + 1]; ++k)
+      scale = std::max(scale, std::abs(m.values[k]));
+    scale = scale > 0 ? 1.0 / scale : 1.0;
+    for (PetscInt k = m.row_start[r]; k < m.row_start[r + 1]; ++k) m.values[k] *= scale;
+    m.rhs[r] = -a.residual[r] * scale;
+  }
+  return m;
+}
+
+void check(PetscErrorCode code, const char* what) {
+  if (code) throw std::runtime_error(std::string("PETSc failed in ") + what);
+}
+
+}  // namespace
+
+struct LinearSolver::Impl {
+  int n = 0;
+  Mat A = nullptr;
+  KSP ksp = nullptr;
+  Vec b = nullptr, x = nullptr;
+  std::vector<PetscInt> pattern_rows, pattern_cols;
+
+  void create_matrix(const Csr& m) {
+    if (A) MatDestroy(&A);
+    check(MatCreate(PETSC_COMM_SELF, &A), "MatCreate");
+    check(MatSetSizes(A, n, n, n, n), "MatSetSizes");
+    check(MatSetType(A, MATSEQAIJ), "MatSetType");
+    check(MatSeqAIJSetPreallocationCSR(A, m.row_start.data(), m.cols.data(), m.values.data()),
+          "MatSeqAIJSetPreallocationCSR");
+    pattern_rows = m.row_start;
+    pattern_cols = m.cols;
+  }
+
+  void update_values(const Csr& m) {
+    PetscScalar* values = nullptr;
+    check(MatSeqAIJGetArray(A, &values), "MatSeqAIJGetArray");
+    std::copy(m.values.begin(), m.values.end(), values);
+    check(MatSeqAIJRestoreArray(A, &values), "MatSeqAIJRestoreArray");
+  }
+
+  void create_ksp() {
+    check(KSPCreate(PETSC_COMM_SELF, &ksp), "KSPCreate");
+    check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
+    PC pc;
+    check(KSPGetPC(ksp, &pc), "KSPGetPC");
+    check(PCSetType(pc, PCLU), "PCSetType");
+    check(PCFactorSetMatSolverType(pc, MATSOLVERUMFPACK), "PCFactorSetMatSolverType");
+    // The deck's petsc_options and PETSC_OPTIONS override the defaults.
+    check(KSPSetFromOptions(ksp), "KSPSetFromOptions");
+  }
+};
+
+LinearSolver::LinearSolver(int n) : impl_(std::make_unique<Impl>()) {
+  impl_->n = n;
+  check(VecCreateSeq(PETSC_COMM_SELF, n, &impl_->b), "VecCreateSeq");
+  check(VecDuplicate(impl_->b, &impl_->x), "VecDuplicate");
+  impl_->create_ksp();
+}
+
+LinearSolver::~LinearSolver() {
+  if (impl_->ksp) KSPDestroy(&impl_->ksp);
+  if (impl_->A) MatDestroy(&impl_->A);
+  if (impl_->b) VecDestroy(&impl_->b);
+  if (impl_->x) VecDestroy(&impl_->x);
+}
+
+bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {
+  const Csr m = compress(assembly, impl_->n);
+  const bool same_pattern = impl_->A && m.row_start == impl_->pattern_rows && m.cols == impl_->pattern_cols;
+  if (same_pattern)
+    impl_->update_values(m);
+  else
+    impl_->create_matrix(m);
+  check(MatAssemblyBegin(impl_->A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(impl_->A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  check(KSPSetOperators(impl_->ksp, impl_->A, impl_->A), "KSPSetOperators");
+  PetscScalar* b = nullptr;
+  check(VecGetArray(impl_->b, &b), "VecGetArray");
+  std::copy(m.rhs.begin(), m.rhs.end(), b);
+  check(VecRestoreArray(impl_->b, &b), "VecRestoreArray");
+  if (KSPSolve(impl_->ksp, impl_->b, impl_->x)) return false;
+  KSPConvergedReason reason;
+  KSPGetConvergedReason(impl_->ksp, &reason);
+  if (reason < 0) return false;
+  const PetscScalar* x = nullptr;
+  check(VecGetArrayRead(impl_->x, &x), "VecGetArrayRead");
+  dx.assign(x, x + impl_->n);
+  check(VecRestoreArrayRead(impl_->x, &x), "VecRestoreArrayRead");
+  return std::all_of(dx.begin(), dx.end(), [](double v) { return std::isfinite(v); });
+}
+
+}  // namespace tessera::detail

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Damped Newton iteration. Converged when the update is within tolerance
+// and the terminal currents have settled (relative change, with the
+// rounding floor of the contact fluxes as an absolute floor).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "solver/detail/linear_solver.hpp"
+#include "solver/solver.hpp"
+
+namespace tessera {
+
+namespace {
+
+bool currents_settled(const std::vector<double>& now, const std::vector<double>& before,
+                      double relative, double floor) {
+  if (now.empty()) return true;
+  double largest = 0;
+  for (double i : now) largest = std::max(largest, std::abs(i));
+  for (size_t k = 0; k < now.size(); ++k)
+    if (std::abs(now[k] - before[k]) > relative * largest + floor) return false;
+  return true;
+}
+
+bool all_finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+}  // namespace
+
+NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
+                          const NewtonOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  NewtonResult result;
+  detail::LinearSolver linear(system.n_unknowns());
+  Assembly assembly;
+  std::vector<double> dx, trial = x;
+  std::vector<double> currents = system.terminal_currents(trial);
+  for (int it = 1; it <= options.max_iterations; ++it) {
+    result.iterations = it;
+    system.assemble(trial, assembly);
+    if (!all_finite(assembly.residual) || !linear.solve(assembly, dx)) break;
+    result.last_update = system.update_measure(trial, dx);
+    trial = system.apply_update(trial, dx);
+    if (!all_finite(trial)) break;
+    const std::vector<double> now = system.terminal_currents(trial);
+    const bool settled = currents_settled(now, currents, options.current_relative,
+                                          system.current_rounding_floor(trial));
+    currents = now;
+    if (options.verbose)
+      std::fprintf(stderr, "    newton %2d  update %.3e (tolerance units)\n", it, result.last_update);
+    if (result.last_update <= 1.0 && settled) {
+      result.converged = true;
+      break;
+    }
+  }
+  if (result.converged) {
+    x = trial;
+    result.currents = currents;
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace tessera

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <petscsys.h>
+
+#include <stdexcept>
+
+#include "solver/solver.hpp"
+
+namespace tessera {
+
+PetscSession::PetscSession(int* argc, char*** argv, const std::string& options) {
+  if (PetscInitialize(argc, argv, nullptr, nullptr))
+    throw std::runtime_error("PETSc failed to initialize");
+  // Failures come back as codes that the solver handles (a failed solve is
+  // a Newton failure, not a crash), so PETSc's own tracebacks are muted.
+  PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
+  if (!options.empty() && PetscOptionsInsertString(nullptr, options.c_str()))
+    throw InputError("solver.petsc_options: PETSc rejected '" + options + "'");
+}
+
+PetscSession::~PetscSession() { PetscFinalize(); }
+
+}  // namespace tessera

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// solver/ — Newton's method, linear solves through PETSc, bias continuation
+// and sweeps. The only folder that includes PETSc.
+//
+// Units: voltages in V, currents in A (positive into the device).
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "physics/physics.hpp"
+
+namespace tessera {
+
+struct NewtonOptions {
+  int max_iterations = 40;
+  /// Currents converge when successive iterates differ by less than
+  /// current_relative * max|I| + the system's rounding floor.
+  double current_relative = 1e-7;
+  bool verbose = false;
+};
+
+struct NewtonResult {
+  bool converged = false;
+  int iterations = 0;
+  double last_update = 0;  ///< in tolerance units
+  std::vector<double> currents;
+  double seconds = 0;
+};
+
+struct SolverOptions {
+  NewtonOptions newton;
+  /// Passed to PETSc (e.g. "-pc_factor_mat_solver_type mumps"). The default
+  /// linear solver is a direct LU factorization (UMFPACK in one process).
+  std::string petsc_options;
+};
+
+/// PETSc's lifetime: PetscInitialize on construction, finalize on
+/// destruction. Create exactly one, before any solve.
+class PetscSession {
+ public:
+  PetscSession(int* argc, char*** argv, const std::string& options);
+  ~PetscSession();
+  PetscSession(const PetscSession&) = delete;
+  PetscSession& operator=(const PetscSession&) = delete;
+};
+
+/// Solves F(x) = 0 from the initial guess x (updated in place).
+NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
+                          const NewtonOptions& options);
+
+struct SweepSpec {
+  std::string name;
+  std::string contact;  ///< swept contact
+  double start = 0, stop = 0, step = 0;  ///< V; requested points start, start+step, ..., stop
+  double min_step = 1e-4;                ///< V, smallest continuation step before giving up
+  std::map<std::string, double> hold;    ///< other contacts' voltages (default 0)
+};
+
+/// One converged, requested bias point.
+struct BiasPoint {
+  int index = 0;                     ///< position in the requested list
+  std::vector<double> voltages;      ///< per contact, V
+  std::vector<double> currents;      ///< per contact, A
+  int newton_iterations = 0;         ///< at the requested bias
+  int continuation_steps = 0;        ///< solves needed to reach it, >= 1
+  double seconds = 0;
+};
+
+struct SweepResult {
+  std::string name;
+  std::vector<BiasPoint> points;
+  int points_requested = 0;
+  int points_failed = 0;
+  long newton_iterations_total = 0;
+  double seconds = 0;
+  bool completed = false;
+};
+
+/// Called after each converged requested point with the state there.
+using PointCallback = std::function<void(const BiasPoint&, const std::vector<double>& state)>;
+
+/// The requested bias values of a sweep; throws InputError if malformed.
+std::vector<double> sweep_values(const SweepSpec& sweep);
+
+/// Runs a sweep from the converged state `state` (at the model's current
+/// biases), which it leaves at the last converged point. Never throws on
+/// non-convergence: the result says what converged.
+SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, std::vector<double>& state,
+                      const SolverOptions& options, const PointCallback& on_point);
+
+/// Equilibrium: Poisson with Boltzmann carriers, then the coupled system.
+/// Returns false if either did not converge.
+bool solve_equilibrium(DeviceModel& model, std::vector<double>& state,
+                       const SolverOptions& options, NewtonResult* coupled = nullptr);
+
+}  // namespace tessera

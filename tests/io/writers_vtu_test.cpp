@@ -1,0 +1,187 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
+#include <unistd.h>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "io/io.hpp"
+
+namespace tessera {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_directory() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() / ("tessera_vtu_" + std::string(info->name()) +
+                                                    "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+double orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const Vec3 v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const Vec3 w{d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+         u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+
+// The unit cube split into six tetrahedra around its diagonal 0-7 (node i
+// sits at (i&1, i>>1&1, i>>2&1)); the first three in region 0, the rest in 1.
+Mesh cube_mesh() {
+  Mesh mesh;
+  for (int i = 0; i < 8; ++i) {
+    mesh.points.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+  }
+  const int axis_bit[3] = {1, 2, 4};
+  int order[3] = {0, 1, 2};
+  do {
+    const int a = axis_bit[order[0]], b = a + axis_bit[order[1]];
+    Tet t{0, a, b, 7};
+    const auto& p = mesh.points;
+    if (orientation(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) < 0) std::swap(t[1], t[2]);
+    mesh.tets.push_back(t);
+  } while (std::next_permutation(order, order + 3));
+  mesh.tet_region = {0, 0, 0, 1, 1, 1};
+  mesh.regions = {{"silicon", "Si"}, {"oxide", "SiO2"}};
+  return mesh;
+}
+
+NodeFields sample_fields(const Mesh& mesh) {
+  NodeFields fields;
+  fields.names = {"psi", "n"};
+  fields.values.resize(2);
+  for (const auto& p : mesh.points) {
+    fields.values[0].push_back(p[0] + 2 * p[1] + 4 * p[2]);
+    fields.values[1].push_back(std::pow(10.0, 10 + p[0]));
+  }
+  return fields;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> read_vtu(const fs::path& path) {
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
+TEST(WriteVtu, ReadsBackWithPointsCellsAndArrays) {
+  const fs::path dir = fresh_directory();
+  const Mesh mesh = cube_mesh();
+  const NodeFields fields = sample_fields(mesh);
+  write_vtu(dir / "point.vtu", mesh, fields);
+
+  auto grid = read_vtu(dir / "point.vtu");
+  ASSERT_NE(grid, nullptr);
+  ASSERT_EQ(grid->GetNumberOfPoints(), 8);
+  ASSERT_EQ(grid->GetNumberOfCells(), 6);
+  for (vtkIdType c = 0; c < 6; ++c) {
+    EXPECT_EQ(grid->GetCellType(c), VTK_TETRA);
+    vtkIdType n_ids = 0;
+    const vtkIdType* ids = nullptr;
+    grid->GetCellPoints(c, n_ids, ids);
+    ASSERT_EQ(n_ids, 4);
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(ids[k], mesh.tets[c][k]);
+  }
+  for (vtkIdType i = 0; i < 8; ++i) {
+    double x[3];
+    grid->GetPoint(i, x);
+    for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(x[k], mesh.points[i][k]);
+  }
+  vtkDataArray* region = grid->GetCellData()->GetArray("region");
+  ASSERT_NE(region, nullptr);
+  for (vtkIdType c = 0; c < 6; ++c) EXPECT_EQ(region->GetTuple1(c), mesh.tet_region[c]);
+  for (std::size_t f = 0; f < fields.names.size(); ++f) {
+    vtkDataArray* array = grid->GetPointData()->GetArray(fields.names[f].c_str());
+    ASSERT_NE(array, nullptr) << fields.names[f];
+    for (vtkIdType i = 0; i < 8; ++i) EXPECT_DOUBLE_EQ(array->GetTuple1(i), fields.values[f][i]);
+  }
+  auto* names =
+      vtkStringArray::SafeDownCast(grid->GetFieldData()->GetAbstractArray("region_names"));
+  ASSERT_NE(names, nullptr);
+  ASSERT_EQ(names->GetNumberOfValues(), 2);
+  EXPECT_EQ(names->GetValue(1), "oxide");
+  // Only the target is left: the temporary was renamed over it.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  fs::remove_all(dir);
+}
+
+TEST(WriteVtu, WritesMeshFlagsAsCellData) {
+  const fs::path dir = fresh_directory();
+  const Mesh mesh = cube_mesh();
+  MeshFlags flags;
+  flags.non_delaunay = {0, 1, 0, 0, 0, 0};
+  flags.circumcenter_outside = {0, 0, 1, 0, 0, 0};
+  flags.face_circumcenter_outside = {0, 0, 0, 1, 0, 0};
+  flags.negative_coupling = {0, 0, 0, 0, 1, 0};
+  flags.radius_edge_ratio = {0.8, 0.8, 0.8, 0.8, 0.8, 0.9};
+  flags.min_dihedral_deg = {35, 36, 37, 38, 39, 40};
+  write_vtu(dir / "mesh.vtu", mesh, NodeFields{}, &flags);
+
+  auto grid = read_vtu(dir / "mesh.vtu");
+  ASSERT_EQ(grid->GetNumberOfCells(), 6);
+  vtkCellData* cells = grid->GetCellData();
+  const std::pair<const char*, int> ones[] = {{"non_delaunay", 1},
+                                              {"circumcenter_outside", 2},
+                                              {"face_circumcenter_outside", 3},
+                                              {"negative_coupling", 4}};
+  for (const auto& [name, flagged] : ones) {
+    vtkDataArray* array = cells->GetArray(name);
+    ASSERT_NE(array, nullptr) << name;
+    for (vtkIdType c = 0; c < 6; ++c) EXPECT_EQ(array->GetTuple1(c), c == flagged ? 1 : 0) << name;
+  }
+  ASSERT_NE(cells->GetArray("radius_edge_ratio"), nullptr);
+  EXPECT_DOUBLE_EQ(cells->GetArray("radius_edge_ratio")->GetTuple1(5), 0.9);
+  ASSERT_NE(cells->GetArray("min_dihedral_deg"), nullptr);
+  EXPECT_DOUBLE_EQ(cells->GetArray("min_dihedral_deg")->GetTuple1(2), 37);
+  EXPECT_NE(cells->GetArray("region"), nullptr);
+  fs::remove_all(dir);
+}
+
+TEST(WriteVtu, ReplacesAnExistingFile) {
+  const fs::path dir = fresh_directory();
+  const Mesh mesh = cube_mesh();
+  write_vtu(dir / "point.vtu", mesh, sample_fields(mesh));
+  NodeFields other;
+  other.names = {"p"};
+  other.values = {std::vector<double>(8, 1e5)};
+  write_vtu(dir / "point.vtu", mesh, other);
+  auto grid = read_vtu(dir / "point.vtu");
+  EXPECT_EQ(grid->GetPointData()->GetArray("psi"), nullptr);
+  ASSERT_NE(grid->GetPointData()->GetArray("p"), nullptr);
+  EXPECT_DOUBLE_EQ(grid->GetPointData()->GetArray("p")->GetTuple1(7), 1e5);
+  fs::remove_all(dir);
+}
+
+TEST(WriteVtu, FieldOfWrongLengthIsRejected) {
+  const fs::path dir = fresh_directory();
+  NodeFields bad;
+  bad.names = {"psi"};
+  bad.values = {std::vector<double>(7, 0.0)};
+  EXPECT_THROW(write_vtu(dir / "bad.vtu", cube_mesh(), bad), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(dir / "bad.vtu"));
+  fs::remove_all(dir);
+}
+
+TEST(WriteVtu, MissingDirectoryThrowsIoError) {
+  const fs::path dir = fresh_directory();
+  EXPECT_THROW(write_vtu(dir / "missing" / "a.vtu", cube_mesh(), NodeFields{}), IoError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace tessera
