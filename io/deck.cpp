@@ -33,9 +33,9 @@ std::optional<toml::table> parse_deck_file(const std::string& path,
     return toml::parse_file(path);
   } catch (const toml::parse_error& error) {
     const toml::source_position& begin = error.source().begin;
-    problems.add(io_detail::Location{{}, static_cast<int>(begin.line),
-                                     static_cast<int>(begin.column)},
-                 "TOML syntax error: " + std::string(error.description()));
+    problems.add(
+        io_detail::Location{{}, static_cast<int>(begin.line), static_cast<int>(begin.column)},
+        "TOML syntax error: " + std::string(error.description()));
     return std::nullopt;
   }
 }
@@ -60,7 +60,7 @@ Deck read_sections(const toml::table& root_table, const io_detail::ValueReader& 
   deck.solver = read_solver(root);
   deck.output = read_output(root);
   deck.sweeps = read_sweeps(root, draft.spec);
-  root.report_unknown_keys();
+  root.report_key_problems();
   deck.device = std::move(draft.spec);
   return deck;
 }

@@ -55,8 +55,8 @@ void read_contacts(TableReader& root, DeviceDraft& draft) {
     contact.choice("type", kContactTypes, 0);
     const std::optional<Box> box = read_box(contact, "box", BoxShape::may_be_flat, true);
     contact.report_key_problems();
-    if (!name || !check_unique_name(seen, "contact", *name, *contact.find("name"),
-                                    root.problems())) {
+    if (!name ||
+        !check_unique_name(seen, "contact", *name, *contact.find("name"), root.problems())) {
       continue;
     }
     if (box) check_touches_semiconductor(contact, *name, *box, draft);

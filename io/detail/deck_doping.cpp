@@ -40,8 +40,8 @@ const Region* doping_region(TableReader& doping, const std::string& name,
   if (region == nullptr) {
     const std::vector<std::string> names = region_names(draft.spec);
     doping.problems().add(node, doping.describe("region") + ": unknown region '" + name + "'" +
-                                    did_you_mean(name, names) + " (regions: " +
-                                    quoted_list(names) + ")");
+                                    did_you_mean(name, names) + " (regions: " + quoted_list(names) +
+                                    ")");
     return nullptr;
   }
   if (draft.incomplete_regions.count(name) != 0 ||
@@ -65,8 +65,10 @@ Box regions_bounds(const DeviceDraft& draft) {
   for (const Region& region : draft.spec.regions) {
     if (draft.incomplete_regions.count(region.name) != 0) continue;
     for (int axis = 0; axis < 3; ++axis) {
-      bounds.lo[axis] = first ? region.box.lo[axis] : std::min(bounds.lo[axis], region.box.lo[axis]);
-      bounds.hi[axis] = first ? region.box.hi[axis] : std::max(bounds.hi[axis], region.box.hi[axis]);
+      bounds.lo[axis] =
+          first ? region.box.lo[axis] : std::min(bounds.lo[axis], region.box.lo[axis]);
+      bounds.hi[axis] =
+          first ? region.box.hi[axis] : std::max(bounds.hi[axis], region.box.hi[axis]);
     }
     first = false;
   }

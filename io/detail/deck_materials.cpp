@@ -44,10 +44,10 @@ std::optional<Material> starting_material(TableReader& reader, const std::string
     return std::nullopt;
   }
   if (is_known_material(name)) return material_defaults(name);
-  reader.problems().add(reader.table(), "material '" + name + "' is not built in, so " +
-                                            reader.name() +
-                                            " needs a `base` to start from (built-in: " +
-                                            quoted_list(builtins) + ")");
+  reader.problems().add(reader.table(),
+                        "material '" + name + "' is not built in, so " + reader.name() +
+                            " needs a `base` to start from (built-in: " + quoted_list(builtins) +
+                            ")");
   return std::nullopt;
 }
 

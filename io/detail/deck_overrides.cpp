@@ -39,18 +39,21 @@ std::vector<std::string> split_path(const std::string& key) {
 std::optional<Override> parse_override(const std::string& text, DeckProblems& problems) {
   const std::size_t equals = text.find('=');
   if (equals == std::string::npos) {
-    problems.add_for_override(trimmed(text), "expected KEY=VALUE (e.g. --set mesh.x.max_spacing=0.1)");
+    problems.add_for_override(trimmed(text),
+                              "expected KEY=VALUE (e.g. --set mesh.x.max_spacing=0.1)");
     return std::nullopt;
   }
-  Override result{trimmed(std::string_view(text).substr(0, equals)), {},
+  Override result{trimmed(std::string_view(text).substr(0, equals)),
+                  {},
                   trimmed(std::string_view(text).substr(equals + 1))};
   result.path = split_path(result.key);
   // A bare name is a parameter: "--set Na=1e17".
   if (result.path.size() == 1) result.path.insert(result.path.begin(), "parameters");
   if (std::any_of(result.path.begin(), result.path.end(),
                   [](const std::string& segment) { return segment.empty(); })) {
-    problems.add_for_override(result.key, "the key has an empty part; write a dotted path such "
-                                          "as mesh.x.max_spacing or a parameter name");
+    problems.add_for_override(result.key,
+                              "the key has an empty part; write a dotted path such "
+                              "as mesh.x.max_spacing or a parameter name");
     return std::nullopt;
   }
   return result;
@@ -87,9 +90,9 @@ toml::table parse_override_value(const std::string& value) {
 }
 
 bool is_index(const std::string& segment) {
-  return !segment.empty() &&
-         std::all_of(segment.begin(), segment.end(),
-                     [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+  return !segment.empty() && std::all_of(segment.begin(), segment.end(), [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) != 0;
+  });
 }
 
 /// The position of the element named `segment` (by its `name`, else by its
@@ -153,9 +156,8 @@ class OverrideApplier {
       if (std::optional<std::size_t> position = element_position(*array, segment)) {
         return array->get(*position);
       }
-      fail(prefix(i) + " has no element named '" + segment + "' (names: " +
-           element_names(*array) + "; or use a 0-based index below " +
-           std::to_string(array->size()) + ")");
+      fail(prefix(i) + " has no element named '" + segment + "' (names: " + element_names(*array) +
+           "; or use a 0-based index below " + std::to_string(array->size()) + ")");
       return nullptr;
     }
     fail(prefix(i) + " is " + describe_type(container) + ", so it has no '" + segment + "'");

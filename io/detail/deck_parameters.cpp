@@ -95,8 +95,8 @@ class ParameterResolver {
   void store(const std::string& name, const RawParameter& parameter, double value,
              const std::string& expression) {
     if (!std::isfinite(value)) {
-      problems_.add(*parameter.node, "parameter '" + name + "' " +
-                                         describe_non_finite(value, expression));
+      problems_.add(*parameter.node,
+                    "parameter '" + name + "' " + describe_non_finite(value, expression));
       out_.failed.insert(name);
       return;
     }
@@ -131,8 +131,7 @@ std::optional<RawParameter> read_raw_parameter(const std::string& name, const to
     return raw;
   }
   if (!node.is_string()) {
-    problems.add(node, "parameter '" + name +
-                           "': expected a number or an expression string, got " +
+    problems.add(node, "parameter '" + name + "': expected a number or an expression string, got " +
                            describe_type(node));
     return std::nullopt;
   }
@@ -180,8 +179,8 @@ ParameterValues resolve_parameters(const toml::node* node, DeckProblems& problem
       std::vector<std::string> names;
       for (const auto& [known, unused] : raw) names.push_back(known);
       problems.add(*parameter.node,
-                   "parameter '" + name + "': " +
-                       unknown_parameter_message(dependency, parameter.expression, names));
+                   "parameter '" + name +
+                       "': " + unknown_parameter_message(dependency, parameter.expression, names));
       out.failed.insert(name);
     }
   }

@@ -51,8 +51,8 @@ std::string DeckProblems::format(const Problem& problem) const {
   const Location& where = problem.where;
   if (!where.override_key.empty()) return "--set " + where.override_key + ": " + problem.message;
   if (where.line <= 0) return deck_path_ + ": " + problem.message;
-  return deck_path_ + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
-         ": " + problem.message;
+  return deck_path_ + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) + ": " +
+         problem.message;
 }
 
 std::vector<std::string> DeckProblems::formatted() const {

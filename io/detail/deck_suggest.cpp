@@ -8,7 +8,9 @@ namespace tessera::io_detail {
 
 namespace {
 
-char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
+char lower(char c) {
+  return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+}
 
 /// How many edits still look like a typo rather than a different word.
 std::size_t plausible_typo_distance(std::size_t length) {

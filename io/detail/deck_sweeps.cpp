@@ -21,8 +21,8 @@ bool check_contact(TableReader& sweep, const std::string& what, const std::strin
   const std::vector<std::string> names = contact_names(device);
   if (std::find(names.begin(), names.end(), name) != names.end()) return true;
   sweep.problems().add(where, what + ": unknown contact '" + name + "'" +
-                                  did_you_mean(name, names) + " (contacts: " +
-                                  quoted_list(names) + ")");
+                                  did_you_mean(name, names) + " (contacts: " + quoted_list(names) +
+                                  ")");
   return false;
 }
 
@@ -51,8 +51,8 @@ std::map<std::string, double> read_hold(TableReader& sweep, const std::string& s
     std::optional<double> voltage = sweep.values().number(node, what + " '" + contact + "'");
     if (!check_contact(sweep, what, contact, where, device)) continue;
     if (contact == swept) {
-      sweep.problems().add(where, what + ": '" + contact +
-                                      "' is the swept contact; it cannot also be held");
+      sweep.problems().add(
+          where, what + ": '" + contact + "' is the swept contact; it cannot also be held");
       continue;
     }
     if (voltage) hold[contact] = *voltage;

@@ -16,8 +16,8 @@ std::string TableReader::describe(std::string_view key) const {
 
 std::string TableReader::child_name(std::string_view key) const {
   if (name_ == kTopLevelName) return "[" + std::string(key) + "]";
-  const bool plain_table = name_.size() > 2 && name_.front() == '[' && name_[1] != '[' &&
-                           name_.back() == ']';
+  const bool plain_table =
+      name_.size() > 2 && name_.front() == '[' && name_[1] != '[' && name_.back() == ']';
   if (plain_table) return name_.substr(0, name_.size() - 1) + "." + std::string(key) + "]";
   return describe(key);
 }
@@ -32,8 +32,8 @@ const toml::node* TableReader::find(std::string_view key) {
 const toml::node* TableReader::require(std::string_view key) {
   const toml::node* node = find(key);
   if (node == nullptr) {
-    missing_.push_back({std::string(key), "missing required key '" + std::string(key) + "' in " +
-                                              name_});
+    missing_.push_back(
+        {std::string(key), "missing required key '" + std::string(key) + "' in " + name_});
   }
   return node;
 }
@@ -96,8 +96,8 @@ const toml::table* TableReader::subtable(std::string_view key) {
 const toml::table* TableReader::required_subtable(std::string_view key) {
   if (table_.get(key) == nullptr) {
     find(key);
-    missing_.push_back({std::string(key), "missing required table '" + std::string(key) +
-                                              "' in " + name_});
+    missing_.push_back(
+        {std::string(key), "missing required table '" + std::string(key) + "' in " + name_});
     return nullptr;
   }
   return subtable(key);
@@ -109,11 +109,12 @@ std::vector<const toml::table*> TableReader::table_array(std::string_view key) {
   if (node == nullptr) return tables;
   const toml::array* array = node->as_array();
   if (array == nullptr) {
-    const std::string hint = node->is_table() ? " (write [[" + std::string(key) + "]], with "
-                                                "double brackets, for each element)"
+    const std::string hint = node->is_table() ? " (write [[" + std::string(key) +
+                                                    "]], with "
+                                                    "double brackets, for each element)"
                                               : "";
-    problems().add(*node, describe(key) + ": expected an array of tables, got " +
-                              describe_type(*node) + hint);
+    problems().add(
+        *node, describe(key) + ": expected an array of tables, got " + describe_type(*node) + hint);
     return tables;
   }
   for (const toml::node& element : *array) {

@@ -11,16 +11,26 @@ namespace tessera::io_detail {
 
 std::string describe_type(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "nothing";
   }
 }
 
@@ -63,8 +73,8 @@ std::optional<double> ValueReader::evaluate(const toml::node& node, const std::s
       usable = usable && parameters_.failed.count(name) == 0;
       continue;
     }
-    problems_.add(node, what + ": " + unknown_parameter_message(name, text,
-                                                                parameters_.defined_names()));
+    problems_.add(node,
+                  what + ": " + unknown_parameter_message(name, text, parameters_.defined_names()));
     usable = false;
   }
   if (!usable) return std::nullopt;
@@ -80,10 +90,17 @@ bool ValueReader::check_bound(const toml::node& node, double value, const std::s
                               Bound bound) const {
   const char* requirement = nullptr;
   switch (bound) {
-    case Bound::any: break;
-    case Bound::positive: requirement = value > 0 ? nullptr : "> 0"; break;
-    case Bound::non_negative: requirement = value >= 0 ? nullptr : ">= 0"; break;
-    case Bound::at_least_one: requirement = value >= 1 ? nullptr : ">= 1"; break;
+    case Bound::any:
+      break;
+    case Bound::positive:
+      requirement = value > 0 ? nullptr : "> 0";
+      break;
+    case Bound::non_negative:
+      requirement = value >= 0 ? nullptr : ">= 0";
+      break;
+    case Bound::at_least_one:
+      requirement = value >= 1 ? nullptr : ">= 1";
+      break;
   }
   if (requirement == nullptr) return true;
   std::string message = what + " must be " + requirement + ", got " + format_number(value);
@@ -103,8 +120,8 @@ std::optional<double> ValueReader::number(const toml::node& node, const std::str
     value = evaluate(node, expression, what);
     if (!value) return std::nullopt;
   } else {
-    problems_.add(node, what + ": expected a number or an expression string, got " +
-                            describe_type(node));
+    problems_.add(node,
+                  what + ": expected a number or an expression string, got " + describe_type(node));
     return std::nullopt;
   }
   if (!std::isfinite(*value)) {
@@ -160,8 +177,8 @@ std::optional<std::array<double, 2>> ValueReader::pair(const toml::node& node,
                                                        const std::string& what) const {
   const toml::array* array = node.as_array();
   if (array == nullptr || array->size() != 2) {
-    const std::string got = array ? "an array of " + std::to_string(array->size()) + " values"
-                                  : describe_type(node);
+    const std::string got =
+        array ? "an array of " + std::to_string(array->size()) + " values" : describe_type(node);
     problems_.add(node, what + ": expected an array of two numbers [lo, hi], got " + got);
     return std::nullopt;
   }

@@ -54,8 +54,8 @@ class ValueReader {
  private:
   std::optional<double> evaluate(const toml::node& node, const std::string& text,
                                  const std::string& what) const;
-  bool check_bound(const toml::node& node, double value, const std::string& what, Bound bound)
-      const;
+  bool check_bound(const toml::node& node, double value, const std::string& what,
+                   Bound bound) const;
 
   DeckProblems& problems_;
   const ParameterValues& parameters_;

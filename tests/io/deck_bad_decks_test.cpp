@@ -34,7 +34,9 @@ std::string expectation(const std::filesystem::path& deck) {
   return "";
 }
 
-TEST(BadDecks, ThereAreAtLeastFifteen) { EXPECT_GE(bad_decks().size(), 15u); }
+TEST(BadDecks, ThereAreAtLeastFifteen) {
+  EXPECT_GE(bad_decks().size(), 15u);
+}
 
 TEST(BadDecks, EachReportsItsExpectedProblem) {
   for (const std::filesystem::path& deck : bad_decks()) {

@@ -172,8 +172,7 @@ TEST(DeckErrors, WrongTypes) {
 }
 
 TEST(DeckErrors, ArrayOfTablesWrittenAsTable) {
-  const std::vector<std::string> problems =
-      problems_of(with(kValidDeck, "[[doping]]", "[doping]"));
+  const std::vector<std::string> problems = problems_of(with(kValidDeck, "[[doping]]", "[doping]"));
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0],
             "16:1: 'doping' in the top level: expected an array of tables, got a table (write "
@@ -200,8 +199,9 @@ TEST(DeckErrors, DuplicateNames) {
   expect_problem(with(kValidDeck, "name = \"right\"", "name = \"left\""),
                  "25:8: duplicate contact name 'left' (first defined at line 21); names must be "
                  "unique");
-  expect_problem(kValidDeck + "[[sweep]]\nname = \"iv\"\ncontact = \"right\"\nstart = 0\nstop = "
-                              "1\nstep = 0.5\n",
+  expect_problem(kValidDeck +
+                     "[[sweep]]\nname = \"iv\"\ncontact = \"right\"\nstart = 0\nstop = "
+                     "1\nstep = 0.5\n",
                  "42:8: duplicate sweep name 'iv' (first defined at line 36); names must be "
                  "unique");
 }
@@ -219,10 +219,10 @@ TEST(DeckErrors, UndefinedReferences) {
 }
 
 TEST(DeckErrors, Materials) {
-  const Deck deck = load_deck(write_deck(
-      with(kValidDeck, "material = \"SiO2\"", "material = \"oxide\"") +
-      "[materials.oxide]\nbase = \"SiO2\"\npermittivity = \"2*L\"\n"
-      "[materials.Si.electrons.masetti]\nmu_max = 1000\n[materials.Si]\nni = 1e10\n"));
+  const Deck deck = load_deck(
+      write_deck(with(kValidDeck, "material = \"SiO2\"", "material = \"oxide\"") +
+                 "[materials.oxide]\nbase = \"SiO2\"\npermittivity = \"2*L\"\n"
+                 "[materials.Si.electrons.masetti]\nmu_max = 1000\n[materials.Si]\nni = 1e10\n"));
   const Material& oxide = deck.device.materials.at("oxide");
   EXPECT_EQ(oxide.name, "oxide");
   EXPECT_EQ(oxide.kind, MaterialKind::insulator);
@@ -361,12 +361,12 @@ TEST(DeckErrors, NoRegionOrNoContact) {
                 no_contacts.substr(no_contacts.find("[mesh.x]"));
   const std::vector<std::string> problems = problems_of(no_contacts);
   ASSERT_EQ(problems.size(), 2u) << ::testing::PrintToString(problems);
-  EXPECT_EQ(problems[0],
-            "1:1: the deck defines no contact: add a [[contact]] with name and box");
+  EXPECT_EQ(problems[0], "1:1: the deck defines no contact: add a [[contact]] with name and box");
   EXPECT_NE(problems[1].find("unknown contact 'left'"), std::string::npos);
 
-  const std::string no_regions = "[mesh.x]\nmax_spacing = 1\n[mesh.y]\nmax_spacing = 1\n"
-                                 "[mesh.z]\nmax_spacing = 1\n";
+  const std::string no_regions =
+      "[mesh.x]\nmax_spacing = 1\n[mesh.y]\nmax_spacing = 1\n"
+      "[mesh.z]\nmax_spacing = 1\n";
   const std::vector<std::string> empty = problems_of(no_regions);
   ASSERT_EQ(empty.size(), 2u) << ::testing::PrintToString(empty);
   EXPECT_EQ(empty[0],

@@ -66,9 +66,9 @@ TEST(DeckOverrides, ArrayElementByIndex) {
 }
 
 TEST(DeckOverrides, CreatesKeysTheSchemaHas) {
-  const Deck deck = load_deck(kPnDiode, {"mesh.x.lines=[1, 2.5]", "solver.max_newton_iterations=7",
-                                         "materials.Si.permittivity=12",
-                                         "sweep.forward.hold.cathode=0.1"});
+  const Deck deck =
+      load_deck(kPnDiode, {"mesh.x.lines=[1, 2.5]", "solver.max_newton_iterations=7",
+                           "materials.Si.permittivity=12", "sweep.forward.hold.cathode=0.1"});
   EXPECT_EQ(deck.mesh.axes[0].lines, (std::vector<double>{1, 2.5}));
   EXPECT_EQ(deck.solver.newton.max_iterations, 7);
   EXPECT_DOUBLE_EQ(deck.device.materials.at("Si").permittivity, 12.0);
@@ -95,7 +95,9 @@ TEST(DeckOverrides, ProblemsOfAnOverriddenValueNameTheOverride) {
 TEST(DeckOverrides, UnknownParameterInAnOverriddenExpression) {
   const auto problems = problems_with({"L=2*W"});
   ASSERT_EQ(problems.size(), 1u);
-  EXPECT_EQ(problems[0], "--set L: parameter 'L': unknown parameter 'W' in \"2*W\" (parameters: 'A', 'L', 'Na', 'Nd', 'tau', 'xj')");
+  EXPECT_EQ(problems[0],
+            "--set L: parameter 'L': unknown parameter 'W' in \"2*W\" (parameters: 'A', 'L', 'Na', "
+            "'Nd', 'tau', 'xj')");
 }
 
 TEST(DeckOverrides, UnknownKeyCreatedByAnOverride) {
