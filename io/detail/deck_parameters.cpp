@@ -165,6 +165,13 @@ ParameterValues resolve_parameters(const toml::node* node, DeckProblems& problem
                        "digit)");
       continue;
     }
+    if (is_builtin_function(name)) {
+      problems.add(problems.locate(key, value),
+                   "parameter name '" + name +
+                       "' is a function of expressions (sqrt, exp, max, ...); choose another name");
+      out.failed.insert(name);
+      continue;
+    }
     if (std::optional<RawParameter> parameter = read_raw_parameter(name, value, problems)) {
       raw.emplace(name, std::move(*parameter));
     } else {

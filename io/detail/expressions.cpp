@@ -15,6 +15,11 @@ ExpressionError syntax_error(const std::string& text, const mu::ParserError& err
 
 }  // namespace
 
+bool is_builtin_function(const std::string& name) {
+  const mu::Parser parser;
+  return parser.GetFunDef().count(name) != 0;
+}
+
 std::vector<std::string> expression_names(const std::string& text) {
   mu::Parser parser;
   try {

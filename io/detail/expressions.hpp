@@ -14,6 +14,10 @@ struct ExpressionError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Whether `name` is one of the functions expressions may call ("sqrt",
+/// "max", ...), and so cannot also name a value.
+bool is_builtin_function(const std::string& name);
+
 /// The names an expression refers to, each once, sorted.
 /// Throws ExpressionError if the expression is not well formed.
 std::vector<std::string> expression_names(const std::string& text);

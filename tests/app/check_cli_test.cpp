@@ -1,37 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `tessera check DECK`: exit 0 for a good deck; exit 2 and the problem, with
-// its file, line and column, on stderr for each of tests/io/bad_decks/.
+// its file, line and column, in the output for each of tests/io/bad_decks/.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "tests/common/run_tessera.hpp"
+
+namespace tessera {
 namespace {
 
 const std::filesystem::path kSource(TESSERA_SOURCE_DIR);
-
-struct CommandResult {
-  int exit_status = -1;
-  std::string output;  ///< stdout and stderr together
-};
-
-CommandResult run(const std::string& arguments) {
-  const std::string command = std::string("\"") + TESSERA_BINARY + "\" " + arguments + " 2>&1";
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
-    result.output += buffer.data();
-  }
-  const int status = pclose(pipe);
-  if (WIFEXITED(status)) result.exit_status = WEXITSTATUS(status);
-  return result;
-}
 
 std::string quoted(const std::filesystem::path& path) {
   return "'" + path.string() + "'";
@@ -48,16 +29,19 @@ std::string expectation(const std::filesystem::path& deck) {
 }
 
 TEST(CheckCommand, GoodDeckExitsZero) {
-  const CommandResult result = run("check " + quoted(kSource / "decks/pn_diode.toml"));
-  EXPECT_EQ(result.exit_status, 0) << result.output;
+  const test::CommandResult result =
+      test::run_tessera("check " + quoted(test::deck_path("pn_diode.toml")));
+  EXPECT_EQ(result.status, 0) << result.output;
 }
 
 TEST(CheckCommand, OverridesAreApplied) {
-  const std::filesystem::path deck = kSource / "decks/pn_diode.toml";
-  EXPECT_EQ(run("check " + quoted(deck) + " --set L=30 --set sweep.forward.stop=0.5").exit_status,
-            0);
-  const CommandResult bad = run("check " + quoted(deck) + " --set mesh.x.max_spacing=-1");
-  EXPECT_EQ(bad.exit_status, 2);
+  const std::string deck = quoted(test::deck_path("pn_diode.toml"));
+  const test::CommandResult good =
+      test::run_tessera("check " + deck + " --set L=30 --set sweep.forward.stop=0.5");
+  EXPECT_EQ(good.status, 0) << good.output;
+  const test::CommandResult bad =
+      test::run_tessera("check " + deck + " --set mesh.x.max_spacing=-1");
+  EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.output.find("--set mesh.x.max_spacing: 'max_spacing' in [mesh.x] must be > 0"),
             std::string::npos)
       << bad.output;
@@ -74,11 +58,12 @@ TEST(CheckCommand, EachBadDeckExitsTwoWithItsMessage) {
     SCOPED_TRACE(deck.filename().string());
     const std::string expected = expectation(deck);
     ASSERT_FALSE(expected.empty()) << "no '# expect: ' line";
-    const CommandResult result = run("check " + quoted(deck));
-    EXPECT_EQ(result.exit_status, 2) << result.output;
+    const test::CommandResult result = test::run_tessera("check " + quoted(deck));
+    EXPECT_EQ(result.status, 2) << result.output;
     EXPECT_NE(result.output.find(deck.string() + ":" + expected), std::string::npos)
         << result.output;
   }
 }
 
 }  // namespace
+}  // namespace tessera

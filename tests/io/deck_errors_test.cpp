@@ -312,6 +312,9 @@ TEST(DeckErrors, ParameterProblems) {
   expect_problem(with(kValidDeck, "W = \"L/2\"", "W = \"L/2\"\n\"my-width\" = 1"),
                  "5:1: parameter name 'my-width' is not an identifier (letters, digits and '_', "
                  "not starting with a digit)");
+  expect_problem(with(kValidDeck, "W = \"L/2\"", "W = \"L/2\"\nexp = 1"),
+                 "5:1: parameter name 'exp' is a function of expressions (sqrt, exp, max, ...); "
+                 "choose another name");
   // Parameters may be written in any order.
   const Deck deck = load_deck(write_deck(with(kValidDeck, "L = 2.0", "L = \"2*H\"\nH = 1")));
   EXPECT_DOUBLE_EQ(deck.device.parameters.at("W"), 1.0);

@@ -17,6 +17,14 @@ TEST(Expressions, NamesAreCollectedWithoutDeclaringThem) {
   EXPECT_THROW(expression_names(""), ExpressionError);
 }
 
+TEST(Expressions, BuiltinFunctions) {
+  EXPECT_TRUE(is_builtin_function("sqrt"));
+  EXPECT_TRUE(is_builtin_function("max"));
+  EXPECT_TRUE(is_builtin_function("log10"));
+  EXPECT_FALSE(is_builtin_function("L"));
+  EXPECT_FALSE(is_builtin_function("_pi"));  // a constant, not a function
+}
+
 TEST(Expressions, Evaluate) {
   const std::map<std::string, double> values{{"L", 20}, {"xj", 10}};
   EXPECT_DOUBLE_EQ(evaluate_expression("L/2", values), 10);
