@@ -105,12 +105,20 @@ void DeviceSpec::validate() const {
     material_of(static_cast<int>(i));
   }
   for (const Contact& c : contacts) {
+    const MaterialKind wanted =
+        c.kind == ContactKind::gate ? MaterialKind::insulator : MaterialKind::semiconductor;
     bool touches = false;
     for (size_t i = 0; i < regions.size(); ++i)
-      touches = touches || (material_of(static_cast<int>(i)).kind == MaterialKind::semiconductor &&
+      touches = touches || (material_of(static_cast<int>(i)).kind == wanted &&
                             boxes_touch(c.box, regions[i].box, 1e-9));
-    if (!touches) throw GeometryError("contact '" + c.name + "' touches no semiconductor region");
+    if (!touches)
+      throw GeometryError("contact '" + c.name + "' touches no " +
+                          (c.kind == ContactKind::gate ? "insulator" : "semiconductor") + " region");
   }
+  for (const InterfaceCharge& q : interface_charges)
+    for (const std::string& r : {q.region_a, q.region_b})
+      if (region_index(r) < 0)
+        throw GeometryError("interface charge names unknown region '" + r + "'");
 }
 
 }  // namespace tessera

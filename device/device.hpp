@@ -60,8 +60,13 @@ struct Material {
   double Nv = 0;        ///< cm^-3
   std::optional<double> ni;  ///< cm^-3; when absent, sqrt(Nc Nv) exp(-Eg / 2kT)
   double trap_level = 0;     ///< SRH trap energy above midgap level, eV
+  double affinity = 0;       ///< electron affinity, eV (sets gate work-function differences)
   CarrierParams electrons, holes;
 };
+
+/// Work function (eV) of degenerately doped polysilicon of a semiconductor:
+/// the Fermi level at the conduction band edge (n+) or valence band edge (p+).
+double poly_work_function(const Material& semiconductor, bool n_type);
 
 /// Built-in materials ("Si", "SiO2"); throws GeometryError for an unknown name.
 Material material_defaults(const std::string& name);
@@ -93,13 +98,26 @@ struct DopingProfile {
   double evaluate(const Vec3& p_um) const;
 };
 
-enum class ContactKind { ohmic };
+/// ohmic: on a semiconductor boundary, charge neutral with equilibrium
+/// carriers. gate: on an insulator boundary, a metal of the given work
+/// function (ψ = V - (Φm - Φi) there). The enum leaves room for floating
+/// and current-driven contacts.
+enum class ContactKind { ohmic, gate };
 
-/// A contact: the boundary of the semiconductor that lies inside `box`.
+/// A contact: the boundary of the semiconductor (ohmic) or of an insulator
+/// (gate) that lies inside `box`.
 struct Contact {
   std::string name;
   ContactKind kind = ContactKind::ohmic;
   Box box;
+  double work_function = 0;  ///< eV, gates only
+};
+
+/// Fixed charge on the interface between two regions, in units of the
+/// elementary charge per cm^2 (positive: donor-like, e.g. oxide charge).
+struct InterfaceCharge {
+  std::string region_a, region_b;
+  double density = 0;  ///< q/cm^2
 };
 
 struct Doping {
@@ -116,6 +134,7 @@ struct DeviceSpec {
   std::map<std::string, Material> materials;
   std::vector<DopingProfile> doping;
   std::vector<Contact> contacts;
+  std::vector<InterfaceCharge> interface_charges;
   std::map<std::string, double> parameters;  ///< named deck parameters, as used
 
   /// Doping at a point of region `region` (index into regions).

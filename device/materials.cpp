@@ -19,6 +19,7 @@ Material silicon() {
   m.Nc = 2.86e19;
   m.Nv = 3.10e19;
   m.trap_level = 0.0;  // SRH trap at midgap
+  m.affinity = 4.05;   // Sze & Ng, App. G
   // Lattice mobilities of Masetti et al., IEEE TED 30 (1983) 764, Table I
   // (electrons: arsenic set; holes: boron set).
   m.electrons.mu_constant = 1417.0;
@@ -44,6 +45,10 @@ Material silicon_dioxide() {
 }
 
 }  // namespace
+
+double poly_work_function(const Material& semiconductor, bool n_type) {
+  return semiconductor.affinity + (n_type ? 0.0 : semiconductor.band_gap);
+}
 
 bool is_known_material(const std::string& name) { return name == "Si" || name == "SiO2"; }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "discretization/discretization.hpp"
+#include "discretization/detail/interfaces.hpp"
 #include "mesher/detail/topology.hpp"
 
 namespace tessera {
@@ -79,6 +80,7 @@ BoxMesh build_box_mesh(const Mesh& mesh) {
     for (size_t i = 0; i < part.nodes.size(); ++i) box.node_volume[part.nodes[i]] += part.node_volume[i];
   }
   for (const MeshContact& c : mesh.contacts) box.contacts.push_back({c.name, c.nodes});
+  box.interfaces = detail::build_interfaces(mesh);
   return box;
 }
 

@@ -26,6 +26,15 @@ struct RegionPart {
   std::vector<double> edge_coupling;   ///< µm, parallel to edges (may be < 0 on a bad mesh)
 };
 
+/// The surface between two regions, with each node's share of its area
+/// (the Voronoi part of each interface triangle, µm^2), for interface
+/// charges and surface terms.
+struct BoxInterface {
+  std::array<int, 2> regions{-1, -1};  ///< mesh region indices, first < second
+  std::vector<int> nodes;               ///< sorted
+  std::vector<double> node_area;        ///< µm^2, parallel to nodes
+};
+
 struct BoxContact {
   std::string name;
   std::vector<int> nodes;
@@ -38,6 +47,7 @@ struct BoxMesh {
   std::vector<double> edge_length;        ///< µm
   std::vector<RegionPart> parts;          ///< one per mesh region with tetrahedra
   std::vector<BoxContact> contacts;
+  std::vector<BoxInterface> interfaces;
   /// Total control volume of a node over all regions, µm^3.
   std::vector<double> node_volume;
 };

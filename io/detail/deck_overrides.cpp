@@ -59,24 +59,6 @@ std::optional<Override> parse_override(const std::string& text, DeckProblems& pr
   return result;
 }
 
-std::string escaped_basic_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      static const char* hex = "0123456789abcdef";
-      out += "\\u00";
-      out += hex[(c >> 4) & 0xf];
-      out += hex[c & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 /// A one-entry table {"value": VALUE}: VALUE read as TOML if it is a single
 /// TOML value, else as a plain string ("2*W" is an expression).
 toml::table parse_override_value(const std::string& value) {
@@ -86,7 +68,9 @@ toml::table parse_override_value(const std::string& value) {
   } catch (const toml::parse_error&) {
     // Not TOML: a plain string, below.
   }
-  return toml::parse("value = " + escaped_basic_string(value));
+  toml::table plain;
+  plain.insert("value", value);
+  return plain;
 }
 
 bool is_index(const std::string& segment) {

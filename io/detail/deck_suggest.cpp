@@ -21,6 +21,14 @@ std::size_t plausible_typo_distance(std::size_t length) {
   return 3;
 }
 
+bool starts_with_ignoring_case(std::string_view text, std::string_view prefix) {
+  if (prefix.size() > text.size()) return false;
+  for (std::size_t i = 0; i < prefix.size(); ++i) {
+    if (lower(text[i]) != lower(prefix[i])) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -55,7 +63,12 @@ std::optional<std::string> closest_match(std::string_view word,
       best = candidate;
     }
   }
-  return best;
+  if (best) return best;
+  // A shortened key ("tau" for "tau_srh") is far in edits but plain to see.
+  for (const std::string& candidate : candidates) {
+    if (word.size() >= 3 && starts_with_ignoring_case(candidate, word)) return candidate;
+  }
+  return std::nullopt;
 }
 
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {

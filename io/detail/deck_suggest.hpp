@@ -14,7 +14,7 @@ namespace tessera::io_detail {
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
 /// The candidate closest to `word`, if it is close enough to be a plausible
-/// typo of it.
+/// typo of it, or else one that `word` abbreviates ("tau" for "tau_srh").
 std::optional<std::string> closest_match(std::string_view word,
                                          const std::vector<std::string>& candidates);
 

@@ -14,7 +14,7 @@ namespace {
 
 const std::filesystem::path kSource(TESSERA_SOURCE_DIR);
 
-std::string quoted(const std::filesystem::path& path) {
+std::string shell_quoted(const std::filesystem::path& path) {
   return "'" + path.string() + "'";
 }
 
@@ -30,12 +30,12 @@ std::string expectation(const std::filesystem::path& deck) {
 
 TEST(CheckCommand, GoodDeckExitsZero) {
   const test::CommandResult result =
-      test::run_tessera("check " + quoted(test::deck_path("pn_diode.toml")));
+      test::run_tessera("check " + shell_quoted(test::deck_path("pn_diode.toml")));
   EXPECT_EQ(result.status, 0) << result.output;
 }
 
 TEST(CheckCommand, OverridesAreApplied) {
-  const std::string deck = quoted(test::deck_path("pn_diode.toml"));
+  const std::string deck = shell_quoted(test::deck_path("pn_diode.toml"));
   const test::CommandResult good =
       test::run_tessera("check " + deck + " --set L=30 --set sweep.forward.stop=0.5");
   EXPECT_EQ(good.status, 0) << good.output;
@@ -58,7 +58,7 @@ TEST(CheckCommand, EachBadDeckExitsTwoWithItsMessage) {
     SCOPED_TRACE(deck.filename().string());
     const std::string expected = expectation(deck);
     ASSERT_FALSE(expected.empty()) << "no '# expect: ' line";
-    const test::CommandResult result = test::run_tessera("check " + quoted(deck));
+    const test::CommandResult result = test::run_tessera("check " + shell_quoted(deck));
     EXPECT_EQ(result.status, 2) << result.output;
     EXPECT_NE(result.output.find(deck.string() + ":" + expected), std::string::npos)
         << result.output;

@@ -2,6 +2,7 @@
 #pragma once
 // Runs the tessera binary from a test and captures its exit status and output.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -38,9 +39,11 @@ inline std::string read_text(const std::filesystem::path& p) {
   return s.str();
 }
 
-/// A fresh, empty directory under the system temp dir.
+/// A fresh, empty directory under the system temp dir, unique to this
+/// process (ctest runs test cases as parallel processes).
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("tessera_test_" + name);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("tessera_test_" + name + "_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   return dir;
 }

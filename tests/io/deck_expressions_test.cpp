@@ -72,6 +72,8 @@ TEST(Suggest, ClosestMatchOnlyWhenPlausible) {
   // One-letter names are all one edit apart: only a case difference counts.
   EXPECT_EQ(closest_match("w", {"x", "y", "z"}), std::nullopt);
   EXPECT_EQ(closest_match("X", {"x", "y", "z"}), std::optional<std::string>("x"));
+  EXPECT_EQ(closest_match("tau", {"mu_constant", "tau_srh"}),
+            std::optional<std::string>("tau_srh"));
   EXPECT_EQ(did_you_mean("lnies", keys), "; did you mean 'lines'?");
   EXPECT_EQ(did_you_mean("zzz", keys), "");
   EXPECT_EQ(quoted_list({"a", "b"}), "'a', 'b'");
