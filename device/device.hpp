@@ -41,11 +41,37 @@ struct CaugheyThomasParams {
   double mu_min = 0, mu_max = 0, Nref = 1, alpha = 1;
 };
 
+/// Surface degradation by the field normal to an interface, Lombardi et
+/// al., IEEE TCAD 7 (1988) 1164: mu_ac = B/E + C N^lambda / (T E^(1/3)),
+/// mu_sr = delta / E^2 (E in V/cm, N total doping in cm^-3, T in K).
+struct LombardiParams {
+  double B = 0, C = 0, lambda = 0, delta = 0;
+};
+
+/// High-field saturation, Canali et al., IEEE TED 22 (1975) 1045:
+/// mu = mu_low / (1 + (mu_low F / vsat)^beta)^(1/beta).
+struct CanaliParams {
+  double vsat = 1e7;  ///< cm/s
+  double beta = 1;
+};
+
 struct CarrierParams {
   double mu_constant = 0;  ///< cm^2/(V s), used by the constant model
   MasettiParams masetti;
   CaugheyThomasParams caughey_thomas;
-  double tau_srh = 1e-7;  ///< SRH lifetime, s
+  LombardiParams lombardi;
+  CanaliParams canali;
+  double tau_srh = 1e-7;     ///< SRH lifetime (maximum, if doping dependent), s
+  double srh_nref = 5e16;    ///< tau = tau_srh / (1 + N/srh_nref) when doping dependent, cm^-3
+  double auger = 0;          ///< Auger coefficient, cm^6/s
+};
+
+/// Band-gap narrowing of Slotboom & de Graaff, Solid-State Electron. 19
+/// (1976) 857: dEg = E0 [ln(N/Nref) + sqrt(ln(N/Nref)^2 + C)].
+struct SlotboomParams {
+  double E0 = 6.92e-3;  ///< eV
+  double Nref = 1.3e17;  ///< cm^-3
+  double C = 0.5;
 };
 
 /// A material and every parameter the physics reads from it. The
@@ -61,6 +87,7 @@ struct Material {
   std::optional<double> ni;  ///< cm^-3; when absent, sqrt(Nc Nv) exp(-Eg / 2kT)
   double trap_level = 0;     ///< SRH trap energy above midgap level, eV
   double affinity = 0;       ///< electron affinity, eV (sets gate work-function differences)
+  SlotboomParams slotboom;
   CarrierParams electrons, holes;
 };
 

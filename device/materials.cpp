@@ -30,9 +30,21 @@ Material silicon() {
   // "Analytic" model of Genius / Charon at 300 K.
   m.electrons.caughey_thomas = {55.24, 1429.23, 1.072e17, 0.73};
   m.holes.caughey_thomas = {49.7, 479.37, 1.606e17, 0.70};
-  // SRH lifetimes: 1e-7 s, the Genius/Charon default.
+  // SRH lifetimes: 1e-7 s and the Scharfetter doping dependence with
+  // Nref = 5e16 cm^-3, the Genius/Charon defaults.
   m.electrons.tau_srh = 1e-7;
   m.holes.tau_srh = 1e-7;
+  m.electrons.srh_nref = 5e16;
+  m.holes.srh_nref = 5e16;
+  // Auger: Dziewior & Schmid, Appl. Phys. Lett. 31 (1977) 346.
+  m.electrons.auger = 2.8e-31;
+  m.holes.auger = 9.9e-32;
+  // Lombardi et al. (1988), Table I.
+  m.electrons.lombardi = {4.75e7, 1.74e5, 0.125, 5.82e14};
+  m.holes.lombardi = {9.925e6, 8.842e5, 0.0317, 2.0546e14};
+  // Canali et al. (1975) at 300 K.
+  m.electrons.canali = {1.07e7, 1.109};
+  m.holes.canali = {8.37e6, 1.213};
   return m;
 }
 

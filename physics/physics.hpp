@@ -26,9 +26,24 @@ inline double thermal_voltage(double T) { return k_B * T / q; }  ///< V
 
 enum class MobilityModel { constant, masetti, caughey_thomas };
 
+enum class SurfaceMobility { none, lombardi };
+enum class HighFieldMobility { none, canali };
+/// What drives velocity saturation: the field along the edge (the current
+/// direction in a box method) or the quasi-Fermi-potential gradient.
+enum class DrivingForce { field, quasi_fermi };
+
+/// Models in use; their parameters live in each Material. Low-field,
+/// surface (Lombardi) mobilities combine by Matthiessen's rule, then the
+/// high-field model applies to the combined low-field mobility.
 struct PhysicsOptions {
   MobilityModel mobility = MobilityModel::masetti;
+  SurfaceMobility surface_mobility = SurfaceMobility::none;
+  HighFieldMobility high_field = HighFieldMobility::none;
+  DrivingForce driving_force = DrivingForce::field;
   bool srh = true;
+  bool srh_doping_dependent = false;
+  bool auger = false;
+  bool bandgap_narrowing = false;
 };
 
 /// Sparse residual/Jacobian sink. Duplicate (row, col) entries add up.

@@ -56,6 +56,12 @@ struct SweepSpec {
   double start = 0, stop = 0, step = 0;  ///< V; requested points start, start+step, ..., stop
   double min_step = 1e-4;                ///< V, smallest continuation step before giving up
   std::map<std::string, double> hold;    ///< other contacts' voltages (default 0)
+  /// Nested sweeps: for each outer value (V) of outer_contact, the inner
+  /// sweep above runs in full. Empty: a single sweep.
+  std::string outer_contact;
+  std::vector<double> outer_values;
+  /// Constant-current threshold criterion (A) for the extracted figures; 0: none.
+  double threshold_current = 0;
 };
 
 /// One converged, requested bias point.

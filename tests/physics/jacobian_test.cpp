@@ -64,7 +64,9 @@ std::vector<double> test_state(const DeviceModel& model) {
 TEST(Jacobian, DriftDiffusionMatchesFiniteDifferences) {
   for (MobilityModel mobility : {MobilityModel::constant, MobilityModel::masetti}) {
     Fixture f;
-    DeviceModel model(f.device, f.box, PhysicsOptions{mobility, true});
+    PhysicsOptions options;
+    options.mobility = mobility;
+    DeviceModel model(f.device, f.box, options);
     model.contact_voltage = {0.3, 0.0};
     expect_jacobian_matches(*make_drift_diffusion(model), test_state(model));
   }
