@@ -33,6 +33,7 @@ struct BoxInterface {
   std::array<int, 2> regions{-1, -1};  ///< mesh region indices, first < second
   std::vector<int> nodes;               ///< sorted
   std::vector<double> node_area;        ///< µm^2, parallel to nodes
+  std::vector<Vec3> node_normal;        ///< unit, area-weighted, from regions[0] toward regions[1]
 };
 
 struct BoxContact {

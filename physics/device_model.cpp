@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "physics/detail/setup.hpp"
 #include "physics/physics.hpp"
 
 namespace tessera {
@@ -16,11 +17,28 @@ bool is_semiconductor(const DeviceSpec& device, const RegionPart& part) {
   return device.materials.at(part.material).kind == MaterialKind::semiconductor;
 }
 
+/// Slotboom narrowing ΔEg (eV) at total doping N.
+double bandgap_narrowing(const SlotboomParams& s, double N) {
+  if (N <= 0) return 0.0;
+  const double l = std::log(N / s.Nref);
+  return s.E0 * (l + std::sqrt(l * l + s.C));
+}
+
+/// The intrinsic-level work function of the first semiconductor of the
+/// device, the reference of ψ: Φi = χ + Eg/2 + (kT/2q) ln(Nc/Nv).
+double intrinsic_work_function(const DeviceSpec& device, double Vt) {
+  for (size_t r = 0; r < device.regions.size(); ++r) {
+    const Material& m = device.material_of(static_cast<int>(r));
+    if (m.kind == MaterialKind::semiconductor)
+      return m.affinity + 0.5 * m.band_gap + 0.5 * Vt * std::log(m.Nc / m.Nv);
+  }
+  return 0.0;
+}
+
 }  // namespace
 
-DeviceModel::DeviceModel(const DeviceSpec& device, const BoxMesh& box, const PhysicsOptions& opts)
-    : mesh(box), options(opts), temperature(device.temperature) {
-  Vt = constants::thermal_voltage(temperature);
+void DeviceModel::setup_nodes(const DeviceSpec& device) {
+  const BoxMesh& box = mesh;
   const int n = box.n_nodes;
   net_doping.assign(n, 0.0);
   total_doping.assign(n, 0.0);
@@ -41,6 +59,8 @@ DeviceModel::DeviceModel(const DeviceSpec& device, const BoxMesh& box, const Phy
       net_doping[v] = d.net();
       total_doping[v] = d.total();
       ni[v] = intrinsic_density(m, temperature);
+      if (options.bandgap_narrowing)
+        ni[v] *= std::exp(bandgap_narrowing(m.slotboom, d.total()) / (2 * Vt));
     }
   }
   for (int v = 0; v < n; ++v)
@@ -49,16 +69,24 @@ DeviceModel::DeviceModel(const DeviceSpec& device, const BoxMesh& box, const Phy
       semi_nodes.push_back(v);
       semi_volume_cm3.push_back(semi_volume[v] * kUm * kUm * kUm);
       const Material& m = *node_material[v];
-      semi_tau_n.push_back(m.electrons.tau_srh);
-      semi_tau_p.push_back(m.holes.tau_srh);
+      // Scharfetter's doping dependence of the SRH lifetimes, when asked.
+      const double scale_n = options.srh_doping_dependent ? 1 + total_doping[v] / m.electrons.srh_nref : 1;
+      const double scale_p = options.srh_doping_dependent ? 1 + total_doping[v] / m.holes.srh_nref : 1;
+      semi_tau_n.push_back(m.electrons.tau_srh / scale_n);
+      semi_tau_p.push_back(m.holes.tau_srh / scale_p);
       semi_n1.push_back(ni[v] * std::exp(m.trap_level / Vt));
       semi_p1.push_back(ni[v] * std::exp(-m.trap_level / Vt));
+      semi_auger_n.push_back(options.auger ? m.electrons.auger : 0.0);
+      semi_auger_p.push_back(options.auger ? m.holes.auger : 0.0);
     }
-  for (const RegionPart& part : box.parts) {
+}
+
+void DeviceModel::setup_edges(const DeviceSpec& device) {
+  for (const RegionPart& part : mesh.parts) {
     const Material& m = device.materials.at(part.material);
     const bool semi = is_semiconductor(device, part);
     for (size_t k = 0; k < part.edges.size(); ++k) {
-      const auto& e = box.edges[part.edges[k]];
+      const auto& e = mesh.edges[part.edges[k]];
       const double coupling = part.edge_coupling[k] * kUm;
       poisson_edges.push_back({e[0], e[1], constants::eps0 * m.permittivity * coupling});
       if (!semi) continue;
@@ -67,16 +95,50 @@ DeviceModel::DeviceModel(const DeviceSpec& device, const BoxMesh& box, const Phy
         return 0.5 * (mobility(options.mobility, c, total_doping[e[0]]) +
                       mobility(options.mobility, c, total_doping[e[1]]));
       };
-      semi_edges.push_back({e[0], e[1], coupling, mu(m.electrons), mu(m.holes)});
+      semi_edges.push_back({e[0], e[1], coupling, mu(m.electrons), mu(m.holes),
+                            mesh.edge_length[part.edges[k]] * kUm,
+                            0.5 * (total_doping[e[0]] + total_doping[e[1]]), &m});
     }
   }
-  node_contact.assign(n, -1);
-  for (const BoxContact& c : box.contacts) {
+}
+
+void DeviceModel::setup_contacts(const DeviceSpec& device) {
+  const double phi_i = intrinsic_work_function(device, Vt);
+  node_contact.assign(mesh.n_nodes, -1);
+  for (const BoxContact& c : mesh.contacts) {
+    const auto spec = std::find_if(device.contacts.begin(), device.contacts.end(),
+                                   [&](const Contact& d) { return d.name == c.name; });
+    if (spec == device.contacts.end())
+      throw std::invalid_argument("mesh contact '" + c.name + "' is not in the device");
     contact_names.push_back(c.name);
     contact_nodes.push_back(c.nodes);
+    contact_kind.push_back(spec->kind);
+    gate_offset.push_back(spec->kind == ContactKind::gate ? spec->work_function - phi_i : 0.0);
     for (int v : c.nodes) node_contact[v] = static_cast<int>(contact_names.size()) - 1;
   }
   contact_voltage.assign(contact_names.size(), 0.0);
+}
+
+void DeviceModel::setup_interface_charges(const DeviceSpec& device) {
+  node_fixed_charge.assign(mesh.n_nodes, 0.0);
+  for (const InterfaceCharge& q : device.interface_charges) {
+    const int a = device.region_index(q.region_a), b = device.region_index(q.region_b);
+    for (const BoxInterface& i : mesh.interfaces) {
+      if (!(i.regions == std::array<int, 2>{std::min(a, b), std::max(a, b)})) continue;
+      for (size_t k = 0; k < i.nodes.size(); ++k)
+        node_fixed_charge[i.nodes[k]] += constants::q * q.density * i.node_area[k] * kUm * kUm;
+    }
+  }
+}
+
+DeviceModel::DeviceModel(const DeviceSpec& device, const BoxMesh& box, const PhysicsOptions& opts)
+    : mesh(box), options(opts), temperature(device.temperature) {
+  Vt = constants::thermal_voltage(temperature);
+  setup_nodes(device);
+  setup_edges(device);
+  setup_contacts(device);
+  setup_interface_charges(device);
+  if (options.surface_mobility != SurfaceMobility::none) detail::setup_surface_field(device, *this);
 }
 
 double DeviceModel::n_equilibrium(int v) const {
@@ -94,6 +156,12 @@ double DeviceModel::p_equilibrium(int v) const {
 double DeviceModel::psi_builtin(int v) const {
   if (ni[v] <= 0) return 0.0;
   return Vt * std::asinh(net_doping[v] / (2.0 * ni[v]));
+}
+
+double DeviceModel::contact_potential(int v) const {
+  const int c = node_contact[v];
+  if (contact_kind[c] == ContactKind::gate) return contact_voltage[c] - gate_offset[c];
+  return psi_builtin(v) + contact_voltage[c];
 }
 
 int DeviceModel::contact_index(const std::string& name) const {

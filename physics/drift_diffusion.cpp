@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/detail/edge_mobility.hpp"
 #include "physics/detail/poisson_terms.hpp"
 #include "physics/detail/sg_flux.hpp"
 
@@ -22,6 +23,7 @@ class DriftDiffusion final : public NonlinearSystem {
   void assemble(const std::vector<double>& x, Assembly& out) const override {
     out.reset(n_unknowns());
     detail::add_poisson_fluxes(m_, x, out);
+    detail::add_fixed_charge(m_, out);
     add_space_charge(x, out);
     add_continuity_fluxes(x, out);
     add_recombination(x, out);
@@ -85,15 +87,19 @@ class DriftDiffusion final : public NonlinearSystem {
     }
   }
 
-  detail::EdgeFlux flux(const std::vector<double>& x, const DeviceModel::Edge& e) const {
+  /// SG fluxes of edge k with the mobilities in `mu_n`, `mu_p`.
+  detail::EdgeFlux flux(const std::vector<double>& x, const DeviceModel::Edge& e, double mu_n,
+                        double mu_p) const {
     const int sa = m_.semi_index[e.a], sb = m_.semi_index[e.b];
-    return detail::sg_flux(e, m_.Vt, x[e.a], x[e.b], x[n_of(sa)], x[n_of(sb)], x[p_of(sa)],
-                           x[p_of(sb)]);
+    return detail::sg_flux(e, mu_n, mu_p, m_.Vt, x[e.a], x[e.b], x[n_of(sa)], x[n_of(sb)],
+                           x[p_of(sa)], x[p_of(sb)]);
   }
 
   /// Adds ±Φ to the continuity rows of one end of an edge (sign +1: the
-  /// flux leaves this end).
+  /// flux leaves this end), with the derivatives of state-dependent
+  /// mobilities: dΦ/du = (Φ/μ) dμ/du.
   void add_edge_end(int node, int sign, const DeviceModel::Edge& e, const detail::EdgeFlux& f,
+                    const detail::CarrierMobility& mn, const detail::CarrierMobility& mp,
                     Assembly& out) const {
     if (m_.node_contact[node] >= 0) return;
     const int sa = m_.semi_index[e.a], sb = m_.semi_index[e.b];
@@ -103,32 +109,49 @@ class DriftDiffusion final : public NonlinearSystem {
     out.add(row_n, n_of(sb), sign * f.dn_nb);
     out.add(row_n, e.a, sign * f.dn_psia);
     out.add(row_n, e.b, sign * f.dn_psib);
+    for (const auto& t : mn.d) out.add(row_n, t.unknown, sign * f.phi_n / mn.mu * t.d);
     out.residual[row_p] += sign * f.phi_p;
     out.add(row_p, p_of(sa), sign * f.dp_pa);
     out.add(row_p, p_of(sb), sign * f.dp_pb);
     out.add(row_p, e.a, sign * f.dp_psia);
     out.add(row_p, e.b, sign * f.dp_psib);
+    for (const auto& t : mp.d) out.add(row_p, t.unknown, sign * f.phi_p / mp.mu * t.d);
   }
 
   void add_continuity_fluxes(const std::vector<double>& x, Assembly& out) const {
-    for (const auto& e : m_.semi_edges) {
-      const detail::EdgeFlux f = flux(x, e);
-      add_edge_end(e.a, +1, e, f, out);
-      add_edge_end(e.b, -1, e, f, out);
+    detail::MobilityEvaluator mobility(m_);
+    mobility.prepare(x);
+    detail::CarrierMobility mn, mp;
+    for (size_t k = 0; k < m_.semi_edges.size(); ++k) {
+      const auto& e = m_.semi_edges[k];
+      mobility.edge(x, k, true, mn);
+      mobility.edge(x, k, false, mp);
+      const detail::EdgeFlux f = flux(x, e, mn.mu, mp.mu);
+      add_edge_end(e.a, +1, e, f, mn, mp, out);
+      add_edge_end(e.b, -1, e, f, mn, mp, out);
     }
   }
 
-  detail::SrhRate recombination(const std::vector<double>& x, int s) const {
-    if (!m_.options.srh) return {0, 0, 0};
+  detail::RecombinationRate recombination(const std::vector<double>& x, int s) const {
+    detail::RecombinationRate total;
     const int v = m_.semi_nodes[s];
-    return detail::srh_rate(x[n_of(s)], x[p_of(s)], m_.ni[v], m_.semi_tau_n[s], m_.semi_tau_p[s],
-                            m_.semi_n1[s], m_.semi_p1[s]);
+    const double n = x[n_of(s)], p = x[p_of(s)];
+    auto add = [&](const detail::RecombinationRate& r) {
+      total.r += r.r;
+      total.dr_dn += r.dr_dn;
+      total.dr_dp += r.dr_dp;
+    };
+    if (m_.options.srh)
+      add(detail::srh_rate(n, p, m_.ni[v], m_.semi_tau_n[s], m_.semi_tau_p[s], m_.semi_n1[s],
+                           m_.semi_p1[s]));
+    if (m_.options.auger) add(detail::auger_rate(n, p, m_.ni[v], m_.semi_auger_n[s], m_.semi_auger_p[s]));
+    return total;
   }
 
   void add_recombination(const std::vector<double>& x, Assembly& out) const {
     for (int s = 0; s < S_; ++s) {
       if (m_.node_contact[m_.semi_nodes[s]] >= 0) continue;
-      const detail::SrhRate r = recombination(x, s);
+      const detail::RecombinationRate r = recombination(x, s);
       const double V = m_.semi_volume_cm3[s];
       for (int row : {n_of(s), p_of(s)}) {
         out.residual[row] += V * r.r;
@@ -138,27 +161,37 @@ class DriftDiffusion final : public NonlinearSystem {
     }
   }
 
-  /// Ohmic contacts: charge neutrality and equilibrium densities.
+  /// Ohmic contacts: charge neutrality and equilibrium densities. Gates
+  /// sit on insulators and have no carrier rows.
   void add_contact_density_rows(const std::vector<double>& x, Assembly& out) const {
-    for (const auto& nodes : m_.contact_nodes)
-      for (int v : nodes) {
+    for (size_t c = 0; c < m_.contact_nodes.size(); ++c) {
+      if (m_.contact_kind[c] != ContactKind::ohmic) continue;
+      for (int v : m_.contact_nodes[c]) {
         const int s = m_.semi_index[v];
         out.residual[n_of(s)] = x[n_of(s)] - m_.n_equilibrium(v);
         out.add(n_of(s), n_of(s), 1.0);
         out.residual[p_of(s)] = x[p_of(s)] - m_.p_equilibrium(v);
         out.add(p_of(s), p_of(s), 1.0);
       }
+    }
   }
 
   /// Terminal currents from the continuity balance at the contact nodes:
   /// the carriers a contact must supply, I = q (r_p - r_n), positive into
   /// the device. `magnitude` collects the scale of the cancelling terms.
+  /// Gates carry no conduction current in steady state.
   void contact_balance(const std::vector<double>& x, std::vector<double>& current,
                        double& magnitude) const {
-    for (const auto& e : m_.semi_edges) {
+    detail::MobilityEvaluator mobility(m_);
+    mobility.prepare(x);
+    detail::CarrierMobility mn, mp;
+    for (size_t k = 0; k < m_.semi_edges.size(); ++k) {
+      const auto& e = m_.semi_edges[k];
       const int ca = m_.node_contact[e.a], cb = m_.node_contact[e.b];
       if (ca < 0 && cb < 0) continue;
-      const detail::EdgeFlux f = flux(x, e);
+      mobility.edge(x, k, true, mn);
+      mobility.edge(x, k, false, mp);
+      const detail::EdgeFlux f = flux(x, e, mn.mu, mp.mu);
       if (ca >= 0) current[ca] += constants::q * (f.phi_p - f.phi_n);
       if (cb >= 0) current[cb] -= constants::q * (f.phi_p - f.phi_n);
       magnitude += constants::q * f.magnitude;

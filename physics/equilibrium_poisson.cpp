@@ -18,6 +18,7 @@ class EquilibriumPoisson final : public NonlinearSystem {
   void assemble(const std::vector<double>& x, Assembly& out) const override {
     out.reset(n_unknowns());
     detail::add_poisson_fluxes(m_, x, out);
+    detail::add_fixed_charge(m_, out);
     for (size_t s = 0; s < m_.semi_nodes.size(); ++s) {
       const int v = m_.semi_nodes[s];
       if (m_.node_contact[v] >= 0) continue;

@@ -107,13 +107,21 @@ struct DeviceModel {
   std::vector<std::vector<int>> contact_nodes;
   std::vector<int> node_contact;       ///< node -> contact index or -1
   std::vector<std::string> contact_names;
+  std::vector<ContactKind> contact_kind;
+  /// Gates: Φm - Φi, the work-function difference to the reference
+  /// semiconductor's intrinsic level, so that ψ = V - gate_offset there.
+  std::vector<double> gate_offset;
   std::vector<double> semi_volume_cm3;  ///< per semiconductor slot
+  std::vector<double> node_fixed_charge;  ///< C per node, from interface charges
 
   /// Per edge of the semiconductor parts: node pair and ε-weighted data.
   struct Edge {
     int a, b;          ///< global nodes
     double coupling;   ///< cm (area/length), this region's piece
-    double mu_n, mu_p; ///< cm^2/(V s)
+    double mu_n, mu_p; ///< low-field bulk mobility, cm^2/(V s)
+    double length;     ///< cm
+    double total_doping;  ///< mean of the end nodes, cm^-3
+    const Material* material;
   };
   std::vector<Edge> semi_edges;
   struct PoissonEdge {
@@ -122,13 +130,30 @@ struct DeviceModel {
   };
   std::vector<PoissonEdge> poisson_edges;
   std::vector<double> semi_tau_n, semi_tau_p, semi_n1, semi_p1;  ///< per slot
+  std::vector<double> semi_auger_n, semi_auger_p;  ///< per slot, cm^6/s (0 when off)
+
+  /// The field normal to the nearest semiconductor/insulator interface, for
+  /// surface mobility: per slot the unit normal of that interface (zero if
+  /// none) and a least-squares gradient stencil, ∇ψ ≈ Σ_k coeff_k (ψ_k - ψ_i)
+  /// over gradient_node[gradient_start[s] .. gradient_start[s+1]) (1/cm).
+  std::vector<Vec3> surface_normal;
+  std::vector<int> gradient_start, gradient_node;
+  std::vector<Vec3> gradient_coeff;
 
   /// Equilibrium carrier densities of a neutral, ohmic node at zero bias.
   double n_equilibrium(int node) const;
   double p_equilibrium(int node) const;
   /// Built-in potential ψ (V) of an ohmic node at zero applied voltage.
   double psi_builtin(int node) const;
+  /// Dirichlet potential of a contact node at the contact's present voltage.
+  double contact_potential(int node) const;
   int contact_index(const std::string& name) const;  ///< -1 if absent
+
+ private:
+  void setup_nodes(const DeviceSpec& device);
+  void setup_edges(const DeviceSpec& device);
+  void setup_contacts(const DeviceSpec& device);
+  void setup_interface_charges(const DeviceSpec& device);
 };
 
 /// Nonlinear Poisson with Boltzmann carriers at the contacts' Fermi levels:

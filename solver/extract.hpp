@@ -62,8 +62,7 @@ std::optional<double> subthreshold_swing_below(std::span<const double> vg,
 /// (vth_low - vth_high) / (vd_high - vd_low) * 1000, where vth_low is the
 /// threshold at drain bias vd_low and vth_high at vd_high. Nullopt if
 /// vd_high == vd_low or an input is not finite.
-std::optional<double> dibl_mv_per_v(double vth_low, double vd_low, double vth_high,
-                                    double vd_high);
+std::optional<double> dibl_mv_per_v(double vth_low, double vd_low, double vth_high, double vd_high);
 
 /// On current: |Id| at the sample with the largest |Vg|.
 std::optional<double> on_current(std::span<const double> vg, std::span<const double> id);

@@ -91,10 +91,14 @@ using PointCallback = std::function<void(const BiasPoint&, const std::vector<dou
 std::vector<double> sweep_values(const SweepSpec& sweep);
 
 /// Runs a sweep from the converged state `state` (at the model's current
-/// biases), which it leaves at the last converged point. Never throws on
+/// biases), which it leaves at the last converged point. Points before
+/// `first_point` count as done (resume: `state` is then the state of point
+/// first_point - 1). Nested sweeps run row by row; a row that does not
+/// converge is skipped, the others still run. Never throws on
 /// non-convergence: the result says what converged.
 SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, std::vector<double>& state,
-                      const SolverOptions& options, const PointCallback& on_point);
+                      const SolverOptions& options, const PointCallback& on_point,
+                      int first_point = 0);
 
 /// Equilibrium: Poisson with Boltzmann carriers, then the coupled system.
 /// Returns false if either did not converge.

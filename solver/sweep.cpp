@@ -103,47 +103,103 @@ class Continuation {
   std::unique_ptr<NonlinearSystem> system_;
 };
 
-std::vector<double> target_voltages(const DeviceModel& model, const SweepSpec& sweep, int swept,
-                                    double v) {
-  std::vector<double> target(model.contact_names.size(), 0.0);
+/// The requested bias points of a (possibly nested) sweep, row by row:
+/// each row is one outer value with the full inner sweep.
+struct PlannedPoint {
+  int row;
+  std::vector<double> voltages;
+};
+
+std::vector<PlannedPoint> plan_points(const DeviceModel& model, const SweepSpec& sweep, int swept) {
+  std::vector<double> base(model.contact_names.size(), 0.0);
   for (const auto& [name, value] : sweep.hold) {
     const int c = model.contact_index(name);
     if (c < 0) throw InputError("sweep '" + sweep.name + "': hold names unknown contact '" + name + "'");
-    target[c] = value;
+    base[c] = value;
   }
-  target[swept] = v;
-  return target;
+  const int outer = sweep.outer_contact.empty() ? -1 : model.contact_index(sweep.outer_contact);
+  if (!sweep.outer_contact.empty() && outer < 0)
+    throw InputError("sweep '" + sweep.name + "': unknown outer contact '" + sweep.outer_contact + "'");
+  const std::vector<double> rows = outer < 0 ? std::vector<double>{0.0} : sweep.outer_values;
+  std::vector<PlannedPoint> plan;
+  for (size_t r = 0; r < rows.size(); ++r)
+    for (double v : sweep_values(sweep)) {
+      PlannedPoint p{static_cast<int>(r), base};
+      if (outer >= 0) p.voltages[outer] = rows[r];
+      p.voltages[swept] = v;
+      plan.push_back(std::move(p));
+    }
+  return plan;
+}
+
+void print_point(const SweepSpec& sweep, const DeviceModel& model, const BiasPoint& point,
+                 size_t total) {
+  std::string currents;
+  char buf[96];
+  for (size_t c = 0; c < model.contact_names.size(); ++c) {
+    std::snprintf(buf, sizeof buf, " I(%s)=%.4e", model.contact_names[c].c_str(), point.currents[c]);
+    currents += buf;
+  }
+  std::string biases;
+  for (size_t c = 0; c < model.contact_names.size(); ++c) {
+    std::snprintf(buf, sizeof buf, " V(%s)=%.4g", model.contact_names[c].c_str(), point.voltages[c]);
+    biases += buf;
+  }
+  std::fprintf(stderr, "sweep '%s' point %d/%zu:%s |%s A | %d Newton, %d steps, %.2f s\n",
+               sweep.name.c_str(), point.index + 1, total, biases.c_str(), currents.c_str(),
+               point.newton_iterations, point.continuation_steps, point.seconds);
 }
 
 }  // namespace
 
 SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, std::vector<double>& state,
-                      const SolverOptions& options, const PointCallback& on_point) {
+                      const SolverOptions& options, const PointCallback& on_point, int first_point) {
   const auto t0 = std::chrono::steady_clock::now();
   const int swept = model.contact_index(sweep.contact);
   if (swept < 0) throw InputError("sweep '" + sweep.name + "': unknown contact '" + sweep.contact + "'");
-  const std::vector<double> values = sweep_values(sweep);
+  const std::vector<PlannedPoint> plan = plan_points(model, sweep, swept);
   SweepResult result;
   result.name = sweep.name;
-  result.points_requested = static_cast<int>(values.size());
+  result.points_requested = static_cast<int>(plan.size());
   Continuation continuation(model, options, sweep.min_step);
   std::vector<Anchor> history{{model.contact_voltage[swept], state}};
-  for (size_t k = 0; k < values.size(); ++k) {
+  // Each row starts from the first point of the row before, so the outer
+  // contact moves alone; a row that fails does not stop the next one.
+  std::vector<double> row_start_state = state, row_start_voltages = model.contact_voltage;
+  int failed_row = -1;
+  for (size_t k = static_cast<size_t>(std::max(first_point, 0)); k < plan.size(); ++k) {
+    const PlannedPoint& planned = plan[k];
+    const bool new_row = k > 0 && plan[k - 1].row != planned.row;
+    if (planned.row == failed_row) {
+      ++result.points_failed;
+      continue;
+    }
+    if (new_row) {
+      state = row_start_state;
+      model.contact_voltage = row_start_voltages;
+      history = {{model.contact_voltage[swept], state}};
+    }
     const auto tp = std::chrono::steady_clock::now();
     BiasPoint point;
     point.index = static_cast<int>(k);
-    if (!continuation.reach(target_voltages(model, sweep, swept, values[k]), swept, history, point)) {
-      result.points_failed = static_cast<int>(values.size() - k);
-      std::fprintf(stderr, "sweep '%s': no convergence toward %s = %.6g V; stopping (%d points kept)\n",
-                   sweep.name.c_str(), sweep.contact.c_str(), values[k],
-                   static_cast<int>(result.points.size()));
-      break;
+    if (!continuation.reach(planned.voltages, swept, history, point)) {
+      ++result.points_failed;
+      failed_row = planned.row;
+      std::fprintf(stderr, "sweep '%s': no convergence toward %s = %.6g V; rest of this curve skipped\n",
+                   sweep.name.c_str(), sweep.contact.c_str(), planned.voltages[swept]);
+      if (sweep.outer_contact.empty()) {
+        result.points_failed = static_cast<int>(plan.size() - k);
+        break;
+      }
+      continue;
     }
     state = history.back().x;
+    if (k == 0 || new_row) {
+      row_start_state = state;
+      row_start_voltages = model.contact_voltage;
+    }
     point.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
-    std::fprintf(stderr, "sweep '%s' point %zu/%zu: V(%s) = %.6g V, I(%s) = %.6e A, %d Newton, %.2f s\n",
-                 sweep.name.c_str(), k + 1, values.size(), sweep.contact.c_str(), values[k],
-                 sweep.contact.c_str(), point.currents[swept], point.newton_iterations, point.seconds);
+    print_point(sweep, model, point, plan.size());
     result.points.push_back(point);
     if (on_point) on_point(point, state);
   }

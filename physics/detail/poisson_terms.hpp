@@ -26,14 +26,20 @@ inline void add_poisson_fluxes(const DeviceModel& m, const std::vector<double>& 
   }
 }
 
-/// Dirichlet rows of the ohmic contacts: ψ = ψ_builtin + V.
+/// Dirichlet rows of the contacts: ψ = ψ_builtin + V (ohmic), V - (Φm - Φi) (gate).
 inline void add_contact_potential_rows(const DeviceModel& m, const std::vector<double>& x,
                                        Assembly& out) {
-  for (size_t c = 0; c < m.contact_nodes.size(); ++c)
-    for (int v : m.contact_nodes[c]) {
-      out.residual[v] = x[v] - m.psi_builtin(v) - m.contact_voltage[c];
+  for (const auto& nodes : m.contact_nodes)
+    for (int v : nodes) {
+      out.residual[v] = x[v] - m.contact_potential(v);
       out.add(v, v, 1.0);
     }
+}
+
+/// Fixed interface charge on the right-hand side of Poisson's rows.
+inline void add_fixed_charge(const DeviceModel& m, Assembly& out) {
+  for (size_t v = 0; v < m.node_fixed_charge.size(); ++v)
+    if (m.node_contact[v] < 0) out.residual[v] -= m.node_fixed_charge[v];
 }
 
 /// Largest |dψ| over the first n entries.

@@ -13,12 +13,13 @@ struct EdgeFlux {
   double magnitude;  ///< Σ |terms|, for the rounding floor
 };
 
-inline EdgeFlux sg_flux(const DeviceModel::Edge& e, double Vt, double psi_a, double psi_b,
-                        double n_a, double n_b, double p_a, double p_b) {
+inline EdgeFlux sg_flux(const DeviceModel::Edge& e, double mu_n, double mu_p, double Vt,
+                        double psi_a, double psi_b, double n_a, double n_b, double p_a,
+                        double p_b) {
   const double d = (psi_b - psi_a) / Vt;
   const double bp = bernoulli(d), bm = bernoulli(-d);
   const double dbp = bernoulli_derivative(d), dbm = bernoulli_derivative(-d);
-  const double gn = e.coupling * e.mu_n * Vt, gp = e.coupling * e.mu_p * Vt;
+  const double gn = e.coupling * mu_n * Vt, gp = e.coupling * mu_p * Vt;
   EdgeFlux f;
   f.phi_n = gn * (n_a * bm - n_b * bp);
   f.dn_na = gn * bm;
@@ -37,16 +38,23 @@ inline EdgeFlux sg_flux(const DeviceModel::Edge& e, double Vt, double psi_a, dou
   return f;
 }
 
-/// SRH net recombination rate and its derivatives (cm^-3 s^-1).
-struct SrhRate {
-  double r, dr_dn, dr_dp;
+/// Net recombination rate and its derivatives (cm^-3 s^-1).
+struct RecombinationRate {
+  double r = 0, dr_dn = 0, dr_dp = 0;
 };
 
-inline SrhRate srh_rate(double n, double p, double ni, double tau_n, double tau_p, double n1,
-                        double p1) {
+/// Shockley–Read–Hall: (np - ni²) / (τp (n + n1) + τn (p + p1)).
+inline RecombinationRate srh_rate(double n, double p, double ni, double tau_n, double tau_p,
+                                  double n1, double p1) {
   const double num = n * p - ni * ni;
   const double den = tau_p * (n + n1) + tau_n * (p + p1);
   return {num / den, (p * den - num * tau_p) / (den * den), (n * den - num * tau_n) / (den * den)};
+}
+
+/// Auger: (Cn n + Cp p)(np - ni²).
+inline RecombinationRate auger_rate(double n, double p, double ni, double cn, double cp) {
+  const double excess = n * p - ni * ni, c = cn * n + cp * p;
+  return {c * excess, cn * excess + c * p, cp * excess + c * n};
 }
 
 }  // namespace tessera::detail

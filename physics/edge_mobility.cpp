@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "physics/detail/edge_mobility.hpp"
+
+#include <cmath>
+
+namespace tessera::detail {
+
+MobilityEvaluator::MobilityEvaluator(const DeviceModel& model)
+    : m_(model),
+      surface_(model.options.surface_mobility == SurfaceMobility::lombardi &&
+               !model.gradient_start.empty()),
+      high_field_(model.options.high_field == HighFieldMobility::canali),
+      N_(model.mesh.n_nodes),
+      S_(static_cast<int>(model.semi_nodes.size())) {}
+
+void MobilityEvaluator::prepare(const std::vector<double>& x) {
+  if (!surface_) return;
+  e_normal_.assign(S_, 0.0);
+  e_sign_.assign(S_, 0.0);
+  for (int s = 0; s < S_; ++s) {
+    const Vec3& n = m_.surface_normal[s];
+    const double psi_i = x[m_.semi_nodes[s]];
+    double g = 0;
+    for (int k = m_.gradient_start[s]; k < m_.gradient_start[s + 1]; ++k) {
+      const Vec3& c = m_.gradient_coeff[k];
+      g += (c[0] * n[0] + c[1] * n[1] + c[2] * n[2]) * (x[m_.gradient_node[k]] - psi_i);
+    }
+    e_normal_[s] = std::abs(g);
+    e_sign_[s] = g >= 0 ? 1.0 : -1.0;
+  }
+}
+
+void MobilityEvaluator::edge(const std::vector<double>& x, size_t index, bool electrons,
+                             CarrierMobility& out) const {
+  const DeviceModel::Edge& e = m_.semi_edges[index];
+  out.mu = electrons ? e.mu_n : e.mu_p;
+  out.d.clear();
+  if (surface_) add_surface(e, electrons, out);
+  if (high_field_) add_high_field(x, e, electrons, out);
+}
+
+void MobilityEvaluator::add_surface(const DeviceModel::Edge& e, bool electrons,
+                                    CarrierMobility& out) const {
+  const LombardiParams& L = electrons ? e.material->electrons.lombardi : e.material->holes.lombardi;
+  const int sa = m_.semi_index[e.a], sb = m_.semi_index[e.b];
+  const double E = 0.5 * (e_normal_[sa] + e_normal_[sb]);
+  // 1/mu_ac = E / (B + c E^(2/3)), 1/mu_sr = E^2 / delta: both smooth at E = 0.
+  const double c = L.C * std::pow(std::max(e.total_doping, 1.0), L.lambda) / m_.temperature;
+  const double e23 = std::cbrt(E * E);
+  const double den = L.B + c * e23;
+  const double inv_ac = E / den, inv_sr = E * E / L.delta;
+  const double dinv_ac = (L.B + c * e23 / 3.0) / (den * den), dinv_sr = 2 * E / L.delta;
+  const double inv = 1.0 / out.mu + inv_ac + inv_sr;
+  const double mu = 1.0 / inv;
+  const double dmu_dE = -mu * mu * (dinv_ac + dinv_sr);
+  out.mu = mu;
+  // dE/dψ through each end node's gradient stencil (E = mean of the two).
+  for (int s : {sa, sb}) {
+    const Vec3& n = m_.surface_normal[s];
+    const double w = 0.5 * e_sign_[s] * dmu_dE;
+    double self = 0;
+    for (int k = m_.gradient_start[s]; k < m_.gradient_start[s + 1]; ++k) {
+      const Vec3& cf = m_.gradient_coeff[k];
+      const double dn = cf[0] * n[0] + cf[1] * n[1] + cf[2] * n[2];
+      out.d.push_back({m_.gradient_node[k], w * dn});
+      self -= w * dn;
+    }
+    out.d.push_back({m_.semi_nodes[s], self});
+  }
+}
+
+void MobilityEvaluator::add_high_field(const std::vector<double>& x, const DeviceModel::Edge& e,
+                                       bool electrons, CarrierMobility& out) const {
+  const CanaliParams& C = electrons ? e.material->electrons.canali : e.material->holes.canali;
+  const int sa = m_.semi_index[e.a], sb = m_.semi_index[e.b];
+  // Driving force F (V/cm) along the edge and its derivatives.
+  double diff = x[e.b] - x[e.a];
+  std::vector<Sensitivity> dF{{e.a, -1.0}, {e.b, 1.0}};
+  if (m_.options.driving_force == DrivingForce::quasi_fermi) {
+    // φn = ψ - Vt ln(n/ni), φp = ψ + Vt ln(p/ni).
+    const int ia = electrons ? n_of(sa) : p_of(sa), ib = electrons ? n_of(sb) : p_of(sb);
+    const double sign = electrons ? -1.0 : 1.0;
+    diff += sign * m_.Vt * std::log((x[ib] / m_.ni[e.b]) / (x[ia] / m_.ni[e.a]));
+    dF.push_back({ib, sign * m_.Vt / x[ib]});
+    dF.push_back({ia, -sign * m_.Vt / x[ia]});
+  }
+  const double dir = diff >= 0 ? 1.0 : -1.0;
+  const double F = std::abs(diff) / e.length;
+  const double mu_low = out.mu;
+  const double s = mu_low * F / C.vsat;
+  const double sb_ = std::pow(s, C.beta);
+  const double factor = std::pow(1.0 + sb_, -1.0 / C.beta);
+  const double dmu_dlow = factor / (1.0 + sb_);
+  const double dmu_dF = s > 0 ? -mu_low * dmu_dlow * (sb_ / s) * mu_low / C.vsat : 0.0;
+  out.mu = mu_low * factor;
+  for (Sensitivity& t : out.d) t.d *= dmu_dlow;
+  for (const Sensitivity& t : dF) out.d.push_back({t.unknown, dmu_dF * dir * t.d / e.length});
+}
+
+}  // namespace tessera::detail

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Interrupting a run keeps what converged (exit 130); --resume continues
+// where it stopped and the curve ends up whole, each point once.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <sstream>
+
+#include "tests/common/run_tessera.hpp"
+
+namespace tessera {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<double> first_column(const fs::path& csv) {
+  std::istringstream in(test::read_text(csv));
+  std::string line;
+  std::getline(in, line);
+  std::vector<double> v;
+  while (std::getline(in, line)) v.push_back(std::stod(line.substr(0, line.find(','))));
+  return v;
+}
+
+TEST(Resume, InterruptedRunContinuesWhereItStopped) {
+  const auto dir = test::fresh_dir("resume");
+  const std::string args = "run " + test::deck_path("pn_diode.toml") + " -o " + dir.string() +
+                           " --set sweep.forward.step=0.002 --set output.fields=false";
+  // Start the run, wait for a few rows, interrupt it as a user would with Ctrl-C.
+  const std::string script =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + std::string(TESSERA_BINARY) +
+      " " + args + " >/dev/null 2>&1 & pid=$!; csv=" + (dir / "forward.csv").string() +
+      "; for i in $(seq 1 600); do [ -f $csv ] && [ $(wc -l < $csv) -ge 6 ] && break; sleep 0.05; "
+      "done; kill -INT $pid; wait $pid; exit $?";
+  const int raw = std::system(("bash -c '" + script + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  const int status = WEXITSTATUS(raw);
+  if (status == 0) GTEST_SKIP() << "the run finished before it could be interrupted";
+  EXPECT_EQ(status, 130);
+  const auto before = first_column(dir / "forward.csv");
+  ASSERT_GE(before.size(), 5u);
+  ASSERT_LT(before.size(), 351u);
+  // Without --resume or --overwrite the directory is refused.
+  EXPECT_EQ(test::run_tessera(args).status, 2);
+  // A changed deck cannot resume.
+  EXPECT_EQ(test::run_tessera(args + " --resume --set tau=2e-5").status, 2);
+  const auto resumed = test::run_tessera(args + " --resume");
+  EXPECT_EQ(resumed.status, 0) << resumed.output;
+  const auto after = first_column(dir / "forward.csv");
+  ASSERT_EQ(after.size(), 351u);
+  for (size_t k = 0; k < after.size(); ++k) EXPECT_NEAR(after[k], 0.002 * k, 1e-9) << k;
+  for (size_t k = 0; k < before.size(); ++k) EXPECT_EQ(after[k], before[k]);
+}
+
+}  // namespace
+}  // namespace tessera
