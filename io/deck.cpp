@@ -53,6 +53,7 @@ Deck read_sections(const toml::table& root_table, const io_detail::ValueReader& 
   read_regions(root, draft);
   read_doping(root, draft);
   read_contacts(root, draft);
+  read_interfaces(root, draft);
   Deck deck;
   deck.path = path;
   deck.mesh = read_mesh(root);

@@ -16,6 +16,24 @@ std::string element_label(const std::string& array_key, const toml::table& eleme
   return label;
 }
 
+const Region* find_region(const DeviceSpec& spec, const std::string& name) {
+  for (const Region& region : spec.regions) {
+    if (region.name == name) return &region;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> region_names(const DeviceSpec& spec) {
+  std::vector<std::string> names;
+  for (const Region& region : spec.regions) names.push_back(region.name);
+  return names;
+}
+
+bool region_is_complete(const DeviceDraft& draft, const Region& region) {
+  return draft.incomplete_regions.count(region.name) == 0 &&
+         draft.incomplete_materials.count(region.material) == 0;
+}
+
 std::string describe_location(const Location& where) {
   if (!where.override_key.empty()) return "--set " + where.override_key;
   return "line " + std::to_string(where.line);

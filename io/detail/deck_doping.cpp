@@ -18,19 +18,6 @@ const std::vector<ProfileShape> kShapeValues{ProfileShape::uniform, ProfileShape
                                              ProfileShape::erfc};
 const std::vector<std::string> kAxes{"x", "y", "z"};
 
-const Region* find_region(const DeviceSpec& spec, const std::string& name) {
-  for (const Region& region : spec.regions) {
-    if (region.name == name) return &region;
-  }
-  return nullptr;
-}
-
-std::vector<std::string> region_names(const DeviceSpec& spec) {
-  std::vector<std::string> names;
-  for (const Region& region : spec.regions) names.push_back(region.name);
-  return names;
-}
-
 /// The region a profile names, if it exists and is a semiconductor; null
 /// after a report otherwise (or silently, when the region itself is broken).
 const Region* doping_region(TableReader& doping, const std::string& name,
@@ -44,10 +31,7 @@ const Region* doping_region(TableReader& doping, const std::string& name,
                                     ")");
     return nullptr;
   }
-  if (draft.incomplete_regions.count(name) != 0 ||
-      draft.incomplete_materials.count(region->material) != 0) {
-    return nullptr;
-  }
+  if (!region_is_complete(draft, *region)) return nullptr;
   const Material& material = draft.spec.materials.at(region->material);
   if (material.kind != MaterialKind::semiconductor) {
     doping.problems().add(node, doping.describe("region") + ": region '" + name + "' is " +

@@ -51,44 +51,6 @@ std::optional<Material> starting_material(TableReader& reader, const std::string
   return std::nullopt;
 }
 
-void read_masetti(TableReader& carrier, MasettiParams& params) {
-  const toml::table* table = carrier.subtable("masetti");
-  if (table == nullptr) return;
-  TableReader reader(carrier.values(), *table, carrier.child_name("masetti"));
-  reader.number_into("mu_max", params.mu_max, Bound::non_negative);
-  reader.number_into("mu_min1", params.mu_min1, Bound::non_negative);
-  reader.number_into("mu_min2", params.mu_min2, Bound::non_negative);
-  reader.number_into("mu1", params.mu1, Bound::non_negative);
-  reader.number_into("Pc", params.Pc, Bound::non_negative);
-  reader.number_into("Cr", params.Cr, Bound::positive);
-  reader.number_into("Cs", params.Cs, Bound::positive);
-  reader.number_into("alpha", params.alpha);
-  reader.number_into("beta", params.beta);
-  reader.report_key_problems();
-}
-
-void read_caughey_thomas(TableReader& carrier, CaugheyThomasParams& params) {
-  const toml::table* table = carrier.subtable("caughey_thomas");
-  if (table == nullptr) return;
-  TableReader reader(carrier.values(), *table, carrier.child_name("caughey_thomas"));
-  reader.number_into("mu_min", params.mu_min, Bound::non_negative);
-  reader.number_into("mu_max", params.mu_max, Bound::non_negative);
-  reader.number_into("Nref", params.Nref, Bound::positive);
-  reader.number_into("alpha", params.alpha);
-  reader.report_key_problems();
-}
-
-void read_carrier(TableReader& material, const std::string& key, CarrierParams& params) {
-  const toml::table* table = material.subtable(key);
-  if (table == nullptr) return;
-  TableReader reader(material.values(), *table, material.child_name(key));
-  reader.number_into("mu_constant", params.mu_constant, Bound::non_negative);
-  reader.number_into("tau_srh", params.tau_srh, Bound::positive);
-  read_masetti(reader, params.masetti);
-  read_caughey_thomas(reader, params.caughey_thomas);
-  reader.report_key_problems();
-}
-
 void read_material_parameters(TableReader& reader, Material& material) {
   reader.number_into("permittivity", material.permittivity, Bound::positive);
   reader.number_into("band_gap", material.band_gap, Bound::non_negative);
@@ -96,6 +58,9 @@ void read_material_parameters(TableReader& reader, Material& material) {
   reader.number_into("Nv", material.Nv, Bound::positive);
   if (std::optional<double> ni = reader.number("ni", Bound::positive)) material.ni = *ni;
   reader.number_into("trap_level", material.trap_level);
+  // Any sign: some surfaces (hydrogenated diamond) have a negative affinity.
+  reader.number_into("affinity", material.affinity);
+  read_slotboom(reader, material.slotboom);
   read_carrier(reader, "electrons", material.electrons);
   read_carrier(reader, "holes", material.holes);
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Material names the deck may use: the built-in ones and those it defines.
+// [materials.NAME]: the material names the deck may use (built-in and
+// defined), and the readers of a material's model parameters.
 #include <string>
 #include <vector>
 
@@ -13,5 +14,10 @@ std::vector<std::string> builtin_material_names();
 
 /// Built-in and [materials]-defined names, sorted, each once.
 std::vector<std::string> known_material_names(const DeviceDraft& draft);
+
+/// `[materials.NAME.electrons]` or `.holes` (`key`) of `material`, if present.
+void read_carrier(TableReader& material, const std::string& key, CarrierParams& params);
+/// `[materials.NAME.slotboom]`, if present.
+void read_slotboom(TableReader& material, SlotboomParams& params);
 
 }  // namespace tessera::io_detail

@@ -3,7 +3,8 @@
 // Readers of the deck's sections, one per table of docs/deck.md. Each reads
 // its table through a TableReader, so unknown keys are reported, and checks
 // what it can against the sections read before it (materials before
-// regions, regions before doping and contacts, contacts before sweeps).
+// regions, regions before doping, contacts and interfaces, contacts before
+// sweeps).
 #include <map>
 #include <set>
 #include <string>
@@ -35,6 +36,7 @@ void read_materials(TableReader& root, DeviceDraft& draft);
 void read_regions(TableReader& root, DeviceDraft& draft);
 void read_doping(TableReader& root, DeviceDraft& draft);
 void read_contacts(TableReader& root, DeviceDraft& draft);
+void read_interfaces(TableReader& root, DeviceDraft& draft);
 
 MesherOptions read_mesh(TableReader& root);
 PhysicsOptions read_physics(TableReader& root);
@@ -51,6 +53,13 @@ std::string element_label(const std::string& array_key, const toml::table& eleme
 /// empty: "the deck defines no NOUN: add a [[KEY]] NEEDS".
 void report_empty_array(TableReader& root, const std::string& key, const std::string& noun,
                         const std::string& needs);
+
+/// The region of that name, or null.
+const Region* find_region(const DeviceSpec& spec, const std::string& name);
+std::vector<std::string> region_names(const DeviceSpec& spec);
+/// Whether a region's box and material came without a problem, so that
+/// checks of its geometry or kind can be trusted.
+bool region_is_complete(const DeviceDraft& draft, const Region& region);
 
 /// "line 12" or "--set KEY", for "first defined at ..." notes.
 std::string describe_location(const Location& where);

@@ -1,43 +1,41 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // [[sweep]]: bias ramps of one contact, the others held.
+#include "io/detail/deck_sweeps.hpp"
+
 #include <algorithm>
 
-#include "io/detail/deck_sections.hpp"
 #include "io/detail/deck_suggest.hpp"
 
 namespace tessera::io_detail {
 
-namespace {
-
-std::vector<std::string> contact_names(const DeviceSpec& device) {
+bool check_contact(TableReader& reader, const std::string& what, const std::string& name,
+                   const Location& where, const DeviceSpec& device) {
   std::vector<std::string> names;
   for (const Contact& contact : device.contacts) names.push_back(contact.name);
-  return names;
-}
-
-/// Checks that `name` is a contact of the device; reports at `node` if not.
-bool check_contact(TableReader& sweep, const std::string& what, const std::string& name,
-                   const Location& where, const DeviceSpec& device) {
-  const std::vector<std::string> names = contact_names(device);
   if (std::find(names.begin(), names.end(), name) != names.end()) return true;
-  sweep.problems().add(where, what + ": unknown contact '" + name + "'" +
-                                  did_you_mean(name, names) + " (contacts: " + quoted_list(names) +
-                                  ")");
+  reader.problems().add(where, what + ": unknown contact '" + name + "'" +
+                                   did_you_mean(name, names) + " (contacts: " + quoted_list(names) +
+                                   ")");
   return false;
 }
 
-/// A step must be non-zero and lead from start towards stop.
-void check_step(TableReader& sweep, double start, double stop, double step) {
-  const toml::node& node = *sweep.find("step");
+bool check_step(TableReader& reader, double start, double stop, double step) {
+  const toml::node& node = *reader.find("step");
   if (step == 0) {
-    sweep.problems().add(node, sweep.describe("step") + " must not be 0");
-  } else if ((stop - start) * step < 0) {
-    sweep.problems().add(node, sweep.describe("step") + " is " + format_number(step) +
-                                   ", which leads away from stop: from start " +
-                                   format_number(start) + " to stop " + format_number(stop) +
-                                   " the step must be " + (step > 0 ? "negative" : "positive"));
+    reader.problems().add(node, reader.describe("step") + " must not be 0");
+    return false;
   }
+  if ((stop - start) * step < 0) {
+    reader.problems().add(node, reader.describe("step") + " is " + format_number(step) +
+                                    ", which leads away from stop: from start " +
+                                    format_number(start) + " to stop " + format_number(stop) +
+                                    " the step must be " + (step > 0 ? "negative" : "positive"));
+    return false;
+  }
+  return true;
 }
+
+namespace {
 
 std::map<std::string, double> read_hold(TableReader& sweep, const std::string& swept,
                                         const DeviceSpec& device) {
@@ -79,6 +77,8 @@ std::vector<SweepSpec> read_sweeps(TableReader& root, const DeviceSpec& device) 
                     sweep.problems().locate(*sweep.find("contact")), device);
     }
     spec.hold = read_hold(sweep, contact.value_or(""), device);
+    read_outer(sweep, contact.value_or(""), device, spec);
+    sweep.number_into("threshold_current", spec.threshold_current, Bound::positive);
     sweep.report_key_problems();
     if (start && stop && step) check_step(sweep, *start, *stop, *step);
     if (name) check_unique_name(seen, "sweep", *name, *sweep.find("name"), root.problems());

@@ -249,7 +249,7 @@ TEST(DeckErrors, ContactMustTouchASemiconductor) {
                       "box = { x = [0, \"L\"], y = [0, \"W\"], z = [1.5, 1.5] }"),
                  "22:7: contact 'left': its box (x = [0, 2], y = [0, 1], z = [1.5, 1.5]) touches "
                  "no semiconductor region (semiconductor regions: 'si' at x = [0, 2], y = [0, 1], "
-                 "z = [0, 1])");
+                 "z = [0, 1]); for a gate on the insulator, set type = \"gate\"");
   // Touching the silicon only at its top face still counts.
   EXPECT_TRUE(problems_of(with(kValidDeck, "box = { x = [0, 0], y = [0, \"W\"], z = [0, 1] }",
                                "box = { x = [0, \"L\"], y = [0, \"W\"], z = [1, 1] }"))
@@ -346,14 +346,15 @@ TEST(DeckErrors, EnumValues) {
   expect_problem(kValidDeck + "[physics]\nmobility = \"masseti\"\n",
                  "42:12: 'mobility' in [physics]: 'masseti' is not allowed; did you mean "
                  "'masetti'? (allowed: 'constant', 'masetti', 'caughey_thomas')");
-  expect_problem(kValidDeck + "[physics]\nrecombination = [\"auger\"]\n",
-                 "42:18: 'recombination' in [physics]: 'auger' is not allowed (allowed: 'srh')");
+  expect_problem(kValidDeck + "[physics]\nrecombination = [\"augr\"]\n",
+                 "42:18: 'recombination' in [physics]: 'augr' is not allowed; did you mean "
+                 "'auger'? (allowed: 'srh', 'auger')");
   expect_problem(with(kValidDeck, "species = \"donor\"", "species = \"donors\""),
                  "17:11: 'species' in [[doping]]: 'donors' is not allowed; did you mean "
                  "'donor'? (allowed: 'donor', 'acceptor')");
   expect_problem(with(kValidDeck, "name = \"left\"", "name = \"left\"\ntype = \"schottky\""),
                  "22:8: 'type' in [[contact]] 'left': 'schottky' is not allowed (allowed: "
-                 "'ohmic')");
+                 "'ohmic', 'gate')");
   const Deck deck = load_deck(write_deck(kValidDeck + "[physics]\nrecombination = []\n"));
   EXPECT_FALSE(deck.physics.srh);
 }

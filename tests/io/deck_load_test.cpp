@@ -74,6 +74,8 @@ TEST_F(PnDiodeDeck, Contacts) {
   ASSERT_EQ(deck.device.contacts.size(), 2u);
   EXPECT_EQ(deck.device.contacts[0].name, "anode");
   EXPECT_EQ(deck.device.contacts[0].kind, ContactKind::ohmic);
+  EXPECT_DOUBLE_EQ(deck.device.contacts[0].work_function, 0.0);
+  EXPECT_TRUE(deck.device.interface_charges.empty());
   EXPECT_EQ(deck.device.contacts[0].box.lo, (Vec3{0, 0, 0}));
   EXPECT_EQ(deck.device.contacts[0].box.hi, (Vec3{0, 1, 1}));
   EXPECT_EQ(deck.device.contacts[1].name, "cathode");
@@ -97,6 +99,12 @@ TEST_F(PnDiodeDeck, Mesh) {
 TEST_F(PnDiodeDeck, PhysicsSolverOutputDefaults) {
   EXPECT_EQ(deck.physics.mobility, MobilityModel::masetti);
   EXPECT_TRUE(deck.physics.srh);
+  EXPECT_FALSE(deck.physics.auger);
+  EXPECT_EQ(deck.physics.surface_mobility, SurfaceMobility::none);
+  EXPECT_EQ(deck.physics.high_field, HighFieldMobility::none);
+  EXPECT_EQ(deck.physics.driving_force, DrivingForce::field);
+  EXPECT_FALSE(deck.physics.srh_doping_dependent);
+  EXPECT_FALSE(deck.physics.bandgap_narrowing);
   EXPECT_EQ(deck.solver.newton.max_iterations, NewtonOptions{}.max_iterations);
   EXPECT_DOUBLE_EQ(deck.solver.newton.current_relative, NewtonOptions{}.current_relative);
   EXPECT_EQ(deck.solver.petsc_options, "");
@@ -114,6 +122,9 @@ TEST_F(PnDiodeDeck, Sweep) {
   EXPECT_DOUBLE_EQ(sweep.min_step, 1e-4);
   ASSERT_EQ(sweep.hold.size(), 1u);
   EXPECT_DOUBLE_EQ(sweep.hold.at("cathode"), 0.0);
+  EXPECT_TRUE(sweep.outer_contact.empty());
+  EXPECT_TRUE(sweep.outer_values.empty());
+  EXPECT_DOUBLE_EQ(sweep.threshold_current, 0.0);
 }
 
 }  // namespace

@@ -39,7 +39,9 @@ Curve mirror(const Curve& c) {
 }
 
 constexpr double kSwing = 0.075;  // V/decade of the ideal exponentials below
-double ideal_exponential(double vg) { return 1e-15 * std::pow(10.0, vg / kSwing); }
+double ideal_exponential(double vg) {
+  return 1e-15 * std::pow(10.0, vg / kSwing);
+}
 
 TEST(SubthresholdSwing, IdealExponentialGivesItsSwingExactly) {
   const Curve c = sample(0.0, 0.6, 0.02, ideal_exponential);
@@ -73,9 +75,8 @@ TEST(SubthresholdSwing, WindowExcludesANoisyCurrentFloor) {
 
 TEST(ThresholdMaxGm, LinearRegionLineGivesVt) {
   const double vt = 0.45, vd = 0.05, k = 2e-4;
-  const Curve c = sample(0.0, 1.5, 0.05, [&](double vg) {
-    return std::max(0.0, k * (vg - vt - vd / 2) * vd);
-  });
+  const Curve c =
+      sample(0.0, 1.5, 0.05, [&](double vg) { return std::max(0.0, k * (vg - vt - vd / 2) * vd); });
   const auto v = threshold_max_gm(c.vg, c.id, vd);
   ASSERT_TRUE(v);
   EXPECT_NEAR(*v, vt, 1e-12);
@@ -94,9 +95,8 @@ TEST(ThresholdMaxGm, SmoothLinearRegionWithExponentialTailGivesVt) {
 
 TEST(ThresholdMaxGm, PChannelLinearRegionGivesNegativeVt) {
   const double vt = 0.45, vd = 0.05, k = 2e-4;
-  const Curve n = sample(0.0, 1.5, 0.05, [&](double vg) {
-    return std::max(0.0, k * (vg - vt - vd / 2) * vd);
-  });
+  const Curve n =
+      sample(0.0, 1.5, 0.05, [&](double vg) { return std::max(0.0, k * (vg - vt - vd / 2) * vd); });
   const Curve p = mirror(n);
   const auto v = threshold_max_gm(p.vg, p.id, -vd);
   ASSERT_TRUE(v);
@@ -171,9 +171,9 @@ TEST(Extraction, NulloptWhereAFigureCannotBeExtracted) {
   EXPECT_FALSE(threshold_max_gm(bumpy_vg, bumpy_id, 0.05));  // Vg not monotonic
   EXPECT_FALSE(subthreshold_swing_window(bumpy_vg, bumpy_id, 0, 1));
   const std::vector<double> vg{0.0, 0.5, 1.0}, flat{1e-9, 1e-9, 1e-9};
-  EXPECT_FALSE(threshold_max_gm(vg, flat, 0.05));                // gm = 0
-  EXPECT_FALSE(threshold_constant_current(vg, flat, 1e-7));      // never reached
-  EXPECT_FALSE(subthreshold_swing_window(vg, flat, 0, 1));       // never rising
+  EXPECT_FALSE(threshold_max_gm(vg, flat, 0.05));                 // gm = 0
+  EXPECT_FALSE(threshold_constant_current(vg, flat, 1e-7));       // never reached
+  EXPECT_FALSE(subthreshold_swing_window(vg, flat, 0, 1));        // never rising
   EXPECT_FALSE(subthreshold_swing_window(vg, flat, 1e-6, 1e-3));  // nothing in window
   EXPECT_FALSE(threshold_constant_current(vg, flat, 0.0));
   EXPECT_FALSE(off_current(vg, flat, 1.5));  // outside the sweep

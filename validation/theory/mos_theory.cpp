@@ -41,20 +41,34 @@ double charge_density_over_q(double p0, double n0, double u, double v) {
 
 }  // namespace
 
-double oxide_capacitance(const MosParams& p) { return p.eps_ox / p.tox; }
+double oxide_capacitance(const MosParams& p) {
+  return p.eps_ox / p.tox;
+}
 
 double bulk_hole_density(const MosParams& p) {
   const double half = p.NA / 2;
   return half + std::sqrt(half * half + p.ni * p.ni);
 }
 
-double bulk_electron_density(const MosParams& p) { return p.ni * p.ni / bulk_hole_density(p); }
+double bulk_electron_density(const MosParams& p) {
+  return p.ni * p.ni / bulk_hole_density(p);
+}
 
-double bulk_potential(const MosParams& p) { return -p.Vt * std::asinh(p.NA / (2 * p.ni)); }
+double bulk_potential(const MosParams& p) {
+  return -p.Vt * std::asinh(p.NA / (2 * p.ni));
+}
 
-double fermi_potential(const MosParams& p) { return p.Vt * std::log(p.NA / p.ni); }
+double work_function_difference(const MosParams& p, double gate_offset) {
+  return gate_offset + bulk_potential(p);
+}
 
-double flat_band_voltage(const MosParams& p) { return p.phi_ms - p.Qf / oxide_capacitance(p); }
+double fermi_potential(const MosParams& p) {
+  return p.Vt * std::log(p.NA / p.ni);
+}
+
+double flat_band_voltage(const MosParams& p) {
+  return p.phi_ms - p.Qf / oxide_capacitance(p);
+}
 
 double surface_field(const MosParams& p, double psi, double V) {
   const double u = psi / p.Vt, v = V / p.Vt;
@@ -77,7 +91,8 @@ double semiconductor_capacitance(const MosParams& p, double psi_s, double V) {
 }
 
 double gate_voltage(const MosParams& p, double psi_s, double V) {
-  return flat_band_voltage(p) + psi_s + p.eps_si * surface_field(p, psi_s, V) / oxide_capacitance(p);
+  return flat_band_voltage(p) + psi_s +
+         p.eps_si * surface_field(p, psi_s, V) / oxide_capacitance(p);
 }
 
 double surface_potential(const MosParams& p, double vgb, double V) {

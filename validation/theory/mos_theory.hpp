@@ -40,21 +40,26 @@
 // Qs = -eps_si F(ψs, V), the gate-to-body voltage is
 //     Vgb(ψs, V) = Vfb + ψs + eps_si F(ψs, V) / Cox,   Vfb = phi_ms - Qf / Cox
 // where phi_ms is the gate work-function difference measured so that at
-// Vgb = Vfb (and no fixed charge) the bands are flat.
+// Vgb = Vfb (and no fixed charge) the bands are flat. In the simulator's
+// convention the gate face sits at ψ_abs = Vg - gate_offset, with
+// gate_offset = Φm - Φi (the gate's work function minus the semiconductor's
+// intrinsic-level one, in V); flat bands need Vg - gate_offset = Vb +
+// bulk_potential(), so phi_ms = gate_offset + bulk_potential()
+// (work_function_difference below).
 namespace tessera::theory {
 
 /// The constants of one MOS structure. Vt is what every formula uses; T is
 /// only carried along so a report can print it.
 struct MosParams {
-  double T = 300;          ///< K (informational)
-  double Vt = 0;           ///< thermal voltage k_B T / q, V
-  double ni = 0;           ///< intrinsic density, cm^-3
-  double eps_si = 0;       ///< semiconductor permittivity, F/cm
-  double eps_ox = 0;       ///< oxide permittivity, F/cm
-  double tox = 0;          ///< oxide thickness, cm
-  double NA = 0;           ///< substrate acceptor density, cm^-3
-  double Qf = 0;           ///< fixed oxide charge at the interface, C/cm^2
-  double phi_ms = 0;       ///< gate work-function difference, V
+  double T = 300;              ///< K (informational)
+  double Vt = 0;               ///< thermal voltage k_B T / q, V
+  double ni = 0;               ///< intrinsic density, cm^-3
+  double eps_si = 0;           ///< semiconductor permittivity, F/cm
+  double eps_ox = 0;           ///< oxide permittivity, F/cm
+  double tox = 0;              ///< oxide thickness, cm
+  double NA = 0;               ///< substrate acceptor density, cm^-3
+  double Qf = 0;               ///< fixed oxide charge at the interface, C/cm^2
+  double phi_ms = 0;           ///< gate work-function difference, V
   double q = 1.602176634e-19;  ///< elementary charge, C
 };
 
@@ -69,6 +74,10 @@ double bulk_electron_density(const MosParams& p);
 /// Absolute potential of the neutral bulk at zero body bias in the
 /// ψ = 0 <-> n = ni convention: -Vt asinh(NA / (2 ni)), V.
 double bulk_potential(const MosParams& p);
+
+/// phi_ms of a gate whose face the simulator holds at ψ_abs = Vg - gate_offset
+/// (gate_offset = Φm - Φi, V): gate_offset + bulk_potential(), V.
+double work_function_difference(const MosParams& p, double gate_offset);
 
 /// φF = Vt ln(NA / ni), V (equal to -bulk_potential() to (ni/NA)^2).
 double fermi_potential(const MosParams& p);

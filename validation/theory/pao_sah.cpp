@@ -133,9 +133,10 @@ double charge_sheet_drain_current(const MosParams& p, const MosfetGeometry& g, d
   const auto sheet_charge = [&](double psi) {
     return cox * (vgb - vfb - psi) - bulk_charge_scale * std::sqrt(depletion_arg(psi));
   };
-  const double drift = cox * ((vgb - vfb) * (psiL - psi0) - (psiL * psiL - psi0 * psi0) / 2) -
-                       (2.0 / 3.0) * bulk_charge_scale *
-                           (std::pow(depletion_arg(psiL), 1.5) - std::pow(depletion_arg(psi0), 1.5));
+  const double drift =
+      cox * ((vgb - vfb) * (psiL - psi0) - (psiL * psiL - psi0 * psi0) / 2) -
+      (2.0 / 3.0) * bulk_charge_scale *
+          (std::pow(depletion_arg(psiL), 1.5) - std::pow(depletion_arg(psi0), 1.5));
   const double diffusion = p.Vt * (sheet_charge(psi0) - sheet_charge(psiL));
   return g.mu * (g.W / g.L) * (drift + diffusion);
 }
