@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 
@@ -57,7 +58,10 @@ SweepSummary summary_from_stored(const StoredSweep& s) {
 
 int run_command(const CommonArgs& args, const std::string& out_dir, bool overwrite, bool resume,
                 int argc, char** argv) {
-  const Deck deck = load_deck(args.deck, args.sets);
+  Deck deck = load_deck(args.deck, args.sets);
+  // Per-iteration Newton output for diagnosing convergence.
+  if (const char* v = std::getenv("TESSERA_NEWTON_VERBOSE"); v && *v && *v != '0')
+    deck.solver.newton.verbose = true;
   const fs::path dir(out_dir);
   const std::string fingerprint = deck_fingerprint(args.deck, args.sets);
   ResumeState saved;

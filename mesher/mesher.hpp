@@ -93,6 +93,9 @@ inline constexpr std::array<std::array<int, 2>, 6> kTetEdges{
 /// it (µm^3). Signed areas sum with neighbours to the true Voronoi face.
 struct VoronoiPieces {
   std::array<double, 6> edge_area{};
+  /// Σ |parts| of each edge_area: the scale of its rounding error, since
+  /// cospherical points make the parts cancel to zero.
+  std::array<double, 6> edge_area_scale{};
   std::array<double, 6> edge_length{};
   std::array<double, 4> vertex_volume{};
 };

@@ -43,11 +43,19 @@ RegionCouplings region_couplings(const Mesh& mesh) {
   for (size_t e = 0; e < c.edges.edges.size(); ++e)
     c.edge_length[e] = norm(mesh.points[c.edges.edges[e][1]] - mesh.points[c.edges.edges[e][0]]);
   c.area.assign(mesh.regions.size(), {});
+  c.area_scale.assign(mesh.regions.size(), {});
   for (size_t t = 0; t < mesh.tets.size(); ++t) {
     auto& area = c.area[mesh.tet_region[t]];
-    if (area.empty()) area.assign(c.edges.edges.size(), 0.0);
+    auto& scale = c.area_scale[mesh.tet_region[t]];
+    if (area.empty()) {
+      area.assign(c.edges.edges.size(), 0.0);
+      scale.assign(c.edges.edges.size(), 0.0);
+    }
     const VoronoiPieces pieces = voronoi_pieces(tet_points(mesh, mesh.tets[t]));
-    for (int e = 0; e < 6; ++e) area[c.edges.tet_edges[t][e]] += pieces.edge_area[e];
+    for (int e = 0; e < 6; ++e) {
+      area[c.edges.tet_edges[t][e]] += pieces.edge_area[e];
+      scale[c.edges.tet_edges[t][e]] += pieces.edge_area_scale[e];
+    }
   }
   return c;
 }
@@ -117,7 +125,7 @@ long count_negative_couplings(const Mesh& mesh, const RegionCouplings& c, MeshFl
   for (size_t r = 0; r < c.area.size(); ++r) {
     negative[r].assign(c.area[r].size(), 0);
     for (size_t e = 0; e < c.area[r].size(); ++e)
-      if (c.area[r][e] < -kCouplingTolerance * c.edge_length[e] * c.edge_length[e]) {
+      if (c.negative(r, e)) {
         negative[r][e] = 1;
         ++count;
       }

@@ -120,7 +120,7 @@ long count_isolated_boundary_nodes(const Mesh& mesh, const Plc& plc, const Regio
     // A boundary node must couple, with a positive coupling, to some node
     // that leaves at least one of the polygons it lies on.
     for (size_t e = 0; e < c.edges.edges.size(); ++e) {
-      if (c.area[r][e] <= kCouplingTolerance * c.edge_length[e] * c.edge_length[e]) continue;
+      if (!c.positive(r, e)) continue;
       const int a = c.edges.edges[e][0], b = c.edges.edges[e][1];
       const auto pa = in_r(a), pb = in_r(b);
       if (!std::includes(pb.begin(), pb.end(), pa.begin(), pa.end())) connected[a] = 1;

@@ -58,8 +58,10 @@ VoronoiPieces voronoi_pieces(const std::array<Vec3, 4>& v) {
     for (int q = 0; q < 4; ++q)
       if (q != i && q != j) others[m++] = q;
     const int k = others[0], l = others[1];
-    out.edge_area[e] = dual_face_part(v[i], v[j], v[k], v[l], center) +
-                       dual_face_part(v[i], v[j], v[l], v[k], center);
+    const double part_k = dual_face_part(v[i], v[j], v[k], v[l], center);
+    const double part_l = dual_face_part(v[i], v[j], v[l], v[k], center);
+    out.edge_area[e] = part_k + part_l;
+    out.edge_area_scale[e] = std::abs(part_k) + std::abs(part_l);
     out.edge_length[e] = norm(v[j] - v[i]);
     // The cell of each end vertex gains the pyramid over this dual face
     // piece, of height half the edge.

@@ -50,8 +50,15 @@ class DriftDiffusion final : public NonlinearSystem {
 
   double update_measure(const std::vector<double>& x, const std::vector<double>& dx) const override {
     double m = detail::max_abs(dx, 0, N_) / tol_.psi;
-    for (int i = N_; i < N_ + 2 * S_; ++i)
-      m = std::max(m, std::abs(dx[i]) / (x[i] + kDensityFloor) / tol_.density_relative);
+    // Densities far below n_i do not matter to the potential, and the
+    // linear solve resolves them only to about eps times the largest
+    // density: measure their updates against n_i. Currents have their own
+    // convergence test in the solver.
+    for (int s = 0; s < S_; ++s) {
+      const double floor = m_.ni[m_.semi_nodes[s]];
+      for (int i : {n_of(s), p_of(s)})
+        m = std::max(m, std::abs(dx[i]) / (x[i] + floor) / tol_.density_relative);
+    }
     return m;
   }
 
@@ -71,7 +78,6 @@ class DriftDiffusion final : public NonlinearSystem {
 
  private:
   static constexpr double kMaxPsiStepVt = 10.0;
-  static constexpr double kDensityFloor = 1.0;  // cm^-3
 
   int n_of(int s) const { return N_ + s; }
   int p_of(int s) const { return N_ + S_ + s; }

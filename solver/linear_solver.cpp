@@ -84,6 +84,23 @@ struct LinearSolver::Impl {
     check(MatSeqAIJRestoreArray(A, &values), "MatSeqAIJRestoreArray");
   }
 
+  /// Iterative refinement with the same factors: drift-diffusion Jacobians
+  /// are so ill-conditioned that one LU solve can leave errors the Newton
+  /// update test does not see, though they unbalance the terminal currents.
+  bool refine() {
+    Vec r = nullptr, d = nullptr;
+    if (VecDuplicate(b, &r) || VecDuplicate(b, &d)) return false;
+    bool ok = true;
+    for (int step = 0; step < kRefinementSteps && ok; ++step) {
+      ok = !MatMult(A, x, r) && !VecAYPX(r, -1.0, b) && !KSPSolve(ksp, r, d) &&
+           !VecAXPY(x, 1.0, d);
+    }
+    VecDestroy(&r);
+    VecDestroy(&d);
+    return ok;
+  }
+  static constexpr int kRefinementSteps = 2;
+
   void create_ksp() {
     check(KSPCreate(PETSC_COMM_SELF, &ksp), "KSPCreate");
     check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
@@ -128,6 +145,7 @@ bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {
   KSPConvergedReason reason;
   KSPGetConvergedReason(impl_->ksp, &reason);
   if (reason < 0) return false;
+  if (!impl_->refine()) return false;
   const PetscScalar* x = nullptr;
   check(VecGetArrayRead(impl_->x, &x), "VecGetArrayRead");
   dx.assign(x, x + impl_->n);

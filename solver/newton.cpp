@@ -40,8 +40,11 @@ NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
   std::vector<double> currents = system.terminal_currents(trial);
   for (int it = 1; it <= options.max_iterations; ++it) {
     result.iterations = it;
+    const auto ta = std::chrono::steady_clock::now();
     system.assemble(trial, assembly);
+    const auto tb = std::chrono::steady_clock::now();
     if (!all_finite(assembly.residual) || !linear.solve(assembly, dx)) break;
+    const auto tc = std::chrono::steady_clock::now();
     result.last_update = system.update_measure(trial, dx);
     trial = system.apply_update(trial, dx);
     if (!all_finite(trial)) break;
@@ -49,8 +52,18 @@ NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
     const bool settled = currents_settled(now, currents, options.current_relative,
                                           system.current_rounding_floor(trial));
     currents = now;
-    if (options.verbose)
-      std::fprintf(stderr, "    newton %2d  update %.3e (tolerance units)\n", it, result.last_update);
+    if (options.verbose) {
+      double largest = 0;
+      for (double i : now) largest = std::max(largest, std::abs(i));
+      double sum = 0;
+      for (double i : now) sum += i;
+      std::fprintf(stderr,
+                   "    newton %2d  update %.3e (tolerance units)  currents %s  max|I| %.4e A  sum(I) %.2e A"
+                   "  (assembly %.3f s, linear solve %.3f s)\n",
+                   it, result.last_update, settled ? "settled" : "moving", largest, sum,
+                   std::chrono::duration<double>(tb - ta).count(),
+                   std::chrono::duration<double>(tc - tb).count());
+    }
     if (result.last_update <= 1.0 && settled) {
       result.converged = true;
       break;

@@ -62,6 +62,10 @@ struct SweepSpec {
   std::vector<double> outer_values;
   /// Constant-current threshold criterion (A) for the extracted figures; 0: none.
   double threshold_current = 0;
+  /// Solve each point at thermal equilibrium (nonlinear Poisson, Boltzmann
+  /// carriers at the Fermi level of the ohmic contacts, all at 0 V): exact
+  /// for a MOS capacitor's gate sweep, where no current flows.
+  bool equilibrium = false;
 };
 
 /// One converged, requested bias point.

@@ -51,8 +51,12 @@ std::vector<double> predict(const DeviceModel& model, const std::vector<Anchor>&
 
 class Continuation {
  public:
-  Continuation(DeviceModel& model, const SolverOptions& options, double min_step)
-      : model_(model), options_(options), min_step_(min_step), system_(make_drift_diffusion(model)) {}
+  Continuation(DeviceModel& model, const SolverOptions& options, double min_step, bool equilibrium)
+      : model_(model),
+        options_(options),
+        min_step_(min_step),
+        system_(equilibrium ? make_equilibrium_poisson(model) : make_drift_diffusion(model)),
+        equilibrium_(equilibrium) {}
 
   /// Moves every contact from its present voltage to `target`. On success
   /// `history` ends with the converged state at the target.
@@ -69,7 +73,7 @@ class Continuation {
         model_.contact_voltage[c] = from[c] + t_try * (target[c] - from[c]);
       const double v = swept >= 0 ? model_.contact_voltage[swept] : 0.0;
       std::vector<double> x = swept >= 0 ? predict(model_, history, v) : history.back().x;
-      const NewtonResult r = newton_solve(*system_, x, options_.newton);
+      const NewtonResult r = solve(x);
       ++point.continuation_steps;
       total_iterations += r.iterations;
       if (r.converged) {
@@ -97,10 +101,25 @@ class Continuation {
   long total_iterations = 0;
 
  private:
+  /// One Newton solve from x (a full drift-diffusion state). An equilibrium
+  /// sweep solves Poisson with Boltzmann carriers at the common Fermi
+  /// level, and rebuilds the densities from ψ; no current flows.
+  NewtonResult solve(std::vector<double>& x) {
+    if (!equilibrium_) return newton_solve(*system_, x, options_.newton);
+    std::vector<double> psi(x.begin(), x.begin() + model_.mesh.n_nodes);
+    NewtonResult r = newton_solve(*system_, psi, options_.newton);
+    if (r.converged) {
+      x = drift_diffusion_state_from_potential(model_, psi);
+      r.currents.assign(model_.contact_names.size(), 0.0);
+    }
+    return r;
+  }
+
   DeviceModel& model_;
   const SolverOptions& options_;
   double min_step_;
   std::unique_ptr<NonlinearSystem> system_;
+  bool equilibrium_;
 };
 
 /// The requested bias points of a (possibly nested) sweep, row by row:
@@ -161,7 +180,14 @@ SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, std::vector<do
   SweepResult result;
   result.name = sweep.name;
   result.points_requested = static_cast<int>(plan.size());
-  Continuation continuation(model, options, sweep.min_step);
+  if (sweep.equilibrium)
+    for (const PlannedPoint& p : plan)
+      for (size_t c = 0; c < p.voltages.size(); ++c)
+        if (model.contact_kind[c] == ContactKind::ohmic && p.voltages[c] != 0.0)
+          throw InputError("sweep '" + sweep.name + "': an equilibrium sweep needs every ohmic contact "
+                           "at 0 V, but '" + model.contact_names[c] + "' is at " +
+                           std::to_string(p.voltages[c]) + " V");
+  Continuation continuation(model, options, sweep.min_step, sweep.equilibrium);
   std::vector<Anchor> history{{model.contact_voltage[swept], state}};
   // Each row starts from the first point of the row before, so the outer
   // contact moves alone; a row that fails does not stop the next one.

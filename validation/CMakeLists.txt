@@ -6,6 +6,7 @@ if(sources)
   add_executable(tessera_validation ${sources} ${theory_sources})
   target_link_libraries(tessera_validation PRIVATE tessera_io PkgConfig::PETSC MPI::MPI_CXX
     GTest::gtest GTest::gtest_main)
+  target_include_directories(tessera_validation PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(tessera_validation PRIVATE TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(tessera_validation
     PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"

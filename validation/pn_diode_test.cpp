@@ -8,15 +8,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "io/io.hpp"
+#include "validation/common.hpp"
 
 namespace tessera {
 namespace {
 
-PetscSession& petsc() {
-  static PetscSession session(nullptr, nullptr, "");
-  return session;
-}
+using validation::petsc;
 
 struct DiodePoint {
   double V, I_anode, I_cathode;

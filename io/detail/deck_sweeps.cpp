@@ -79,6 +79,10 @@ std::vector<SweepSpec> read_sweeps(TableReader& root, const DeviceSpec& device) 
     spec.hold = read_hold(sweep, contact.value_or(""), device);
     read_outer(sweep, contact.value_or(""), device, spec);
     sweep.number_into("threshold_current", spec.threshold_current, Bound::positive);
+    // How each point is solved: the coupled drift-diffusion system, or
+    // thermal equilibrium (a MOS capacitor's quasi-static gate sweep).
+    if (const auto solve = sweep.choice("solve", {"drift_diffusion", "equilibrium"}, 0))
+      spec.equilibrium = *solve == 1;
     sweep.report_key_problems();
     if (start && stop && step) check_step(sweep, *start, *stop, *step);
     if (name) check_unique_name(seen, "sweep", *name, *sweep.find("name"), root.problems());

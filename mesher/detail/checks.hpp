@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The individual checks behind verify_mesh, over precomputed topology.
+#include <algorithm>
 #include <vector>
 
 #include "mesher/detail/topology.hpp"
@@ -13,14 +14,22 @@ struct RegionCouplings {
   EdgeTable edges;
   std::vector<double> edge_length;
   std::vector<std::vector<double>> area;  ///< [region][edge], µm^2
+  std::vector<std::vector<double>> area_scale;  ///< [region][edge]: Σ |parts|, µm^2
+  /// Below zero by more than rounding: the tolerance is relative to the
+  /// larger of the squared edge length and the magnitude of the parts.
+  bool negative(size_t region, size_t edge) const {
+    return area[region][edge] < -kTolerance * std::max(edge_length[edge] * edge_length[edge],
+                                                       area_scale[region][edge]);
+  }
+  bool positive(size_t region, size_t edge) const {
+    return area[region][edge] > kTolerance * std::max(edge_length[edge] * edge_length[edge],
+                                                      area_scale[region][edge]);
+  }
+  static constexpr double kTolerance = 1e-9;
 };
 
 RegionCouplings region_couplings(const Mesh& mesh);
 
-/// A coupling counts as negative below -kCouplingTolerance * length^2 in
-/// area, since cospherical points give couplings that are zero up to
-/// rounding (DESIGN.md).
-inline constexpr double kCouplingTolerance = 1e-10;
 
 long count_non_delaunay(const Mesh& mesh, const FaceTable& faces, MeshFlags* flags);
 long count_circumcenters_outside(const Mesh& mesh, MeshFlags* flags);

@@ -16,6 +16,8 @@ namespace fs = std::filesystem;
 /// deck cannot skip it.
 const std::map<std::string, std::string> kCiOverrides{
     {"pn_diode", "--set sweep.forward.step=0.1"},
+    {"mos_cap", "--set sweep.cv.step=0.5"},
+    {"nmos_long", "--set sweep.idvg.step=1.1 --set h_x=1.0 --set sweep.idvg.outer.values=[0,-1]"},
 };
 
 TEST(EveryDeck, ChecksAndRuns) {
