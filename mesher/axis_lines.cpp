@@ -16,6 +16,8 @@ double target_spacing(double x, const AxisOptions& options) {
   double s = options.max_spacing;
   for (const AxisGrading& g : options.grading)
     s = std::min(s, g.h + (g.ratio - 1.0) * std::abs(x - g.at));
+  for (const AxisZone& z : options.zones)
+    if (x >= z.from && x <= z.to) s = std::min(s, z.max_spacing);
   return s;
 }
 
@@ -51,6 +53,10 @@ std::vector<double> axis_lines(double lo, double hi, const std::vector<double>& 
   for (double x : region_bounds) add_inside(x);
   for (double x : options.lines) add_inside(x);
   for (const AxisGrading& g : options.grading) add_inside(g.at);
+  for (const AxisZone& z : options.zones) {
+    add_inside(z.from);
+    add_inside(z.to);
+  }
   std::sort(fixed.begin(), fixed.end());
   // Merge lines closer than a relative tolerance: they are the same plane.
   const double tol = 1e-9 * std::max(1.0, hi - lo);

@@ -63,10 +63,18 @@ struct AxisGrading {
   double ratio = 1.2;
 };
 
+/// A finer spacing limit over the interval [from, to] of the axis (e.g.
+/// the channel), whose ends become grid lines.
+struct AxisZone {
+  double from = 0, to = 0;  ///< µm
+  double max_spacing = 0;   ///< µm, > 0
+};
+
 struct AxisOptions {
   double max_spacing = 0;          ///< µm, > 0
   std::vector<double> lines;       ///< extra explicit lines, µm
   std::vector<AxisGrading> grading;
+  std::vector<AxisZone> zones;
 };
 
 struct MesherOptions {

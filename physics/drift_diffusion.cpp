@@ -34,16 +34,22 @@ class DriftDiffusion final : public NonlinearSystem {
   std::vector<double> apply_update(const std::vector<double>& x,
                                    const std::vector<double>& dx) const override {
     // One factor for the whole step bounds the potential change; densities
-    // then follow the step, compressed exponentially below a tenth of
-    // their value so they stay positive (C1 at the switch).
+    // then follow the step, but their ratio s = new/old is compressed
+    // outside [1/10, 10] — exponentially below (they stay positive),
+    // logarithmically above (a far-off first iterate cannot blow them up)
+    // — with the value and slope continuous at the switches, so that near
+    // the solution the step is Newton's own.
     const double big = detail::max_abs(dx, 0, N_);
     const double lambda = std::min(1.0, kMaxPsiStepVt * m_.Vt / std::max(big, 1e-300));
     std::vector<double> y(x);
     for (int i = 0; i < N_; ++i) y[i] += lambda * dx[i];
+    constexpr double low = 0.1, high = 10.0;
     for (int i = N_; i < N_ + 2 * S_; ++i) {
       const double s = 1.0 + lambda * dx[i] / x[i];
-      constexpr double tau = 0.1;
-      y[i] = s >= tau ? x[i] * s : x[i] * tau * std::exp((s - tau) / tau);
+      const double r = s < low ? low * std::exp((s - low) / low)
+                       : s > high ? high * (1.0 + std::log(s / high))
+                                  : s;
+      y[i] = x[i] * r;
     }
     return y;
   }

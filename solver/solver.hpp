@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "physics/physics.hpp"
+#include "solver/extract.hpp"
 
 namespace tessera {
 

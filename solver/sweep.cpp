@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "solver/solver.hpp"
 
@@ -25,6 +26,17 @@ std::vector<double> sweep_values(const SweepSpec& s) {
 }
 
 namespace {
+
+/// " V(a)=0.1 V(b)=0" for every contact.
+std::string format_voltages(const DeviceModel& model, const std::vector<double>& v) {
+  std::string out;
+  char buf[96];
+  for (size_t c = 0; c < model.contact_names.size(); ++c) {
+    std::snprintf(buf, sizeof buf, " V(%s)=%.4g", model.contact_names[c].c_str(), v[c]);
+    out += buf;
+  }
+  return out;
+}
 
 /// A converged state and the swept voltage it belongs to.
 struct Anchor {
@@ -86,8 +98,8 @@ class Continuation {
         continue;
       }
       h *= 0.5;
-      std::fprintf(stderr, "  step to %.6g V failed after %d iterations; halving\n", v,
-                   r.iterations);
+      std::fprintf(stderr, "  step to%s failed after %d Newton iterations; halving the step\n",
+                   format_voltages(model_, model_.contact_voltage).c_str(), r.iterations);
       if (h * span < min_step_) {
         for (size_t c = 0; c < target.size(); ++c)
           model_.contact_voltage[c] = from[c] + t * (target[c] - from[c]);
@@ -159,11 +171,7 @@ void print_point(const SweepSpec& sweep, const DeviceModel& model, const BiasPoi
     std::snprintf(buf, sizeof buf, " I(%s)=%.4e", model.contact_names[c].c_str(), point.currents[c]);
     currents += buf;
   }
-  std::string biases;
-  for (size_t c = 0; c < model.contact_names.size(); ++c) {
-    std::snprintf(buf, sizeof buf, " V(%s)=%.4g", model.contact_names[c].c_str(), point.voltages[c]);
-    biases += buf;
-  }
+  const std::string biases = format_voltages(model, point.voltages);
   std::fprintf(stderr, "sweep '%s' point %d/%zu:%s |%s A | %d Newton, %d steps, %.2f s\n",
                sweep.name.c_str(), point.index + 1, total, biases.c_str(), currents.c_str(),
                point.newton_iterations, point.continuation_steps, point.seconds);

@@ -38,6 +38,26 @@ std::vector<AxisGrading> read_grading(TableReader& axis) {
   return gradings;
 }
 
+/// zones = [{ from, to, max_spacing }]: a finer limit over an interval.
+std::vector<AxisZone> read_zones(TableReader& axis) {
+  std::vector<AxisZone> zones;
+  for (const toml::table* table : axis.table_array("zones")) {
+    TableReader reader(axis.values(), *table, axis.describe("zones"));
+    const std::optional<double> from = reader.required_number("from");
+    const std::optional<double> to = reader.required_number("to");
+    const std::optional<double> h = reader.required_number("max_spacing", Bound::positive);
+    reader.report_key_problems();
+    if (!from || !to || !h) continue;
+    if (!(*to > *from)) {
+      reader.problems().add(reader.problems().locate(*reader.find("to")),
+                            reader.describe("to") + " must be > 'from'");
+      continue;
+    }
+    zones.push_back({*from, *to, *h});
+  }
+  return zones;
+}
+
 AxisOptions read_axis(TableReader& mesh, const std::string& key) {
   AxisOptions options;
   const toml::table* table = mesh.required_subtable(key);
@@ -48,6 +68,7 @@ AxisOptions read_axis(TableReader& mesh, const std::string& key) {
   }
   options.lines = read_lines(axis);
   options.grading = read_grading(axis);
+  options.zones = read_zones(axis);
   axis.report_key_problems();
   return options;
 }
