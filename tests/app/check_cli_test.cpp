@@ -3,29 +3,16 @@
 // its file, line and column, in the output for each of tests/io/bad_decks/.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <filesystem>
-#include <fstream>
 
+#include "tests/common/bad_decks.hpp"
 #include "tests/common/run_tessera.hpp"
 
 namespace tessera {
 namespace {
 
-const std::filesystem::path kSource(TESSERA_SOURCE_DIR);
-
 std::string shell_quoted(const std::filesystem::path& path) {
   return "'" + path.string() + "'";
-}
-
-/// The "LINE:COL: message" of a bad deck's "# expect: " comment.
-std::string expectation(const std::filesystem::path& deck) {
-  std::ifstream in(deck);
-  const std::string marker = "# expect: ";
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind(marker, 0) == 0) return line.substr(marker.size());
-  }
-  return "";
 }
 
 TEST(CheckCommand, GoodDeckExitsZero) {
@@ -48,15 +35,11 @@ TEST(CheckCommand, OverridesAreApplied) {
 }
 
 TEST(CheckCommand, EachBadDeckExitsTwoWithItsMessage) {
-  std::vector<std::filesystem::path> decks;
-  for (const auto& entry : std::filesystem::directory_iterator(kSource / "tests/io/bad_decks")) {
-    if (entry.path().extension() == ".toml") decks.push_back(entry.path());
-  }
-  std::sort(decks.begin(), decks.end());
+  const std::vector<std::filesystem::path> decks = test::bad_decks();
   ASSERT_GE(decks.size(), 15u);
   for (const std::filesystem::path& deck : decks) {
     SCOPED_TRACE(deck.filename().string());
-    const std::string expected = expectation(deck);
+    const std::string expected = test::expectation(deck);
     ASSERT_FALSE(expected.empty()) << "no '# expect: ' line";
     const test::CommandResult result = test::run_tessera("check " + shell_quoted(deck));
     EXPECT_EQ(result.status, 2) << result.output;

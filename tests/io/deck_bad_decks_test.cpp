@@ -3,36 +3,16 @@
 // "# expect: LINE:COL: message" comment, the one problem load_deck must report.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <filesystem>
-#include <fstream>
 
 #include "io/io.hpp"
+#include "tests/common/bad_decks.hpp"
 
 namespace tessera {
 namespace {
 
-const std::filesystem::path kBadDecks =
-    std::filesystem::path(TESSERA_SOURCE_DIR) / "tests/io/bad_decks";
-
-std::vector<std::filesystem::path> bad_decks() {
-  std::vector<std::filesystem::path> decks;
-  for (const auto& entry : std::filesystem::directory_iterator(kBadDecks)) {
-    if (entry.path().extension() == ".toml") decks.push_back(entry.path());
-  }
-  std::sort(decks.begin(), decks.end());
-  return decks;
-}
-
-/// The "LINE:COL: message" of the deck's "# expect: " comment, or "".
-std::string expectation(const std::filesystem::path& deck) {
-  std::ifstream in(deck);
-  const std::string marker = "# expect: ";
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind(marker, 0) == 0) return line.substr(marker.size());
-  }
-  return "";
-}
+using test::bad_decks;
+using test::expectation;
 
 TEST(BadDecks, ThereAreAtLeastFifteen) {
   EXPECT_GE(bad_decks().size(), 15u);

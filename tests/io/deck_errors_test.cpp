@@ -4,12 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 
 #include "io/io.hpp"
+#include "tests/common/deck_testing.hpp"
 
 namespace tessera {
 namespace {
+
+using test::expect_problem;
+using test::problems_of;
+using test::with;
+using test::write_deck;
 
 // A small valid deck; each test changes one thing in it.
 const std::string kValidDeck = R"(# line 1
@@ -53,45 +58,6 @@ start = 0
 stop = 0.5
 step = 0.1
 )";
-
-/// `text` with its first `from` replaced by `to`.
-std::string with(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "test deck lacks: " << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
-std::string write_deck(const std::string& text) {
-  static int counter = 0;
-  const std::string path =
-      ::testing::TempDir() + "deck_errors_" + std::to_string(++counter) + ".toml";
-  std::ofstream(path) << text;
-  return path;
-}
-
-/// The problems of a deck, with the deck's path stripped ("LINE:COL: message").
-std::vector<std::string> problems_of(const std::string& text,
-                                     const std::vector<std::string>& overrides = {}) {
-  const std::string path = write_deck(text);
-  std::vector<std::string> problems;
-  try {
-    load_deck(path, overrides);
-  } catch (const DeckError& error) {
-    for (const std::string& problem : error.problems) {
-      problems.push_back(problem.rfind(path + ":", 0) == 0 ? problem.substr(path.size() + 1)
-                                                           : problem);
-    }
-  }
-  return problems;
-}
-
-/// Expects exactly one problem, equal to `expected`.
-void expect_problem(const std::string& text, const std::string& expected) {
-  const std::vector<std::string> problems = problems_of(text);
-  ASSERT_EQ(problems.size(), 1u) << ::testing::PrintToString(problems);
-  EXPECT_EQ(problems[0], expected);
-}
 
 TEST(DeckErrors, ValidDeckLoads) {
   const Deck deck = load_deck(write_deck(kValidDeck));

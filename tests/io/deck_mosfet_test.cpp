@@ -5,12 +5,17 @@
 // mistake gives its message at its place.
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 #include "io/io.hpp"
+#include "tests/common/deck_testing.hpp"
 
 namespace tessera {
 namespace {
+
+using test::expect_problem;
+using test::load;
+using test::problems_of;
+using test::with;
+using test::write_deck;
 
 // A small MOSFET: a p-type silicon block under a gate oxide, source and
 // drain on the silicon top beside the oxide. Each test changes one thing.
@@ -60,47 +65,6 @@ start = 0
 stop = 1
 step = 0.25
 )";
-
-/// `text` with its first `from` replaced by `to`.
-std::string with(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "test deck lacks: " << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
-std::string write_deck(const std::string& text) {
-  static int counter = 0;
-  const std::string path =
-      ::testing::TempDir() + "deck_mosfet_" + std::to_string(++counter) + ".toml";
-  std::ofstream(path) << text;
-  return path;
-}
-
-Deck load(const std::string& text) {
-  return load_deck(write_deck(text));
-}
-
-/// The problems of a deck, each "LINE:COL: message".
-std::vector<std::string> problems_of(const std::string& text) {
-  const std::string path = write_deck(text);
-  std::vector<std::string> problems;
-  try {
-    load_deck(path);
-  } catch (const DeckError& error) {
-    for (const std::string& problem : error.problems) {
-      problems.push_back(problem.rfind(path + ":", 0) == 0 ? problem.substr(path.size() + 1)
-                                                           : problem);
-    }
-  }
-  return problems;
-}
-
-void expect_problem(const std::string& text, const std::string& expected) {
-  const std::vector<std::string> problems = problems_of(text);
-  ASSERT_EQ(problems.size(), 1u) << ::testing::PrintToString(problems);
-  EXPECT_EQ(problems[0], expected);
-}
 
 const std::string kGateKeys = "type = \"gate\"\ngate_material = \"n+poly\"\n";
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "io/io.hpp"
+#include "tests/common/deck_testing.hpp"
 
 namespace tessera {
 namespace {
@@ -11,12 +12,7 @@ const std::string kPnDiode = std::string(TESSERA_SOURCE_DIR) + "/decks/pn_diode.
 
 /// The problems load_deck reports for the pn diode with `overrides`.
 std::vector<std::string> problems_with(const std::vector<std::string>& overrides) {
-  try {
-    load_deck(kPnDiode, overrides);
-  } catch (const DeckError& error) {
-    return error.problems;
-  }
-  return {};
+  return test::deck_problems(kPnDiode, overrides);
 }
 
 TEST(DeckOverrides, BareNameSetsAParameterAndExpressionsFollow) {
