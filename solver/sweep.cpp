@@ -78,6 +78,7 @@ class Continuation {
     double span = 0;
     for (size_t c = 0; c < target.size(); ++c) span = std::max(span, std::abs(target[c] - from[c]));
     double t = 0, h = 1;
+    bool failed_last = false;
     point.continuation_steps = 0;
     while (t < 1) {
       const double t_try = std::min(1.0, t + h);
@@ -94,10 +95,14 @@ class Continuation {
         if (history.size() > 2) history.erase(history.begin());
         point.newton_iterations = r.iterations;
         point.currents = r.currents;
-        if (r.iterations <= 4) h *= 2;
+        // Grow after easy steps, but not right after a failure: the step
+        // that just worked is near the largest that works.
+        if (r.iterations <= 4 && !failed_last) h *= 2;
+        failed_last = false;
         continue;
       }
       h *= 0.5;
+      failed_last = true;
       std::fprintf(stderr, "  step to%s failed after %d Newton iterations; halving the step\n",
                    format_voltages(model_, model_.contact_voltage).c_str(), r.iterations);
       if (h * span < min_step_) {

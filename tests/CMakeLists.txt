@@ -16,7 +16,7 @@ function(tessera_test_folder folder)
   add_dependencies(${target} tessera)
   gtest_discover_tests(${target}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1"
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
