@@ -59,6 +59,12 @@ class LongChannel : public ::testing::Test {
                           imbalance_ = std::max(imbalance_, std::abs(sum) / std::max(1e-6 * largest, floor));
                         });
   }
+  // The checks, run from one test: ctest runs each test case in its own
+  // process, and the sweep behind them takes minutes.
+  static void drain_current_within_three_percent();
+  static void swing_within_one_millivolt_per_decade();
+  static void threshold_within_ten_millivolts();
+  static void currents_conserve_charge();
   static validation::Prepared* run_;
   static SweepResult result_;
   static std::map<double, Curve> curves_;
@@ -69,7 +75,7 @@ SweepResult LongChannel::result_;
 std::map<double, Curve> LongChannel::curves_;
 double LongChannel::imbalance_ = 0;
 
-TEST_F(LongChannel, DrainCurrentWithinThreePercentOfPaoSah) {
+void LongChannel::drain_current_within_three_percent() {
   ASSERT_TRUE(result_.completed);
   ASSERT_EQ(curves_.size(), 3u);
   for (const auto& [vb, c] : curves_) {
@@ -88,7 +94,7 @@ TEST_F(LongChannel, DrainCurrentWithinThreePercentOfPaoSah) {
   }
 }
 
-TEST_F(LongChannel, SubthresholdSwingWithinOneMillivoltPerDecade) {
+void LongChannel::swing_within_one_millivolt_per_decade() {
   for (const auto& [vb, c] : curves_) {
     // The same rule on both curves: the steepest pair of samples with
     // currents between 1e-15 A and 1e-9 A.
@@ -100,7 +106,7 @@ TEST_F(LongChannel, SubthresholdSwingWithinOneMillivoltPerDecade) {
   }
 }
 
-TEST_F(LongChannel, ThresholdWithinTenMillivoltsAtEveryBodyBias) {
+void LongChannel::threshold_within_ten_millivolts() {
   const double vd = run_->deck.device.parameters.at("Vd");
   for (const auto& [vb, c] : curves_) {
     const auto vt_sim = threshold_max_gm(c.vg, c.id_sim, vd);
@@ -114,9 +120,28 @@ TEST_F(LongChannel, ThresholdWithinTenMillivoltsAtEveryBodyBias) {
 // Σ I = 0 within 1e-6 of the largest current at every point, or within
 // the rounding floor of the contact fluxes (64 eps times the sum of their
 // magnitudes), which sets the limit in deep subthreshold.
-TEST_F(LongChannel, TerminalCurrentsConserveCharge) {
+void LongChannel::currents_conserve_charge() {
   std::printf("largest |sum I| / max(1e-6 max|I|, rounding floor): %.2e\n", imbalance_);
   EXPECT_LE(imbalance_, 1.0);
+}
+
+TEST_F(LongChannel, MatchesPaoSahAtThreeBodyBiases) {
+  {
+    SCOPED_TRACE("drain current within 3% of Pao-Sah");
+    drain_current_within_three_percent();
+  }
+  {
+    SCOPED_TRACE("subthreshold swing within 1 mV/dec");
+    swing_within_one_millivolt_per_decade();
+  }
+  {
+    SCOPED_TRACE("threshold within 10 mV");
+    threshold_within_ten_millivolts();
+  }
+  {
+    SCOPED_TRACE("terminal currents conserve charge");
+    currents_conserve_charge();
+  }
 }
 
 }  // namespace
