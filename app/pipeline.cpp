@@ -52,8 +52,8 @@ void prepare_output_dir(const fs::path& dir, bool overwrite, bool resume) {
     if (is_result(entry.path())) results.push_back(entry.path());
   if (results.empty() || resume) return;
   if (!overwrite)
-    throw InputError(dir.string() +
-                     ": already holds results (e.g. " + results.front().filename().string() +
+    throw InputError(dir.string() + ": already holds results (e.g. " +
+                     results.front().filename().string() +
                      "); pass --overwrite to replace them or --resume to continue");
   for (const fs::path& p : results) fs::remove_all(p);
 }

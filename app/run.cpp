@@ -4,8 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "app/commands.hpp"
@@ -68,7 +68,8 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
   if (resume) {
     saved = read_resume_state(dir / "state");
     if (saved.fingerprint != fingerprint)
-      throw InputError(dir.string() + ": the deck or its --set values changed since this run "
+      throw InputError(dir.string() +
+                       ": the deck or its --set values changed since this run "
                        "started; rerun with --overwrite");
   }
   prepare_output_dir(dir, overwrite, resume);
@@ -129,9 +130,11 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
     } catch (const Interrupted&) {
       interrupted = true;
       summary.result.name = sweep.name;
-      for (const StoredPoint& p : recorder.stored().points) summary.result.points.push_back(p.point);
+      for (const StoredPoint& p : recorder.stored().points)
+        summary.result.points.push_back(p.point);
     }
-    if (!interrupted) write_resume_state(dir / "state", {fingerprint, static_cast<int>(i) + 1, 0, {}, {}});
+    if (!interrupted)
+      write_resume_state(dir / "state", {fingerprint, static_cast<int>(i) + 1, 0, {}, {}});
     summary.figures = recorder.figures(summary.result);
     all_converged = all_converged && summary.result.completed;
     summaries.push_back(std::move(summary));

@@ -102,7 +102,8 @@ std::map<std::string, double> SweepRecorder::figures(const SweepResult& result) 
       put(out, std::string("vth_constant_current_V") + suffix, vth_cc);
     }
     if (vth)
-      put(out, std::string("swing_mV_per_dec") + suffix, subthreshold_swing_below(c.first, c.second, *vth));
+      put(out, std::string("swing_mV_per_dec") + suffix,
+          subthreshold_swing_below(c.first, c.second, *vth));
     const std::optional<double> for_dibl = sweep_.threshold_current > 0 ? vth_cc : vth;
     if (for_dibl) thresholds.push_back({vd, *for_dibl});
     put(out, std::string("i_on_A") + suffix, on_current(c.first, c.second));
@@ -110,8 +111,8 @@ std::map<std::string, double> SweepRecorder::figures(const SweepResult& result) 
   }
   if (thresholds.size() >= 2)
     put(out, "dibl_mV_per_V",
-        dibl_mv_per_v(thresholds.front().second, thresholds.front().first,
-                      thresholds.back().second, thresholds.back().first));
+        dibl_mv_per_v(thresholds.front().second, thresholds.front().first, thresholds.back().second,
+                      thresholds.back().first));
   return out;
 }
 

@@ -113,7 +113,8 @@ void DeviceSpec::validate() const {
                             boxes_touch(c.box, regions[i].box, 1e-9));
     if (!touches)
       throw GeometryError("contact '" + c.name + "' touches no " +
-                          (c.kind == ContactKind::gate ? "insulator" : "semiconductor") + " region");
+                          (c.kind == ContactKind::gate ? "insulator" : "semiconductor") +
+                          " region");
   }
   for (const InterfaceCharge& q : interface_charges)
     for (const std::string& r : {q.region_a, q.region_b})

@@ -61,15 +61,15 @@ struct CarrierParams {
   CaugheyThomasParams caughey_thomas;
   LombardiParams lombardi;
   CanaliParams canali;
-  double tau_srh = 1e-7;     ///< SRH lifetime (maximum, if doping dependent), s
-  double srh_nref = 5e16;    ///< tau = tau_srh / (1 + N/srh_nref) when doping dependent, cm^-3
-  double auger = 0;          ///< Auger coefficient, cm^6/s
+  double tau_srh = 1e-7;   ///< SRH lifetime (maximum, if doping dependent), s
+  double srh_nref = 5e16;  ///< tau = tau_srh / (1 + N/srh_nref) when doping dependent, cm^-3
+  double auger = 0;        ///< Auger coefficient, cm^6/s
 };
 
 /// Band-gap narrowing of Slotboom & de Graaff, Solid-State Electron. 19
 /// (1976) 857: dEg = E0 [ln(N/Nref) + sqrt(ln(N/Nref)^2 + C)].
 struct SlotboomParams {
-  double E0 = 6.92e-3;  ///< eV
+  double E0 = 6.92e-3;   ///< eV
   double Nref = 1.3e17;  ///< cm^-3
   double C = 0.5;
 };
@@ -81,9 +81,9 @@ struct Material {
   MaterialKind kind = MaterialKind::semiconductor;
   double permittivity = 1;  ///< relative
   // Semiconductor band parameters, at the device temperature.
-  double band_gap = 0;  ///< eV
-  double Nc = 0;        ///< cm^-3
-  double Nv = 0;        ///< cm^-3
+  double band_gap = 0;       ///< eV
+  double Nc = 0;             ///< cm^-3
+  double Nv = 0;             ///< cm^-3
   std::optional<double> ni;  ///< cm^-3; when absent, sqrt(Nc Nv) exp(-Eg / 2kT)
   double trap_level = 0;     ///< SRH trap energy above midgap level, eV
   double affinity = 0;       ///< electron affinity, eV (sets gate work-function differences)

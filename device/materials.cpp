@@ -62,7 +62,9 @@ double poly_work_function(const Material& semiconductor, bool n_type) {
   return semiconductor.affinity + (n_type ? 0.0 : semiconductor.band_gap);
 }
 
-bool is_known_material(const std::string& name) { return name == "Si" || name == "SiO2"; }
+bool is_known_material(const std::string& name) {
+  return name == "Si" || name == "SiO2";
+}
 
 Material material_defaults(const std::string& name) {
   if (name == "Si") return silicon();

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "discretization/discretization.hpp"
 #include "discretization/detail/interfaces.hpp"
+#include "discretization/discretization.hpp"
 #include "mesher/detail/topology.hpp"
 
 namespace tessera {
@@ -13,8 +13,8 @@ namespace tessera {
 namespace {
 
 struct RegionAccumulator {
-  std::vector<double> node_volume;    // per global node
-  std::vector<double> edge_area;      // per global edge
+  std::vector<double> node_volume;  // per global node
+  std::vector<double> edge_area;    // per global edge
   std::vector<char> node_used, edge_used;
 };
 
@@ -61,8 +61,8 @@ BoxMesh build_box_mesh(const Mesh& mesh) {
       a.edge_used.assign(box.edges.size(), 0);
     }
     const Tet& k = mesh.tets[t];
-    const VoronoiPieces pieces =
-        voronoi_pieces({mesh.points[k[0]], mesh.points[k[1]], mesh.points[k[2]], mesh.points[k[3]]});
+    const VoronoiPieces pieces = voronoi_pieces(
+        {mesh.points[k[0]], mesh.points[k[1]], mesh.points[k[2]], mesh.points[k[3]]});
     for (int v = 0; v < 4; ++v) {
       a.node_volume[k[v]] += pieces.vertex_volume[v];
       a.node_used[k[v]] = 1;
@@ -77,7 +77,8 @@ BoxMesh build_box_mesh(const Mesh& mesh) {
     if (acc[r].node_used.empty()) continue;
     box.parts.push_back(finish_part(mesh, static_cast<int>(r), acc[r], box.edge_length));
     const RegionPart& part = box.parts.back();
-    for (size_t i = 0; i < part.nodes.size(); ++i) box.node_volume[part.nodes[i]] += part.node_volume[i];
+    for (size_t i = 0; i < part.nodes.size(); ++i)
+      box.node_volume[part.nodes[i]] += part.node_volume[i];
   }
   for (const MeshContact& c : mesh.contacts) box.contacts.push_back({c.name, c.nodes});
   box.interfaces = detail::build_interfaces(mesh);

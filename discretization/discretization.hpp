@@ -20,10 +20,10 @@ struct RegionPart {
   int region = -1;  ///< index into Mesh::regions
   std::string name;
   std::string material;
-  std::vector<int> nodes;              ///< global node indices, sorted
-  std::vector<double> node_volume;     ///< µm^3, parallel to nodes
-  std::vector<int> edges;              ///< global edge indices, sorted
-  std::vector<double> edge_coupling;   ///< µm, parallel to edges (may be < 0 on a bad mesh)
+  std::vector<int> nodes;             ///< global node indices, sorted
+  std::vector<double> node_volume;    ///< µm^3, parallel to nodes
+  std::vector<int> edges;             ///< global edge indices, sorted
+  std::vector<double> edge_coupling;  ///< µm, parallel to edges (may be < 0 on a bad mesh)
 };
 
 /// The surface between two regions, with each node's share of its area
@@ -31,9 +31,9 @@ struct RegionPart {
 /// charges and surface terms.
 struct BoxInterface {
   std::array<int, 2> regions{-1, -1};  ///< mesh region indices, first < second
-  std::vector<int> nodes;               ///< sorted
-  std::vector<double> node_area;        ///< µm^2, parallel to nodes
-  std::vector<Vec3> node_normal;        ///< unit, area-weighted, from regions[0] toward regions[1]
+  std::vector<int> nodes;              ///< sorted
+  std::vector<double> node_area;       ///< µm^2, parallel to nodes
+  std::vector<Vec3> node_normal;       ///< unit, area-weighted, from regions[0] toward regions[1]
 };
 
 struct BoxContact {

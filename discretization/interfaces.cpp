@@ -15,11 +15,13 @@ double cotangent(const Vec3& apex, const Vec3& p, const Vec3& q) {
   const Vec3 u{p[0] - apex[0], p[1] - apex[1], p[2] - apex[2]};
   const Vec3 w{q[0] - apex[0], q[1] - apex[1], q[2] - apex[2]};
   const Vec3 c{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-  return (u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) / std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+  return (u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) /
+         std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
 }
 
 double length2(const Vec3& a, const Vec3& b) {
-  return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+  return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+         (a[2] - b[2]) * (a[2] - b[2]);
 }
 
 }  // namespace
@@ -42,7 +44,8 @@ std::vector<BoxInterface> build_interfaces(const Mesh& mesh) {
     const std::array<int, 2> key{std::min(mesh.tet_region[t0], mesh.tet_region[t1]),
                                  std::max(mesh.tet_region[t0], mesh.tet_region[t1])};
     const Tri& tri = faces.faces[f];
-    const auto s = voronoi_area_shares(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]);
+    const auto s =
+        voronoi_area_shares(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]);
     for (int k = 0; k < 3; ++k) shares[key][tri[k]] += s[k];
     // Area vector of the triangle, turned to point away from regions[0].
     const Vec3 &a = mesh.points[tri[0]], &b = mesh.points[tri[1]], &c = mesh.points[tri[2]];
@@ -52,7 +55,8 @@ std::vector<BoxInterface> build_interfaces(const Mesh& mesh) {
     const int t_first = mesh.tet_region[t0] == key[0] ? t0 : t1;
     const int local = faces.local[f][t_first == t0 ? 0 : 1];
     const Vec3& inside = mesh.points[mesh.tets[t_first][local]];
-    const double side = n[0] * (inside[0] - a[0]) + n[1] * (inside[1] - a[1]) + n[2] * (inside[2] - a[2]);
+    const double side =
+        n[0] * (inside[0] - a[0]) + n[1] * (inside[1] - a[1]) + n[2] * (inside[2] - a[2]);
     if (side > 0) n = {-n[0], -n[1], -n[2]};
     for (int k = 0; k < 3; ++k)
       for (int d = 0; d < 3; ++d) normals[key][tri[k]][d] += n[d];

@@ -118,9 +118,9 @@ namespace tessera {
 /// What `tessera run --resume` needs to continue: written after each
 /// converged point (atomically, by rename) to DIR/state.
 struct ResumeState {
-  std::string fingerprint;  ///< of the deck text and overrides; resume refuses a changed deck
-  int sweep = 0;            ///< index of the sweep in progress
-  int next_point = 0;       ///< first requested point not yet done in that sweep
+  std::string fingerprint;       ///< of the deck text and overrides; resume refuses a changed deck
+  int sweep = 0;                 ///< index of the sweep in progress
+  int next_point = 0;            ///< first requested point not yet done in that sweep
   std::vector<double> voltages;  ///< contact voltages of the saved state
   std::vector<double> state;     ///< the converged unknowns
 };
@@ -137,6 +137,7 @@ struct CurveTable {
 CurveTable read_curve_csv(const std::filesystem::path& path);
 
 /// A stable fingerprint (hex) of a deck file's bytes and its overrides.
-std::string deck_fingerprint(const std::string& deck_path, const std::vector<std::string>& overrides);
+std::string deck_fingerprint(const std::string& deck_path,
+                             const std::vector<std::string>& overrides);
 
 }  // namespace tessera

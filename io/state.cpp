@@ -30,7 +30,8 @@ std::string bytes_of(const std::vector<double>& v) {
 
 }  // namespace
 
-std::string deck_fingerprint(const std::string& deck_path, const std::vector<std::string>& overrides) {
+std::string deck_fingerprint(const std::string& deck_path,
+                             const std::vector<std::string>& overrides) {
   std::ifstream in(deck_path, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
@@ -45,7 +46,8 @@ void write_resume_state(const std::filesystem::path& path, const ResumeState& s)
   std::ostringstream out;
   out << kMagic << "\n"
       << s.fingerprint << "\n"
-      << s.sweep << " " << s.next_point << " " << s.voltages.size() << " " << s.state.size() << "\n";
+      << s.sweep << " " << s.next_point << " " << s.voltages.size() << " " << s.state.size()
+      << "\n";
   write_file_atomically(path, out.str() + bytes_of(s.voltages) + bytes_of(s.state));
 }
 
@@ -67,8 +69,10 @@ ResumeState read_resume_state(const std::filesystem::path& path) {
   if (!(c >> s.sweep >> s.next_point >> nv >> ns)) throw damaged("bad header");
   s.voltages.resize(nv);
   s.state.resize(ns);
-  in.read(reinterpret_cast<char*>(s.voltages.data()), static_cast<std::streamsize>(nv * sizeof(double)));
-  in.read(reinterpret_cast<char*>(s.state.data()), static_cast<std::streamsize>(ns * sizeof(double)));
+  in.read(reinterpret_cast<char*>(s.voltages.data()),
+          static_cast<std::streamsize>(nv * sizeof(double)));
+  in.read(reinterpret_cast<char*>(s.state.data()),
+          static_cast<std::streamsize>(ns * sizeof(double)));
   if (!in) throw damaged("truncated");
   return s;
 }

@@ -45,9 +45,9 @@ struct MeshContact {
 
 /// The mesh handed to discretization/. Owns its arrays; plain data.
 struct Mesh {
-  std::vector<Vec3> points;       ///< µm
-  std::vector<Tet> tets;          ///< positively oriented
-  std::vector<int> tet_region;    ///< index into regions
+  std::vector<Vec3> points;     ///< µm
+  std::vector<Tet> tets;        ///< positively oriented
+  std::vector<int> tet_region;  ///< index into regions
   std::vector<MeshRegion> regions;
   std::vector<MeshContact> contacts;
   std::optional<Plc> plc;  ///< absent for a foreign (imported) mesh
@@ -58,8 +58,8 @@ struct Mesh {
 /// Grading away from a plane: spacing `h` at `at`, growing by `ratio` per
 /// interval on both sides until the axis' max_spacing is reached.
 struct AxisGrading {
-  double at = 0;     ///< µm
-  double h = 0;      ///< µm
+  double at = 0;  ///< µm
+  double h = 0;   ///< µm
   double ratio = 1.2;
 };
 
@@ -71,8 +71,8 @@ struct AxisZone {
 };
 
 struct AxisOptions {
-  double max_spacing = 0;          ///< µm, > 0
-  std::vector<double> lines;       ///< extra explicit lines, µm
+  double max_spacing = 0;     ///< µm, > 0
+  std::vector<double> lines;  ///< extra explicit lines, µm
   std::vector<AxisGrading> grading;
   std::vector<AxisZone> zones;
 };

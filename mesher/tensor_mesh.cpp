@@ -39,8 +39,8 @@ struct GridNodes {
   int index(int i, int j, int k) const { return i + n[0] * (j + n[1] * k); }
 };
 
-void add_box_tets(const LabelledGrid& grid, const GridNodes& nodes, int i, int j, int k,
-                  int region, std::vector<Tet>& tets, std::vector<int>& tet_region) {
+void add_box_tets(const LabelledGrid& grid, const GridNodes& nodes, int i, int j, int k, int region,
+                  std::vector<Tet>& tets, std::vector<int>& tet_region) {
   static const auto corners = kuhn_corners();
   for (const auto& c : corners) {
     Tet t;
@@ -97,7 +97,9 @@ void label_contacts(const DeviceSpec& device, Mesh& mesh) {
   auto kind_of = [&](int tet) {
     return tet < 0 ? MaterialKind::conductor : device.material_of(mesh.tet_region[tet]).kind;
   };
-  auto is = [&](MaterialKind k) { return [&, k](int tet) { return tet >= 0 && kind_of(tet) == k; }; };
+  auto is = [&](MaterialKind k) {
+    return [&, k](int tet) { return tet >= 0 && kind_of(tet) == k; };
+  };
   const auto semi_boundary =
       nodes_on_boundary(mesh, faces, is(MaterialKind::semiconductor), [](int) { return true; });
   const auto gate_face = nodes_on_boundary(mesh, faces, is(MaterialKind::insulator), [&](int tet) {
@@ -142,7 +144,8 @@ Mesh build_tensor_mesh(const DeviceSpec& device, const MesherOptions& options) {
   Mesh mesh;
   mesh.plc = detail::extract_plc(detail::label_grid(device, structure_lines));
   const LabelledGrid grid = detail::label_grid(device, mesh_lines);
-  const GridNodes nodes{{static_cast<int>(mesh_lines[0].size()), static_cast<int>(mesh_lines[1].size()),
+  const GridNodes nodes{{static_cast<int>(mesh_lines[0].size()),
+                         static_cast<int>(mesh_lines[1].size()),
                          static_cast<int>(mesh_lines[2].size())}};
   mesh.points.resize(static_cast<size_t>(nodes.n[0]) * nodes.n[1] * nodes.n[2]);
   for (int k = 0; k < nodes.n[2]; ++k)

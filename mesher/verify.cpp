@@ -180,7 +180,7 @@ MeshQuality verify_mesh(const Mesh& mesh, MeshFlags* flags) {
     const size_t n = mesh.tets.size();
     *flags = MeshFlags{std::vector<unsigned char>(n, 0), std::vector<unsigned char>(n, 0),
                        std::vector<unsigned char>(n, 0), std::vector<unsigned char>(n, 0),
-                       std::vector<double>(n, 0), std::vector<double>(n, 0)};
+                       std::vector<double>(n, 0),        std::vector<double>(n, 0)};
   }
   MeshQuality q;
   const FaceTable faces = build_face_table(mesh.tets);
@@ -191,7 +191,8 @@ MeshQuality verify_mesh(const Mesh& mesh, MeshFlags* flags) {
   q.negative_couplings = count_negative_couplings(mesh, couplings, flags);
   shape_statistics(mesh, q, flags);
   if (mesh.plc) {
-    q.missing_boundary_faces = count_missing_boundary_faces(mesh, *mesh.plc, faces, couplings.edges);
+    q.missing_boundary_faces =
+        count_missing_boundary_faces(mesh, *mesh.plc, faces, couplings.edges);
     q.isolated_boundary_nodes = count_isolated_boundary_nodes(mesh, *mesh.plc, couplings);
   }
   return q;

@@ -17,7 +17,8 @@ std::vector<std::vector<int>> polygon_membership(const Mesh& mesh, const Plc& pl
   for (size_t p = 0; p < plc.polygons.size(); ++p) {
     const PolygonGeometry g = polygon_geometry(plc.polygons[p]);
     for (size_t v = 0; v < mesh.points.size(); ++v)
-      if (on_polygon(plc.polygons[p], g, mesh.points[v], tol)) member[v].push_back(static_cast<int>(p));
+      if (on_polygon(plc.polygons[p], g, mesh.points[v], tol))
+        member[v].push_back(static_cast<int>(p));
   }
   return member;
 }
@@ -28,7 +29,9 @@ std::vector<int> common(const std::vector<int>& a, const std::vector<int>& b) {
   return out;
 }
 
-int region_of(const Mesh& mesh, int tet) { return tet < 0 ? -1 : mesh.tet_region[tet]; }
+int region_of(const Mesh& mesh, int tet) {
+  return tet < 0 ? -1 : mesh.tet_region[tet];
+}
 
 /// Polygons whose area is not covered exactly by mesh faces that separate
 /// the polygon's two regions.
@@ -43,7 +46,8 @@ long count_uncovered_polygons(const Mesh& mesh, const Plc& plc, const FaceTable&
     const auto shared = common(common(member[tri[0]], member[tri[1]]), member[tri[2]]);
     if (shared.empty()) continue;
     const Vec3 &a = mesh.points[tri[0]], &b = mesh.points[tri[1]], &c = mesh.points[tri[2]];
-    const Vec3 centroid{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
+    const Vec3 centroid{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3,
+                        (a[2] + b[2] + c[2]) / 3};
     std::array<int, 2> sides{region_of(mesh, faces.tets[f][0]), region_of(mesh, faces.tets[f][1])};
     std::sort(sides.begin(), sides.end());
     for (int p : shared) {
@@ -56,7 +60,8 @@ long count_uncovered_polygons(const Mesh& mesh, const Plc& plc, const FaceTable&
   }
   long count = 0;
   for (size_t p = 0; p < plc.polygons.size(); ++p)
-    if (wrong_sides[p] || std::abs(covered[p] - geometry[p].area) > 1e-8 * geometry[p].area) ++count;
+    if (wrong_sides[p] || std::abs(covered[p] - geometry[p].area) > 1e-8 * geometry[p].area)
+      ++count;
   return count;
 }
 

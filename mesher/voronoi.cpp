@@ -17,7 +17,8 @@ double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 Vec3 circumcenter(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   const Vec3 ba = b - a, ca = c - a, da = d - a;
   const double denom = 2.0 * dot(ba, cross(ca, da));
-  const Vec3 num = norm2(ba) * cross(ca, da) + norm2(ca) * cross(da, ba) + norm2(da) * cross(ba, ca);
+  const Vec3 num =
+      norm2(ba) * cross(ca, da) + norm2(ca) * cross(da, ba) + norm2(da) * cross(ba, ca);
   return a + (1.0 / denom) * num;
 }
 

@@ -70,8 +70,10 @@ void DeviceModel::setup_nodes(const DeviceSpec& device) {
       semi_volume_cm3.push_back(semi_volume[v] * kUm * kUm * kUm);
       const Material& m = *node_material[v];
       // Scharfetter's doping dependence of the SRH lifetimes, when asked.
-      const double scale_n = options.srh_doping_dependent ? 1 + total_doping[v] / m.electrons.srh_nref : 1;
-      const double scale_p = options.srh_doping_dependent ? 1 + total_doping[v] / m.holes.srh_nref : 1;
+      const double scale_n =
+          options.srh_doping_dependent ? 1 + total_doping[v] / m.electrons.srh_nref : 1;
+      const double scale_p =
+          options.srh_doping_dependent ? 1 + total_doping[v] / m.holes.srh_nref : 1;
       semi_tau_n.push_back(m.electrons.tau_srh / scale_n);
       semi_tau_p.push_back(m.holes.tau_srh / scale_p);
       semi_n1.push_back(ni[v] * std::exp(m.trap_level / Vt));

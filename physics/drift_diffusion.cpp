@@ -16,7 +16,10 @@ namespace {
 class DriftDiffusion final : public NonlinearSystem {
  public:
   DriftDiffusion(const DeviceModel& model, Tolerances tol)
-      : m_(model), tol_(tol), N_(model.mesh.n_nodes), S_(static_cast<int>(model.semi_nodes.size())) {}
+      : m_(model),
+        tol_(tol),
+        N_(model.mesh.n_nodes),
+        S_(static_cast<int>(model.semi_nodes.size())) {}
 
   int n_unknowns() const override { return N_ + 2 * S_; }
 
@@ -46,7 +49,7 @@ class DriftDiffusion final : public NonlinearSystem {
     constexpr double low = 0.1, high = 10.0;
     for (int i = N_; i < N_ + 2 * S_; ++i) {
       const double s = 1.0 + lambda * dx[i] / x[i];
-      const double r = s < low ? low * std::exp((s - low) / low)
+      const double r = s < low    ? low * std::exp((s - low) / low)
                        : s > high ? high * (1.0 + std::log(s / high))
                                   : s;
       y[i] = x[i] * r;
@@ -54,7 +57,8 @@ class DriftDiffusion final : public NonlinearSystem {
     return y;
   }
 
-  double update_measure(const std::vector<double>& x, const std::vector<double>& dx) const override {
+  double update_measure(const std::vector<double>& x,
+                        const std::vector<double>& dx) const override {
     double m = detail::max_abs(dx, 0, N_) / tol_.psi;
     // Densities far below n_i do not matter to the potential, and the
     // linear solve resolves them only to about eps times the largest
@@ -156,7 +160,8 @@ class DriftDiffusion final : public NonlinearSystem {
     if (m_.options.srh)
       add(detail::srh_rate(n, p, m_.ni[v], m_.semi_tau_n[s], m_.semi_tau_p[s], m_.semi_n1[s],
                            m_.semi_p1[s]));
-    if (m_.options.auger) add(detail::auger_rate(n, p, m_.ni[v], m_.semi_auger_n[s], m_.semi_auger_p[s]));
+    if (m_.options.auger)
+      add(detail::auger_rate(n, p, m_.ni[v], m_.semi_auger_n[s], m_.semi_auger_p[s]));
     return total;
   }
 

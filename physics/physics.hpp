@@ -18,10 +18,12 @@
 namespace tessera {
 
 namespace constants {
-inline constexpr double q = 1.602176634e-19;         ///< C
-inline constexpr double k_B = 1.380649e-23;          ///< J/K
-inline constexpr double eps0 = 8.8541878128e-14;     ///< F/cm
-inline double thermal_voltage(double T) { return k_B * T / q; }  ///< V
+inline constexpr double q = 1.602176634e-19;      ///< C
+inline constexpr double k_B = 1.380649e-23;       ///< J/K
+inline constexpr double eps0 = 8.8541878128e-14;  ///< F/cm
+inline double thermal_voltage(double T) {
+  return k_B * T / q;
+}  ///< V
 }  // namespace constants
 
 enum class MobilityModel { constant, masetti, caughey_thomas };
@@ -97,29 +99,29 @@ struct DeviceModel {
   const BoxMesh& mesh;
   PhysicsOptions options;
   double temperature = 300;
-  double Vt = 0;                       ///< thermal voltage, V
-  std::vector<double> net_doping;      ///< cm^-3 per node (semiconductor nodes)
-  std::vector<double> total_doping;    ///< cm^-3 per node
-  std::vector<double> ni;              ///< cm^-3 per node (0 off semiconductor)
-  std::vector<int> semi_index;         ///< node -> semiconductor unknown slot or -1
-  std::vector<int> semi_nodes;         ///< slot -> node
-  std::vector<double> contact_voltage; ///< V, per contact
+  double Vt = 0;                        ///< thermal voltage, V
+  std::vector<double> net_doping;       ///< cm^-3 per node (semiconductor nodes)
+  std::vector<double> total_doping;     ///< cm^-3 per node
+  std::vector<double> ni;               ///< cm^-3 per node (0 off semiconductor)
+  std::vector<int> semi_index;          ///< node -> semiconductor unknown slot or -1
+  std::vector<int> semi_nodes;          ///< slot -> node
+  std::vector<double> contact_voltage;  ///< V, per contact
   std::vector<std::vector<int>> contact_nodes;
-  std::vector<int> node_contact;       ///< node -> contact index or -1
+  std::vector<int> node_contact;  ///< node -> contact index or -1
   std::vector<std::string> contact_names;
   std::vector<ContactKind> contact_kind;
   /// Gates: Φm - Φi, the work-function difference to the reference
   /// semiconductor's intrinsic level, so that ψ = V - gate_offset there.
   std::vector<double> gate_offset;
-  std::vector<double> semi_volume_cm3;  ///< per semiconductor slot
+  std::vector<double> semi_volume_cm3;    ///< per semiconductor slot
   std::vector<double> node_fixed_charge;  ///< C per node, from interface charges
 
   /// Per edge of the semiconductor parts: node pair and ε-weighted data.
   struct Edge {
-    int a, b;          ///< global nodes
-    double coupling;   ///< cm (area/length), this region's piece
-    double mu_n, mu_p; ///< low-field bulk mobility, cm^2/(V s)
-    double length;     ///< cm
+    int a, b;             ///< global nodes
+    double coupling;      ///< cm (area/length), this region's piece
+    double mu_n, mu_p;    ///< low-field bulk mobility, cm^2/(V s)
+    double length;        ///< cm
     double total_doping;  ///< mean of the end nodes, cm^-3
     const Material* material;
   };
@@ -130,7 +132,7 @@ struct DeviceModel {
   };
   std::vector<PoissonEdge> poisson_edges;
   std::vector<double> semi_tau_n, semi_tau_p, semi_n1, semi_p1;  ///< per slot
-  std::vector<double> semi_auger_n, semi_auger_p;  ///< per slot, cm^6/s (0 when off)
+  std::vector<double> semi_auger_n, semi_auger_p;                ///< per slot, cm^6/s (0 when off)
 
   /// The field normal to the nearest semiconductor/insulator interface, for
   /// surface mobility: per slot the unit normal of that interface (zero if
@@ -180,7 +182,7 @@ FieldView split_state(const DeviceModel& model, const std::vector<double>& x);
 
 // Material models, exposed for tests and reports.
 double mobility(MobilityModel model, const CarrierParams& params, double total_doping);
-double bernoulli(double x);        ///< x / (e^x - 1)
+double bernoulli(double x);  ///< x / (e^x - 1)
 double bernoulli_derivative(double x);
 double intrinsic_density(const Material& m, double T);
 

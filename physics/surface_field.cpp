@@ -55,7 +55,8 @@ void nearest_interface_normals(const DeviceSpec& device, DeviceModel& m,
 }
 
 /// ∇ψ ≈ G⁻¹ Σ_j w_j d_j (ψ_j - ψ_i), G = Σ_j w_j d_j d_jᵀ, w_j = 1/|d_j|².
-void gradient_stencils(DeviceModel& m, const std::vector<std::vector<std::pair<int, double>>>& adj) {
+void gradient_stencils(DeviceModel& m,
+                       const std::vector<std::vector<std::pair<int, double>>>& adj) {
   const int S = static_cast<int>(m.semi_nodes.size());
   m.gradient_start.assign(1, 0);
   m.gradient_node.clear();

@@ -92,8 +92,7 @@ struct LinearSolver::Impl {
     if (VecDuplicate(b, &r) || VecDuplicate(b, &d)) return false;
     bool ok = true;
     for (int step = 0; step < kRefinementSteps && ok; ++step) {
-      ok = !MatMult(A, x, r) && !VecAYPX(r, -1.0, b) && !KSPSolve(ksp, r, d) &&
-           !VecAXPY(x, 1.0, d);
+      ok = !MatMult(A, x, r) && !VecAYPX(r, -1.0, b) && !KSPSolve(ksp, r, d) && !VecAXPY(x, 1.0, d);
     }
     VecDestroy(&r);
     VecDestroy(&d);
@@ -129,7 +128,8 @@ LinearSolver::~LinearSolver() {
 
 bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {
   const Csr m = compress(assembly, impl_->n);
-  const bool same_pattern = impl_->A && m.row_start == impl_->pattern_rows && m.cols == impl_->pattern_cols;
+  const bool same_pattern =
+      impl_->A && m.row_start == impl_->pattern_rows && m.cols == impl_->pattern_cols;
   if (same_pattern)
     impl_->update_values(m);
   else

@@ -57,12 +57,13 @@ NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
       for (double i : now) largest = std::max(largest, std::abs(i));
       double sum = 0;
       for (double i : now) sum += i;
-      std::fprintf(stderr,
-                   "    newton %2d  update %.3e (tolerance units)  currents %s  max|I| %.4e A  sum(I) %.2e A"
-                   "  (assembly %.3f s, linear solve %.3f s)\n",
-                   it, result.last_update, settled ? "settled" : "moving", largest, sum,
-                   std::chrono::duration<double>(tb - ta).count(),
-                   std::chrono::duration<double>(tc - tb).count());
+      std::fprintf(
+          stderr,
+          "    newton %2d  update %.3e (tolerance units)  currents %s  max|I| %.4e A  sum(I) %.2e A"
+          "  (assembly %.3f s, linear solve %.3f s)\n",
+          it, result.last_update, settled ? "settled" : "moving", largest, sum,
+          std::chrono::duration<double>(tb - ta).count(),
+          std::chrono::duration<double>(tc - tb).count());
     }
     if (result.last_update <= 1.0 && settled) {
       result.converged = true;

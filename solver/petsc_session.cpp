@@ -17,6 +17,8 @@ PetscSession::PetscSession(int* argc, char*** argv, const std::string& options) 
     throw InputError("solver.petsc_options: PETSc rejected '" + options + "'");
 }
 
-PetscSession::~PetscSession() { PetscFinalize(); }
+PetscSession::~PetscSession() {
+  PetscFinalize();
+}
 
 }  // namespace tessera

@@ -53,7 +53,7 @@ NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
 
 struct SweepSpec {
   std::string name;
-  std::string contact;  ///< swept contact
+  std::string contact;                   ///< swept contact
   double start = 0, stop = 0, step = 0;  ///< V; requested points start, start+step, ..., stop
   double min_step = 1e-4;                ///< V, smallest continuation step before giving up
   std::map<std::string, double> hold;    ///< other contacts' voltages (default 0)
@@ -71,11 +71,11 @@ struct SweepSpec {
 
 /// One converged, requested bias point.
 struct BiasPoint {
-  int index = 0;                     ///< position in the requested list
-  std::vector<double> voltages;      ///< per contact, V
-  std::vector<double> currents;      ///< per contact, A
-  int newton_iterations = 0;         ///< at the requested bias
-  int continuation_steps = 0;        ///< solves needed to reach it, >= 1
+  int index = 0;                 ///< position in the requested list
+  std::vector<double> voltages;  ///< per contact, V
+  std::vector<double> currents;  ///< per contact, A
+  int newton_iterations = 0;     ///< at the requested bias
+  int continuation_steps = 0;    ///< solves needed to reach it, >= 1
   double seconds = 0;
 };
 
@@ -107,7 +107,7 @@ SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, std::vector<do
 
 /// Equilibrium: Poisson with Boltzmann carriers, then the coupled system.
 /// Returns false if either did not converge.
-bool solve_equilibrium(DeviceModel& model, std::vector<double>& state,
-                       const SolverOptions& options, NewtonResult* coupled = nullptr);
+bool solve_equilibrium(DeviceModel& model, std::vector<double>& state, const SolverOptions& options,
+                       NewtonResult* coupled = nullptr);
 
 }  // namespace tessera

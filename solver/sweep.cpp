@@ -150,12 +150,14 @@ std::vector<PlannedPoint> plan_points(const DeviceModel& model, const SweepSpec&
   std::vector<double> base(model.contact_names.size(), 0.0);
   for (const auto& [name, value] : sweep.hold) {
     const int c = model.contact_index(name);
-    if (c < 0) throw InputError("sweep '" + sweep.name + "': hold names unknown contact '" + name + "'");
+    if (c < 0)
+      throw InputError("sweep '" + sweep.name + "': hold names unknown contact '" + name + "'");
     base[c] = value;
   }
   const int outer = sweep.outer_contact.empty() ? -1 : model.contact_index(sweep.outer_contact);
   if (!sweep.outer_contact.empty() && outer < 0)
-    throw InputError("sweep '" + sweep.name + "': unknown outer contact '" + sweep.outer_contact + "'");
+    throw InputError("sweep '" + sweep.name + "': unknown outer contact '" + sweep.outer_contact +
+                     "'");
   const std::vector<double> rows = outer < 0 ? std::vector<double>{0.0} : sweep.outer_values;
   std::vector<PlannedPoint> plan;
   for (size_t r = 0; r < rows.size(); ++r)
@@ -173,7 +175,8 @@ void print_point(const SweepSpec& sweep, const DeviceModel& model, const BiasPoi
   std::string currents;
   char buf[96];
   for (size_t c = 0; c < model.contact_names.size(); ++c) {
-    std::snprintf(buf, sizeof buf, " I(%s)=%.4e", model.contact_names[c].c_str(), point.currents[c]);
+    std::snprintf(buf, sizeof buf, " I(%s)=%.4e", model.contact_names[c].c_str(),
+                  point.currents[c]);
     currents += buf;
   }
   const std::string biases = format_voltages(model, point.voltages);
@@ -185,10 +188,12 @@ void print_point(const SweepSpec& sweep, const DeviceModel& model, const BiasPoi
 }  // namespace
 
 SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, std::vector<double>& state,
-                      const SolverOptions& options, const PointCallback& on_point, int first_point) {
+                      const SolverOptions& options, const PointCallback& on_point,
+                      int first_point) {
   const auto t0 = std::chrono::steady_clock::now();
   const int swept = model.contact_index(sweep.contact);
-  if (swept < 0) throw InputError("sweep '" + sweep.name + "': unknown contact '" + sweep.contact + "'");
+  if (swept < 0)
+    throw InputError("sweep '" + sweep.name + "': unknown contact '" + sweep.contact + "'");
   const std::vector<PlannedPoint> plan = plan_points(model, sweep, swept);
   SweepResult result;
   result.name = sweep.name;
@@ -197,9 +202,11 @@ SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, std::vector<do
     for (const PlannedPoint& p : plan)
       for (size_t c = 0; c < p.voltages.size(); ++c)
         if (model.contact_kind[c] == ContactKind::ohmic && p.voltages[c] != 0.0)
-          throw InputError("sweep '" + sweep.name + "': an equilibrium sweep needs every ohmic contact "
-                           "at 0 V, but '" + model.contact_names[c] + "' is at " +
-                           std::to_string(p.voltages[c]) + " V");
+          throw InputError("sweep '" + sweep.name +
+                           "': an equilibrium sweep needs every ohmic contact "
+                           "at 0 V, but '" +
+                           model.contact_names[c] + "' is at " + std::to_string(p.voltages[c]) +
+                           " V");
   Continuation continuation(model, options, sweep.min_step, sweep.equilibrium);
   std::vector<Anchor> history{{model.contact_voltage[swept], state}};
   // Each row starts from the first point of the row before, so the outer
@@ -224,7 +231,8 @@ SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, std::vector<do
     if (!continuation.reach(planned.voltages, swept, history, point)) {
       ++result.points_failed;
       failed_row = planned.row;
-      std::fprintf(stderr, "sweep '%s': no convergence toward %s = %.6g V; rest of this curve skipped\n",
+      std::fprintf(stderr,
+                   "sweep '%s': no convergence toward %s = %.6g V; rest of this curve skipped\n",
                    sweep.name.c_str(), sweep.contact.c_str(), planned.voltages[swept]);
       if (sweep.outer_contact.empty()) {
         result.points_failed = static_cast<int>(plan.size() - k);

@@ -35,7 +35,8 @@ std::vector<CurvePoint> surface_potential_curve(validation::Prepared& run, doubl
 double crossing(const std::vector<CurvePoint>& c, double level) {
   for (size_t k = 0; k + 1 < c.size(); ++k)
     if ((c[k].psi_s - level) * (c[k + 1].psi_s - level) <= 0)
-      return c[k].vg + (level - c[k].psi_s) * (c[k + 1].vg - c[k].vg) / (c[k + 1].psi_s - c[k].psi_s);
+      return c[k].vg +
+             (level - c[k].psi_s) * (c[k + 1].vg - c[k].vg) / (c[k + 1].psi_s - c[k].psi_s);
   return NAN;
 }
 
@@ -55,17 +56,22 @@ void check_mos_cap(double fixed_charge) {
     EXPECT_NEAR(c.psi_s, exact, 2e-3) << "Vg = " << c.vg;
   }
   const double vfb = crossing(curve, 0.0), vth = crossing(curve, 2 * theory::fermi_potential(mos));
-  std::printf("MOS cap, Qf = %g cm^-2: worst |psi_s - exact| = %.3f mV; Vfb %.4f V (theory %.4f), "
-              "Vth %.4f V (theory %.4f)\n",
-              fixed_charge, worst * 1e3, vfb, theory::flat_band_voltage(mos), vth,
-              theory::threshold_voltage(mos));
+  std::printf(
+      "MOS cap, Qf = %g cm^-2: worst |psi_s - exact| = %.3f mV; Vfb %.4f V (theory %.4f), "
+      "Vth %.4f V (theory %.4f)\n",
+      fixed_charge, worst * 1e3, vfb, theory::flat_band_voltage(mos), vth,
+      theory::threshold_voltage(mos));
   EXPECT_NEAR(vfb, theory::flat_band_voltage(mos), 5e-3);
   EXPECT_NEAR(vth, theory::threshold_voltage(mos), 5e-3);
 }
 
-TEST(MosCapacitor, SurfacePotentialFlatBandAndThresholdMatchPoissonBoltzmann) { check_mos_cap(0); }
+TEST(MosCapacitor, SurfacePotentialFlatBandAndThresholdMatchPoissonBoltzmann) {
+  check_mos_cap(0);
+}
 
-TEST(MosCapacitor, FixedOxideChargeShiftsFlatBand) { check_mos_cap(5e11); }
+TEST(MosCapacitor, FixedOxideChargeShiftsFlatBand) {
+  check_mos_cap(5e11);
+}
 
 }  // namespace
 }  // namespace tessera

@@ -30,7 +30,8 @@ class LongChannel : public ::testing::Test {
     run_ = new validation::Prepared(validation::deck("nmos_long.toml", {"output.fields=false"}));
     ASSERT_TRUE(run_->converged);
     const auto& P = run_->deck.device.parameters;
-    const theory::MosParams mos = validation::mos_params(*run_, "silicon", P.at("tox"), P.at("Na"), 0);
+    const theory::MosParams mos =
+        validation::mos_params(*run_, "silicon", P.at("tox"), P.at("Na"), 0);
     const theory::MosfetGeometry geometry{
         run_->deck.device.materials.at("Si").electrons.mu_constant, P.at("W") * 1e-4,
         P.at("Lch") * 1e-4};
@@ -39,25 +40,26 @@ class LongChannel : public ::testing::Test {
               source = m.contact_index("source"), body = m.contact_index("body");
     std::vector<double> state = run_->equilibrium;
     const auto system = make_drift_diffusion(m);
-    result_ = run_sweep(m, run_->deck.sweeps.at(0), state, run_->deck.solver,
-                        [&](const BiasPoint& p, const std::vector<double>& x) {
-                          const double vb = p.voltages[body];
-                          const double vg = p.voltages[gate], vd = p.voltages[drain];
-                          Curve& c = curves_[vb];
-                          c.vg.push_back(vg);
-                          c.id_sim.push_back(0.5 * (p.currents[drain] - p.currents[source]));
-                          c.leakage.push_back(std::abs(p.currents[body]));
-                          c.id_theory.push_back(theory::pao_sah_drain_current(mos, geometry, vg, vd, vb));
-                          double sum = 0, largest = 0;
-                          for (double i : p.currents) {
-                            sum += i;
-                            largest = std::max(largest, std::abs(i));
-                          }
-                          // Relative to the largest current, or to the rounding floor
-                          // of the cancelling contact fluxes when that is larger.
-                          const double floor = system->current_rounding_floor(x);
-                          imbalance_ = std::max(imbalance_, std::abs(sum) / std::max(1e-6 * largest, floor));
-                        });
+    result_ = run_sweep(
+        m, run_->deck.sweeps.at(0), state, run_->deck.solver,
+        [&](const BiasPoint& p, const std::vector<double>& x) {
+          const double vb = p.voltages[body];
+          const double vg = p.voltages[gate], vd = p.voltages[drain];
+          Curve& c = curves_[vb];
+          c.vg.push_back(vg);
+          c.id_sim.push_back(0.5 * (p.currents[drain] - p.currents[source]));
+          c.leakage.push_back(std::abs(p.currents[body]));
+          c.id_theory.push_back(theory::pao_sah_drain_current(mos, geometry, vg, vd, vb));
+          double sum = 0, largest = 0;
+          for (double i : p.currents) {
+            sum += i;
+            largest = std::max(largest, std::abs(i));
+          }
+          // Relative to the largest current, or to the rounding floor
+          // of the cancelling contact fluxes when that is larger.
+          const double floor = system->current_rounding_floor(x);
+          imbalance_ = std::max(imbalance_, std::abs(sum) / std::max(1e-6 * largest, floor));
+        });
   }
   // The checks, run from one test: ctest runs each test case in its own
   // process, and the sweep behind them takes minutes.

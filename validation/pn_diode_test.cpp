@@ -26,7 +26,8 @@ struct DiodePoint {
 std::vector<int> axis_nodes(const BoxMesh& box) {
   std::vector<int> nodes;
   for (int v = 0; v < box.n_nodes; ++v)
-    if (std::abs(box.points[v][1]) < 1e-12 && std::abs(box.points[v][2]) < 1e-12) nodes.push_back(v);
+    if (std::abs(box.points[v][1]) < 1e-12 && std::abs(box.points[v][2]) < 1e-12)
+      nodes.push_back(v);
   std::sort(nodes.begin(), nodes.end(),
             [&](int a, int b) { return box.points[a][0] < box.points[b][0]; });
   return nodes;

@@ -13,23 +13,22 @@ namespace tessera::detail {
 struct RegionCouplings {
   EdgeTable edges;
   std::vector<double> edge_length;
-  std::vector<std::vector<double>> area;  ///< [region][edge], µm^2
+  std::vector<std::vector<double>> area;        ///< [region][edge], µm^2
   std::vector<std::vector<double>> area_scale;  ///< [region][edge]: Σ |parts|, µm^2
   /// Below zero by more than rounding: the tolerance is relative to the
   /// larger of the squared edge length and the magnitude of the parts.
   bool negative(size_t region, size_t edge) const {
-    return area[region][edge] < -kTolerance * std::max(edge_length[edge] * edge_length[edge],
-                                                       area_scale[region][edge]);
+    return area[region][edge] <
+           -kTolerance * std::max(edge_length[edge] * edge_length[edge], area_scale[region][edge]);
   }
   bool positive(size_t region, size_t edge) const {
-    return area[region][edge] > kTolerance * std::max(edge_length[edge] * edge_length[edge],
-                                                      area_scale[region][edge]);
+    return area[region][edge] >
+           kTolerance * std::max(edge_length[edge] * edge_length[edge], area_scale[region][edge]);
   }
   static constexpr double kTolerance = 1e-9;
 };
 
 RegionCouplings region_couplings(const Mesh& mesh);
-
 
 long count_non_delaunay(const Mesh& mesh, const FaceTable& faces, MeshFlags* flags);
 long count_circumcenters_outside(const Mesh& mesh, MeshFlags* flags);

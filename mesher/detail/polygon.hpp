@@ -9,7 +9,7 @@ struct PolygonGeometry {
   Vec3 normal{};  ///< unit
   double offset = 0;
   double area = 0;
-  Vec3 lo{}, hi{};  ///< bounding box
+  Vec3 lo{}, hi{};    ///< bounding box
   int drop_axis = 0;  ///< axis dropped to test containment in 2D
 };
 

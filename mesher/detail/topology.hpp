@@ -9,7 +9,8 @@
 namespace tessera::detail {
 
 /// Local face f of a tetrahedron is the one opposite vertex f.
-inline constexpr std::array<std::array<int, 3>, 4> kTetFaces{{{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
+inline constexpr std::array<std::array<int, 3>, 4> kTetFaces{
+    {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
 
 struct FaceTable {
   std::vector<Tri> faces;                 ///< vertex ids, sorted ascending
@@ -20,7 +21,7 @@ struct FaceTable {
 FaceTable build_face_table(const std::vector<Tet>& tets);
 
 struct EdgeTable {
-  std::vector<std::array<int, 2>> edges;   ///< first < second
+  std::vector<std::array<int, 2>> edges;      ///< first < second
   std::vector<std::array<int, 6>> tet_edges;  ///< per tet, global edge of each local edge
 };
 

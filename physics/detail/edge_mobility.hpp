@@ -39,8 +39,8 @@ class MobilityEvaluator {
   const DeviceModel& m_;
   bool surface_, high_field_;
   int N_, S_;
-  std::vector<double> e_normal_;     ///< |E·n̂| per slot, V/cm
-  std::vector<double> e_sign_;       ///< sign of E·n̂ per slot
+  std::vector<double> e_normal_;  ///< |E·n̂| per slot, V/cm
+  std::vector<double> e_sign_;    ///< sign of E·n̂ per slot
 };
 
 }  // namespace tessera::detail

@@ -87,9 +87,9 @@ TEST_F(PnDiodeRun, ReportsCarryTheDocumentedKeys) {
   for (const char* key : {"nodes", "tetrahedra", "boundary_triangles", "regions", "quality",
                           "layers", "timings_s", "format_version"})
     EXPECT_TRUE(mesh.contains(key)) << key;
-  for (const char* key : {"missing_boundary_faces", "non_delaunay_faces",
-                          "circumcenters_outside_region", "face_circumcenters_outside_region",
-                          "negative_couplings", "isolated_boundary_nodes"})
+  for (const char* key :
+       {"missing_boundary_faces", "non_delaunay_faces", "circumcenters_outside_region",
+        "face_circumcenters_outside_region", "negative_couplings", "isolated_boundary_nodes"})
     EXPECT_EQ(mesh["quality"][key], 0) << key;
   EXPECT_GT(mesh["quality"]["min_dihedral_deg"].get<double>(), 0);
   EXPECT_NEAR(mesh["regions"]["silicon"]["volume_um3"].get<double>(), 20.0, 1e-9);
@@ -147,9 +147,10 @@ TEST(Run, NonConvergenceKeepsConvergedPointsAndExitsThree) {
   const auto dir = test::fresh_dir("pn_fail");
   // One Newton iteration per step cannot follow a 0.35 V step; the 0 V
   // point converges at once and must be kept.
-  const auto r = test::run_tessera("run " + test::deck_path("pn_diode.toml") + " -o " + dir.string() +
-                                   " --set solver.max_newton_iterations=1 --set sweep.forward.step=0.35"
-                                   " --set sweep.forward.min_step=0.1");
+  const auto r =
+      test::run_tessera("run " + test::deck_path("pn_diode.toml") + " -o " + dir.string() +
+                        " --set solver.max_newton_iterations=1 --set sweep.forward.step=0.35"
+                        " --set sweep.forward.min_step=0.1");
   EXPECT_EQ(r.status, 3) << r.output;
   const auto rows = read_csv(dir / "forward.csv");
   EXPECT_GE(rows.size(), 2u);

@@ -6,7 +6,9 @@
 
 namespace tessera::test {
 
-inline Box box(Vec3 lo, Vec3 hi) { return Box{lo, hi}; }
+inline Box box(Vec3 lo, Vec3 hi) {
+  return Box{lo, hi};
+}
 
 /// A silicon bar [0, L] x [0, w] x [0, w], abrupt junction at L/2, ohmic
 /// contacts on both ends.

@@ -19,8 +19,9 @@ struct CommandResult {
 };
 
 inline CommandResult run_tessera(const std::string& args) {
-  const std::string command = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
-                              TESSERA_BINARY + " " + args + " 2>&1";
+  const std::string command =
+      std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + TESSERA_BINARY +
+      " " + args + " 2>&1";
   CommandResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;

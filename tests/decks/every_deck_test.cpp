@@ -34,8 +34,8 @@ TEST(EveryDeck, ChecksAndRuns) {
     const auto check = test::run_tessera("check " + entry.path().string() + " " + it->second);
     EXPECT_EQ(check.status, 0) << check.output;
     const auto dir = test::fresh_dir("deck_" + name);
-    const auto run =
-        test::run_tessera("run " + entry.path().string() + " -o " + dir.string() + " " + it->second);
+    const auto run = test::run_tessera("run " + entry.path().string() + " -o " + dir.string() +
+                                       " " + it->second);
     EXPECT_EQ(run.status, 0) << run.output;
     EXPECT_TRUE(fs::exists(dir / "run_report.json"));
     EXPECT_TRUE(fs::exists(dir / "results.h5"));

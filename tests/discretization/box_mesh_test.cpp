@@ -36,7 +36,8 @@ TEST(BoxMesh, TensorMeshGivesSevenPointStencil) {
   options.axes[0].lines = {0.1, 0.3, 0.6};
   options.axes[1].lines = {0.2};
   options.axes[2].lines = {0.4};
-  const std::vector<std::vector<double>> lines{{0, 0.1, 0.3, 0.6, 1.0}, {0, 0.2, 0.5}, {0, 0.4, 0.5}};
+  const std::vector<std::vector<double>> lines{
+      {0, 0.1, 0.3, 0.6, 1.0}, {0, 0.2, 0.5}, {0, 0.4, 0.5}};
   const BoxMesh box = build_box_mesh(build_tensor_mesh(device, options));
   ASSERT_EQ(box.parts.size(), 1u);
   const RegionPart& part = box.parts[0];

@@ -35,8 +35,10 @@ double max_error(int cells) {
   std::vector<Eigen::Triplet<double>> t;
   Eigen::VectorXd b = Eigen::VectorXd::Zero(box.n_nodes);
   for (int v = 0; v < box.n_nodes; ++v)
-    if (on_boundary(box.points[v])) t.emplace_back(v, v, 1.0);
-    else b[v] = 3 * M_PI * M_PI * exact(box.points[v]) * box.node_volume[v];
+    if (on_boundary(box.points[v]))
+      t.emplace_back(v, v, 1.0);
+    else
+      b[v] = 3 * M_PI * M_PI * exact(box.points[v]) * box.node_volume[v];
   for (const RegionPart& part : box.parts)
     for (size_t k = 0; k < part.edges.size(); ++k) {
       const auto& e = box.edges[part.edges[k]];
@@ -53,7 +55,8 @@ double max_error(int cells) {
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
   const Eigen::VectorXd psi = lu.solve(b);
   double err = 0;
-  for (int v = 0; v < box.n_nodes; ++v) err = std::max(err, std::abs(psi[v] - exact(box.points[v])));
+  for (int v = 0; v < box.n_nodes; ++v)
+    err = std::max(err, std::abs(psi[v] - exact(box.points[v])));
   return err;
 }
 

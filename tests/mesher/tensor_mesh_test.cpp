@@ -45,8 +45,8 @@ TEST(AxisLines, GradedSpacingGrowsByRatioAndKeepsBounds) {
 }
 
 TEST(TensorMesh, BarIsWellFittedAndContactsLabelled) {
-  const Mesh mesh = build_tensor_mesh(test::silicon_bar(4, 1, 1e16, 1e16),
-                                      test::uniform_options(0.25, 0.5, 1.0));
+  const Mesh mesh =
+      build_tensor_mesh(test::silicon_bar(4, 1, 1e16, 1e16), test::uniform_options(0.25, 0.5, 1.0));
   EXPECT_EQ(mesh.points.size(), 17u * 3u * 2u);
   EXPECT_EQ(mesh.tets.size(), 16u * 2u * 1u * 6u);
   expect_all_checks_zero(verify_mesh(mesh));
@@ -109,7 +109,8 @@ TEST(Verify, PerturbedMeshIsCaught) {
   for (Vec3& p : mesh.points)
     for (double& c : p) c += u(rng);
   for (Tet& t : mesh.tets)
-    if (signed_volume(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]) < 0)
+    if (signed_volume(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]) <
+        0)
       std::swap(t[1], t[2]);
   MeshFlags flags;
   const MeshQuality q = verify_mesh(mesh, &flags);

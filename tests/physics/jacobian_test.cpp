@@ -117,7 +117,8 @@ TEST(Models, MobilityModelsAtKnownPoints) {
   // Low doping tends to the lattice mobility.
   EXPECT_NEAR(mobility(MobilityModel::masetti, si.electrons, 1e10), 1417.0, 1.0);
   EXPECT_NEAR(mobility(MobilityModel::caughey_thomas, si.holes, 1e10), 479.37, 0.5);
-  // Masetti at 1e17 cm^-3 electrons: 52.2 + 1364.8/(1+(1e17/9.68e16)^0.68) - 43.4/(1+(3.43e20/1e17)^2)
+  // Masetti at 1e17 cm^-3 electrons: 52.2 + 1364.8/(1+(1e17/9.68e16)^0.68)
+  // - 43.4/(1+(3.43e20/1e17)^2)
   const double expected = 52.2 + 1364.8 / (1 + std::pow(1e17 / 9.68e16, 0.68)) -
                           43.4 / (1 + std::pow(3.43e20 / 1e17, 2.0));
   EXPECT_NEAR(mobility(MobilityModel::masetti, si.electrons, 1e17), expected, 1e-9);

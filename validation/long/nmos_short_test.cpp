@@ -30,17 +30,18 @@ Family run_family(const std::string& deck, double mc) {
   if (!run.converged) return f;
   const auto system = make_drift_diffusion(run.model);
   std::vector<double> state = run.equilibrium;
-  const SweepResult r = run_sweep(run.model, run.deck.sweeps.at(0), state, run.deck.solver,
-                                  [&](const BiasPoint& p, const std::vector<double>& x) {
-                                    double sum = 0, largest = 0;
-                                    for (double i : p.currents) {
-                                      sum += i;
-                                      largest = std::max(largest, std::abs(i));
-                                    }
-                                    const double floor = system->current_rounding_floor(x);
-                                    f.worst_imbalance = std::max(
-                                        f.worst_imbalance, std::abs(sum) / std::max(1e-6 * largest, floor));
-                                  });
+  const SweepResult r =
+      run_sweep(run.model, run.deck.sweeps.at(0), state, run.deck.solver,
+                [&](const BiasPoint& p, const std::vector<double>& x) {
+                  double sum = 0, largest = 0;
+                  for (double i : p.currents) {
+                    sum += i;
+                    largest = std::max(largest, std::abs(i));
+                  }
+                  const double floor = system->current_rounding_floor(x);
+                  f.worst_imbalance =
+                      std::max(f.worst_imbalance, std::abs(sum) / std::max(1e-6 * largest, floor));
+                });
   f.points = r.points;
   f.completed = r.completed;
   f.seconds = r.seconds;
@@ -55,7 +56,8 @@ void check_family(const std::string& deck) {
   const int drain = 1;  // contacts in deck order: source, drain, gate, body
   double worst = 0;
   long newton = 0;
-  std::printf("%s: %ld nodes (mc = 1) vs %ld nodes (mc = 2)\n", deck.c_str(), coarse.nodes, fine.nodes);
+  std::printf("%s: %ld nodes (mc = 1) vs %ld nodes (mc = 2)\n", deck.c_str(), coarse.nodes,
+              fine.nodes);
   for (size_t k = 0; k < fine.points.size(); ++k) {
     const BiasPoint &a = coarse.points[k], &b = fine.points[k];
     const double change = b.currents[drain] / a.currents[drain] - 1;
@@ -73,9 +75,13 @@ void check_family(const std::string& deck) {
   EXPECT_LE(fine.worst_imbalance, 1.0);
 }
 
-TEST(ShortNmos, IdVgConvergesConservesAndIsMeshConverged) { check_family("nmos_idvg.toml"); }
+TEST(ShortNmos, IdVgConvergesConservesAndIsMeshConverged) {
+  check_family("nmos_idvg.toml");
+}
 
-TEST(ShortNmos, IdVdConvergesConservesAndIsMeshConverged) { check_family("nmos_idvd.toml"); }
+TEST(ShortNmos, IdVdConvergesConservesAndIsMeshConverged) {
+  check_family("nmos_idvd.toml");
+}
 
 }  // namespace
 }  // namespace tessera
