@@ -14,9 +14,8 @@ namespace {
 
 constexpr double kUm = 1e-4;
 
-bool semi_insulator(const DeviceSpec& device, const BoxMesh& mesh, const BoxInterface& i) {
+bool semi_insulator(const DeviceSpec& device, const BoxInterface& i) {
   auto kind = [&](int r) { return device.materials.at(device.regions[r].material).kind; };
-  (void)mesh;
   const MaterialKind a = kind(i.regions[0]), b = kind(i.regions[1]);
   return (a == MaterialKind::semiconductor && b == MaterialKind::insulator) ||
          (a == MaterialKind::insulator && b == MaterialKind::semiconductor);
@@ -32,7 +31,7 @@ void nearest_interface_normals(const DeviceSpec& device, DeviceModel& m,
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   for (const BoxInterface& i : m.mesh.interfaces) {
-    if (!semi_insulator(device, m.mesh, i)) continue;
+    if (!semi_insulator(device, i)) continue;
     for (size_t k = 0; k < i.nodes.size(); ++k) {
       const int s = m.semi_index[i.nodes[k]];
       if (s < 0) continue;
