@@ -16,3 +16,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(GTest REQUIRED)
+# CGAL 5.5 is header-only; its exact predicates need GMP/MPFR, which the
+# CGAL::CGAL target links.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL REQUIRED)

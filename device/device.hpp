@@ -99,10 +99,28 @@ double poly_work_function(const Material& semiconductor, bool n_type);
 Material material_defaults(const std::string& name);
 bool is_known_material(const std::string& name);
 
+/// A simple polygon (convex or not, no repeated vertex, no self-crossing)
+/// in the plane of the two axes other than `axis`, extruded along `axis`
+/// over [from, to]. Polygon coordinates (u, v) are the other two axes in
+/// increasing order: axis x -> (y, z), axis y -> (x, z), axis z -> (x, y).
+struct Prism {
+  int axis = 1;
+  std::vector<std::array<double, 2>> polygon;  ///< µm, either orientation
+  double from = 0, to = 0;                     ///< µm along axis, from < to
+  bool contains(const Vec3& p, double tol_um) const;
+};
+
 struct Region {
   std::string name;
   std::string material;  ///< key into DeviceSpec::materials
+  /// The region's shape if it is a box; for a prism, its bounding box.
   Box box;
+  std::optional<Prism> prism;  ///< absent: the shape is `box`
+  /// Where shapes overlap, the higher priority takes the overlap; equal
+  /// priorities: the region later in the deck wins (default 0).
+  int priority = 0;
+  /// Whether p is inside the shape (closed, within tol), ignoring priority.
+  bool shape_contains(const Vec3& p, double tol_um) const;
 };
 
 enum class DopingSpecies { donor, acceptor };
@@ -168,6 +186,10 @@ struct DeviceSpec {
   Doping doping_at(const Vec3& p_um, int region) const;
   const Material& material_of(int region) const;
   int region_index(const std::string& name) const;  ///< -1 if absent
+  /// The region that owns point p after priorities are resolved (index
+  /// into regions), or -1 outside every region. Points on an interface go
+  /// to the region of highest priority among those touching it.
+  int region_at(const Vec3& p_um) const;
   /// Bounding box of all regions.
   Box bounds() const;
   /// Throws GeometryError naming the offending object.

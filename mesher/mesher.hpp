@@ -25,7 +25,8 @@ using Tri = std::array<int, 3>;
 /// A planar polygon of the piecewise linear complex; `regions` are the
 /// region indices on its two sides (-1 is the outside of the device).
 struct PlcPolygon {
-  std::vector<Vec3> vertices;  ///< in order around the polygon
+  std::vector<Vec3> vertices;  ///< outer boundary, in order around the polygon
+  std::vector<std::vector<Vec3>> holes;  ///< inner boundaries, each in order
   std::array<int, 2> regions{-1, -1};
 };
 
@@ -77,8 +78,34 @@ struct AxisOptions {
   std::vector<AxisZone> zones;
 };
 
+/// A finer cell-size limit inside a box (per axis, µm).
+struct RefinementBox {
+  Box box;
+  Vec3 max_size{0, 0, 0};
+};
+
+/// The boundary-first mesher (DESIGN.md, "The mesher"): recursive cell
+/// subdivision, boundary triangulation first, forbidden region, Delaunay.
+struct CellOptions {
+  Vec3 max_size{0.1, 0.1, 0.1};  ///< µm per axis, everywhere
+  Vec3 min_size{0.0005, 0.0005, 0.0005};  ///< µm per axis: no cell splits below
+  std::map<std::string, Vec3> region_max_size;  ///< µm per axis, by region name
+  std::vector<RefinementBox> refine;
+  /// A cell splits along an axis while asinh(N_net / 2 n_i) changes by more
+  /// than this across it (finite at junctions); 0 turns the criterion off.
+  double doping_step = 2.0;
+  /// Interior polygon points closer to a polygon edge than this fraction of
+  /// the local cell size are dropped.
+  double edge_clearance = 0.3;
+};
+
+enum class MeshType { tensor, boundary_first, file };
+
 struct MesherOptions {
-  std::array<AxisOptions, 3> axes;
+  MeshType type = MeshType::tensor;
+  std::array<AxisOptions, 3> axes;  ///< tensor
+  CellOptions cells;                ///< boundary_first
+  std::string file;                 ///< file: a Gmsh .msh or TetGen mesh, read by io/
 };
 
 /// Grid lines along one axis: region bounds, explicit lines, graded spacing.
@@ -88,6 +115,26 @@ std::vector<double> axis_lines(double lo, double hi, const std::vector<double>& 
 /// Boxes on a tensor-product grid, each split into six tetrahedra around one
 /// diagonal; regions, contacts and the PLC labelled. Throws MeshError.
 Mesh build_tensor_mesh(const DeviceSpec& device, const MesherOptions& options);
+
+// ---- boundary-first mesher ---------------------------------------------
+
+/// The PLC of the device's regions (boxes and prisms, overlaps resolved by
+/// priority): planar polygons, each with the regions on its two sides (-1
+/// outside), the outer boundary included. Throws GeometryError for a region
+/// that priorities leave empty.
+Plc build_plc(const DeviceSpec& device);
+
+/// Stage timings (s) of one boundary-first run, for the mesh report.
+using MeshTimings = std::map<std::string, double>;
+
+/// Meshes the device by the boundary-first method. Throws MeshError.
+Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& options,
+                               MeshTimings* timings = nullptr);
+
+/// Nodes of every contact: the nodes inside the contact's box that lie on
+/// the boundary of a region the contact may touch (semiconductor for ohmic,
+/// insulator for gate). Throws MeshError for a contact on no node.
+void assign_contacts(const DeviceSpec& device, Mesh& mesh);
 
 // ---- Voronoi geometry of a tetrahedron --------------------------------
 

@@ -74,63 +74,6 @@ void compact_nodes(Mesh& mesh) {
   mesh.points = std::move(kept);
 }
 
-/// Nodes on faces where `inside` holds on exactly one side, and where
-/// `outside_ok` holds for the other side's tet (-1: no tet).
-template <class Inside, class OutsideOk>
-std::vector<char> nodes_on_boundary(const Mesh& mesh, const detail::FaceTable& faces, Inside inside,
-                                    OutsideOk outside_ok) {
-  std::vector<char> on(mesh.points.size(), 0);
-  for (size_t f = 0; f < faces.faces.size(); ++f) {
-    const int a = faces.tets[f][0], b = faces.tets[f][1];
-    const bool ia = inside(a), ib = inside(b);
-    if (ia == ib) continue;
-    if (!outside_ok(ia ? b : a)) continue;
-    for (int v : faces.faces[f]) on[v] = 1;
-  }
-  return on;
-}
-
-/// Contact nodes inside the contact box: ohmic contacts on a semiconductor
-/// boundary; gates on an insulator face toward the outside or a conductor.
-void label_contacts(const DeviceSpec& device, Mesh& mesh) {
-  const auto faces = detail::build_face_table(mesh.tets);
-  auto kind_of = [&](int tet) {
-    return tet < 0 ? MaterialKind::conductor : device.material_of(mesh.tet_region[tet]).kind;
-  };
-  auto is = [&](MaterialKind k) {
-    return [&, k](int tet) { return tet >= 0 && kind_of(tet) == k; };
-  };
-  const auto semi_boundary =
-      nodes_on_boundary(mesh, faces, is(MaterialKind::semiconductor), [](int) { return true; });
-  const auto gate_face = nodes_on_boundary(mesh, faces, is(MaterialKind::insulator), [&](int tet) {
-    return kind_of(tet) == MaterialKind::conductor;
-  });
-  std::vector<char> semi_node(mesh.points.size(), 0);
-  for (size_t t = 0; t < mesh.tets.size(); ++t)
-    if (kind_of(static_cast<int>(t)) == MaterialKind::semiconductor)
-      for (int v : mesh.tets[t]) semi_node[v] = 1;
-  const Box bounds = device.bounds();
-  double extent = 0;
-  for (int a = 0; a < 3; ++a) extent = std::max(extent, bounds.hi[a] - bounds.lo[a]);
-  const double tol = 1e-9 * extent;
-  for (const Contact& c : device.contacts) {
-    const bool gate = c.kind == ContactKind::gate;
-    const auto& eligible = gate ? gate_face : semi_boundary;
-    MeshContact mc{c.name, {}};
-    for (size_t v = 0; v < mesh.points.size(); ++v)
-      if (eligible[v] && c.box.contains(mesh.points[v], tol)) {
-        if (gate && semi_node[v])
-          throw MeshError("gate contact '" + c.name +
-                          "' reaches a semiconductor node; keep its box on the insulator");
-        mc.nodes.push_back(static_cast<int>(v));
-      }
-    if (mc.nodes.empty())
-      throw MeshError("contact '" + c.name + "' covers no mesh node on " +
-                      (gate ? "an insulator face" : "a semiconductor boundary"));
-    mesh.contacts.push_back(std::move(mc));
-  }
-}
-
 }  // namespace
 
 Mesh build_tensor_mesh(const DeviceSpec& device, const MesherOptions& options) {
@@ -166,7 +109,7 @@ Mesh build_tensor_mesh(const DeviceSpec& device, const MesherOptions& options) {
   }
   compact_nodes(mesh);
   orient_positively(mesh);
-  label_contacts(device, mesh);
+  assign_contacts(device, mesh);
   return mesh;
 }
 

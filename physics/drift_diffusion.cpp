@@ -37,22 +37,17 @@ class DriftDiffusion final : public NonlinearSystem {
   std::vector<double> apply_update(const std::vector<double>& x,
                                    const std::vector<double>& dx) const override {
     // One factor for the whole step bounds the potential change; densities
-    // then follow the step, but their ratio s = new/old is compressed
-    // outside [1/10, 10] — exponentially below (they stay positive),
-    // logarithmically above (a far-off first iterate cannot blow them up)
-    // — with the value and slope continuous at the switches, so that near
-    // the solution the step is Newton's own.
+    // then take the step in their logarithm — Newton in (ψ, ln n, ln p),
+    // since dx/x is d(ln n) — with that change clamped per iteration. A
+    // linear density step overshoots by orders of magnitude where a
+    // junction depletes, and a density stays positive by construction.
     const double big = detail::max_abs(dx, 0, N_);
     const double lambda = std::min(1.0, kMaxPsiStepVt * m_.Vt / std::max(big, 1e-300));
     std::vector<double> y(x);
     for (int i = 0; i < N_; ++i) y[i] += lambda * dx[i];
-    constexpr double low = 0.1, high = 10.0;
     for (int i = N_; i < N_ + 2 * S_; ++i) {
-      const double s = 1.0 + lambda * dx[i] / x[i];
-      const double r = s < low    ? low * std::exp((s - low) / low)
-                       : s > high ? high * (1.0 + std::log(s / high))
-                                  : s;
-      y[i] = x[i] * r;
+      const double log_ratio = std::clamp(lambda * dx[i] / x[i], -kMaxLogStep, kMaxLogStep);
+      y[i] = std::max(x[i] * std::exp(log_ratio), kMinDensity);
     }
     return y;
   }
@@ -88,6 +83,8 @@ class DriftDiffusion final : public NonlinearSystem {
 
  private:
   static constexpr double kMaxPsiStepVt = 10.0;
+  static constexpr double kMaxLogStep = 5.0;     ///< ln-density change per iteration
+  static constexpr double kMinDensity = 1e-250;  ///< cm^-3
 
   int n_of(int s) const { return N_ + s; }
   int p_of(int s) const { return N_ + S_ + s; }

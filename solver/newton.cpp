@@ -43,11 +43,21 @@ NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
     const auto ta = std::chrono::steady_clock::now();
     system.assemble(trial, assembly);
     const auto tb = std::chrono::steady_clock::now();
-    if (!all_finite(assembly.residual) || !linear.solve(assembly, dx)) break;
+    if (!all_finite(assembly.residual)) {
+      if (options.verbose) std::fprintf(stderr, "    newton %2d  residual not finite\n", it);
+      break;
+    }
+    if (!linear.solve(assembly, dx)) {
+      if (options.verbose) std::fprintf(stderr, "    newton %2d  linear solve failed\n", it);
+      break;
+    }
     const auto tc = std::chrono::steady_clock::now();
     result.last_update = system.update_measure(trial, dx);
     trial = system.apply_update(trial, dx);
-    if (!all_finite(trial)) break;
+    if (!all_finite(trial)) {
+      if (options.verbose) std::fprintf(stderr, "    newton %2d  update not finite\n", it);
+      break;
+    }
     const std::vector<double> now = system.terminal_currents(trial);
     const bool settled = currents_settled(now, currents, options.current_relative,
                                           system.current_rounding_floor(trial));
