@@ -132,7 +132,7 @@ Mesh single_tet_mesh(std::array<Vec3, 4> v) {
   mesh.regions = {{"r", "Si"}};
   Plc plc;
   const int faces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
-  for (const auto& f : faces) plc.polygons.push_back({{v[f[0]], v[f[1]], v[f[2]]}, {0, -1}});
+  for (const auto& f : faces) plc.polygons.push_back({{v[f[0]], v[f[1]], v[f[2]]}, {}, {0, -1}});
   mesh.plc = plc;
   return mesh;
 }
