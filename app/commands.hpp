@@ -14,8 +14,16 @@ struct CommonArgs {
   std::vector<std::string> sets;
 };
 
+struct InspectArgs {
+  std::string mesh_file;
+  std::string out_dir;  ///< empty: write nothing
+  double scale = 1;     ///< µm per length unit of the file
+};
+
 int check_command(const CommonArgs& args);
-int mesh_command(const CommonArgs& args, const std::string& out_dir);
+/// `format`: "" (none), "msh" (4.1), "msh2" (2.2) or "tetgen": DIR/mesh.*.
+int mesh_command(const CommonArgs& args, const std::string& out_dir, const std::string& format);
+int inspect_command(const InspectArgs& args);
 int run_command(const CommonArgs& args, const std::string& out_dir, bool overwrite, bool resume,
                 int argc, char** argv);
 

@@ -25,6 +25,21 @@ int main(int argc, char** argv) {
   CLI::App* mesh = cli.add_subcommand("mesh", "mesh a deck's device and report its quality");
   add_common(mesh);
   mesh->add_option("-o,--output", out_dir, "output directory")->required();
+  std::string mesh_format;
+  mesh->add_option("--format", mesh_format,
+                   "also write the mesh for other tools: msh (Gmsh 4.1), "
+                   "msh2 (Gmsh 2.2) or tetgen (.node/.ele/.face)")
+      ->check(CLI::IsMember({"msh", "msh2", "tetgen"}));
+  InspectArgs inspect_args;
+  CLI::App* inspect =
+      cli.add_subcommand("inspect", "report the admissibility of a mesh file (.msh or TetGen)");
+  inspect
+      ->add_option("mesh", inspect_args.mesh_file, "Gmsh .msh, or TetGen base name / .node / .ele")
+      ->required();
+  inspect->add_option("-o,--output", inspect_args.out_dir,
+                      "write DIR/mesh_report.json and DIR/mesh.vtu (with the violation flags)");
+  inspect->add_option("--scale", inspect_args.scale, "micrometres per length unit of the file")
+      ->check(CLI::PositiveNumber);
   CLI::App* run = cli.add_subcommand("run", "mesh, solve and sweep a deck");
   add_common(run);
   run->add_option("-o,--output", out_dir, "output directory")->required();
@@ -39,7 +54,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (*check) return check_command(common);
-    if (*mesh) return mesh_command(common, out_dir);
+    if (*mesh) return mesh_command(common, out_dir, mesh_format);
+    if (*inspect) return inspect_command(inspect_args);
     if (*run) return run_command(common, out_dir, overwrite, resume, argc, argv);
   } catch (const tessera::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

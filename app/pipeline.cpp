@@ -14,6 +14,17 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+const char* stage_name(MeshType type) {
+  switch (type) {
+    case MeshType::boundary_first:
+      return "mesh";
+    case MeshType::file:
+      return "read_mesh";
+    default:
+      return "tensor_mesh";
+  }
+}
+
 bool is_result(const fs::path& p) {
   const std::string name = p.filename().string();
   return p.extension() == ".csv" || name == "run_report.json" || name == "mesh_report.json" ||
@@ -25,13 +36,20 @@ bool is_result(const fs::path& p) {
 MeshedDevice mesh_device(const Deck& deck) {
   MeshedDevice out;
   auto t0 = std::chrono::steady_clock::now();
-  out.mesh = build_tensor_mesh(deck.device, deck.mesh);
+  MeshTimings stages;
+  if (deck.mesh.type == MeshType::boundary_first)
+    out.mesh = build_boundary_first_mesh(deck.device, deck.mesh.cells, &stages);
+  else if (deck.mesh.type == MeshType::file)
+    out.mesh = read_deck_mesh(deck.device, deck.mesh);
+  else
+    out.mesh = build_tensor_mesh(deck.device, deck.mesh);
   const double t_mesh = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   const MeshQuality quality = verify_mesh(out.mesh, &out.flags);
   const double t_verify = seconds_since(t0);
-  out.report = make_mesh_report(out.mesh, quality);
-  out.report.timings_s["tensor_mesh"] = t_mesh;
+  out.report = make_mesh_report(out.mesh, quality, &out.flags);
+  out.report.timings_s = stages;
+  out.report.timings_s[stage_name(deck.mesh.type)] = t_mesh;
   out.report.timings_s["verify"] = t_verify;
   std::fprintf(stderr, "mesh: %ld nodes, %ld tetrahedra, %ld violations (%.2f s + %.2f s verify)\n",
                out.report.nodes, out.report.tetrahedra, quality.violations(), t_mesh, t_verify);

@@ -16,6 +16,13 @@ struct MeshedDevice {
 /// Meshes the deck's device and verifies the mesh, timing each stage.
 MeshedDevice mesh_device(const Deck& deck);
 
+/// The mesh of a deck with `[mesh] type = "file"`: read, its regions mapped
+/// to the deck's by name (materials from the deck; a region on one side
+/// only is an error), contacts from the file's surface groups named like
+/// the deck's contacts, the others by their boxes (assign_contacts).
+/// Throws IoError or MeshError.
+Mesh read_deck_mesh(const DeviceSpec& device, const MesherOptions& options);
+
 /// Writes DIR/mesh_report.json and DIR/mesh.vtu (with the violation flags).
 void write_mesh_outputs(const std::filesystem::path& dir, const MeshedDevice& meshed);
 

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "device/detail/polygon2d.hpp"
 
 namespace tessera {
 
@@ -91,6 +94,25 @@ bool boxes_touch(const Box& a, const Box& b, double tol) {
   return true;
 }
 
+/// Throws GeometryError if the region's prism is not a simple polygon over
+/// a non-empty range, or if its box is not the prism's bounding box.
+void validate_prism(const Region& r) {
+  const Prism& prism = *r.prism;
+  const std::string what = "region '" + r.name + "': prism ";
+  if (prism.axis < 0 || prism.axis > 2)
+    throw GeometryError(what + "axis must be 0, 1 or 2 (x, y or z), got " +
+                        std::to_string(prism.axis));
+  if (!(prism.from < prism.to))
+    throw GeometryError(what + "range along " + std::string(1, char('x' + prism.axis)) +
+                        " must have from < to, got [" + detail::format_coordinate(prism.from) +
+                        ", " + detail::format_coordinate(prism.to) + "]");
+  if (const std::string problem = simple_polygon_problem(prism.polygon); !problem.empty())
+    throw GeometryError(what + "polygon " + problem);
+  const Box b = prism.bounds();
+  if (b.lo != r.box.lo || b.hi != r.box.hi)
+    throw GeometryError("region '" + r.name + "': box is not the bounding box of its prism");
+}
+
 }  // namespace
 
 void DeviceSpec::validate() const {
@@ -98,6 +120,7 @@ void DeviceSpec::validate() const {
   if (!(temperature > 0.0)) throw GeometryError("temperature must be > 0 K");
   for (size_t i = 0; i < regions.size(); ++i) {
     const Region& r = regions[i];
+    if (r.prism) validate_prism(r);
     for (int k = 0; k < 3; ++k)
       if (!(r.box.hi[k] > r.box.lo[k]))
         throw GeometryError("region '" + r.name + "': box is empty along " +

@@ -108,14 +108,25 @@ struct Prism {
   std::vector<std::array<double, 2>> polygon;  ///< µm, either orientation
   double from = 0, to = 0;                     ///< µm along axis, from < to
   bool contains(const Vec3& p, double tol_um) const;
+  /// The smallest box holding the prism (what Region::box must be).
+  Box bounds() const;
 };
+
+/// The two polygon axes (u, v) of a prism extruded along `axis`.
+std::array<int, 2> polygon_axes(int axis);
+
+/// Why `polygon` is not a simple polygon of non-zero area — fewer than 3
+/// vertices, a repeated vertex, zero area, an edge folding back on its
+/// neighbour, non-adjacent edges that touch or cross — or "" if it is one.
+/// Vertices and edges are numbered from 1 (edge k runs from vertex k to k+1).
+std::string simple_polygon_problem(const std::vector<std::array<double, 2>>& polygon);
 
 struct Region {
   std::string name;
   std::string material;  ///< key into DeviceSpec::materials
   /// The region's shape if it is a box; for a prism, its bounding box.
   Box box;
-  std::optional<Prism> prism;  ///< absent: the shape is `box`
+  std::optional<Prism> prism{};  ///< absent: the shape is `box`
   /// Where shapes overlap, the higher priority takes the overlap; equal
   /// priorities: the region later in the deck wins (default 0).
   int priority = 0;

@@ -111,6 +111,41 @@ struct StoredSweep {
 void write_results_h5(const std::filesystem::path& path, const Mesh& mesh,
                       const std::vector<StoredSweep>& sweeps);
 
+// ---- mesh files from and for other tools (Gmsh, TetGen) ---------------------
+//
+// Read meshes have no PLC and no materials (MeshRegion::material is empty);
+// nodes no tetrahedron uses are dropped; inverted tetrahedra are turned
+// around. Coordinates in the file times `scale` are µm. Every malformed file
+// is an IoError "FILE:LINE: what was wrong". Writers go through
+// write_file_atomically.
+
+enum class MshVersion { v2_2, v4_1 };
+
+/// A Gmsh ASCII .msh, version 2.x or 4.1: 4-node tetrahedra; 3D physical
+/// groups are regions (named by $PhysicalNames, else "region<tag>";
+/// tetrahedra in no group form the region "unnamed"), 2D physical groups of
+/// triangles are contacts (their nodes; "contact<tag>" without a name).
+Mesh read_msh(const std::filesystem::path& path, double scale = 1);
+
+/// Regions as 3D physical groups; each contact as a 2D one made of the
+/// region-boundary triangles whose three nodes are all contact nodes.
+void write_msh(const std::filesystem::path& path, const Mesh& mesh,
+               MshVersion version = MshVersion::v4_1);
+
+/// TetGen BASE.node, BASE.ele and, if present, BASE.face; `path` is BASE
+/// or any of the three files. The first .ele attribute gives the region
+/// ("region<attr>"), nonzero .face markers the contacts ("contact<marker>");
+/// "# region A: NAME" and "# contact M: NAME" comment lines name them.
+Mesh read_tetgen(const std::filesystem::path& path, double scale = 1);
+
+/// BASE.node, BASE.ele (attribute = region index + 1) and BASE.face (the
+/// region-boundary triangles, marker = contact index + 1 or 0), numbered
+/// from 1, with the naming comments read_tetgen understands.
+void write_tetgen(const std::filesystem::path& base, const Mesh& mesh);
+
+/// read_msh for a .msh path, read_tetgen for anything else.
+Mesh read_mesh_file(const std::filesystem::path& path, double scale = 1);
+
 }  // namespace tessera
 
 namespace tessera {

@@ -49,6 +49,13 @@ Json mesh_report_object(const MeshReport& report) {
   out["boundary_triangles"] = report.boundary_triangles;
   out["regions"] = regions_object(report.regions);
   out["quality"] = quality_object(report.quality);
+  Json sites = Json::array();
+  for (const ViolationSite& v : report.violation_sites)
+    sites.push_back({{"check", v.check},
+                     {"tetrahedron", v.tetrahedron},
+                     {"region", v.region},
+                     {"centroid_um", {v.centroid[0], v.centroid[1], v.centroid[2]}}});
+  out["violation_sites"] = sites;
   // Per interface once the mesher places layers; an object already so that
   // readers need no change then.
   out["layers"] = Json::object();

@@ -19,10 +19,7 @@ LabelledGrid label_grid(const DeviceSpec& device, std::array<std::vector<double>
         const Vec3 c{0.5 * (grid.lines[0][i] + grid.lines[0][i + 1]),
                      0.5 * (grid.lines[1][j] + grid.lines[1][j + 1]),
                      0.5 * (grid.lines[2][k] + grid.lines[2][k + 1])};
-        int label = -1;
-        for (size_t r = 0; r < device.regions.size(); ++r)
-          if (device.regions[r].box.contains(c, 0.0)) label = static_cast<int>(r);
-        grid.labels[grid.cell_index(i, j, k)] = label;
+        grid.labels[grid.cell_index(i, j, k)] = device.region_at(c);
       }
   return grid;
 }

@@ -24,9 +24,15 @@ using Tri = std::array<int, 3>;
 
 /// A planar polygon of the piecewise linear complex; `regions` are the
 /// region indices on its two sides (-1 is the outside of the device).
+///
+/// Orientation: the normal of the outer boundary by the right-hand rule
+/// points from regions[0] into regions[1]. Holes run the other way round,
+/// so the Newell sums of the outer boundary and of the holes add up to the
+/// polygon's vector area (readers that only need areas may ignore hole
+/// orientation). Polygons meet only along whole edges and at vertices.
 struct PlcPolygon {
   std::vector<Vec3> vertices;  ///< outer boundary, in order around the polygon
-  std::vector<std::vector<Vec3>> holes;  ///< inner boundaries, each in order
+  std::vector<std::vector<Vec3>> holes;  ///< inner boundaries, each in order, opposite sense
   std::array<int, 2> regions{-1, -1};
 };
 
@@ -106,6 +112,7 @@ struct MesherOptions {
   std::array<AxisOptions, 3> axes;  ///< tensor
   CellOptions cells;                ///< boundary_first
   std::string file;                 ///< file: a Gmsh .msh or TetGen mesh, read by io/
+  double file_scale = 1;            ///< file: µm per length unit of the file
 };
 
 /// Grid lines along one axis: region bounds, explicit lines, graded spacing.
@@ -193,7 +200,18 @@ struct RegionStats {
   double volume_um3 = 0;
 };
 
+/// One flagged tetrahedron, located, for the report.
+struct ViolationSite {
+  std::string check;  ///< the MeshQuality field it counts toward
+  long tetrahedron = 0;
+  std::string region;
+  Vec3 centroid{};  ///< µm
+};
+
 struct MeshReport {
+  /// At most this many sites are listed; the counts are in `quality`.
+  static constexpr size_t kMaxSites = 200;
+  std::vector<ViolationSite> violation_sites;
   long nodes = 0;
   long tetrahedra = 0;
   long boundary_triangles = 0;
@@ -204,6 +222,8 @@ struct MeshReport {
 
 /// Runs every check. `flags` (optional) receives per-tetrahedron results.
 MeshQuality verify_mesh(const Mesh& mesh, MeshFlags* flags = nullptr);
-MeshReport make_mesh_report(const Mesh& mesh, const MeshQuality& quality);
+/// With `flags`, the report lists where the flagged tetrahedra are.
+MeshReport make_mesh_report(const Mesh& mesh, const MeshQuality& quality,
+                            const MeshFlags* flags = nullptr);
 
 }  // namespace tessera

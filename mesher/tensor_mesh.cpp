@@ -74,10 +74,20 @@ void compact_nodes(Mesh& mesh) {
   mesh.points = std::move(kept);
 }
 
+/// Grid boxes can only follow box-shaped regions.
+void check_boxes_only(const DeviceSpec& device) {
+  for (const Region& r : device.regions)
+    if (r.prism)
+      throw MeshError("region '" + r.name +
+                      "' is a prism; mesh.type = \"tensor\" meshes boxes only; use mesh.type = "
+                      "\"boundary_first\"");
+}
+
 }  // namespace
 
 Mesh build_tensor_mesh(const DeviceSpec& device, const MesherOptions& options) {
   device.validate();
+  check_boxes_only(device);
   const Box bounds = device.bounds();
   std::array<std::vector<double>, 3> structure_lines, mesh_lines;
   for (int a = 0; a < 3; ++a) {
@@ -105,7 +115,9 @@ Mesh build_tensor_mesh(const DeviceSpec& device, const MesherOptions& options) {
     mesh.regions.push_back({r.name, r.material});
     if (std::find(mesh.tet_region.begin(), mesh.tet_region.end(),
                   static_cast<int>(mesh.regions.size()) - 1) == mesh.tet_region.end())
-      throw MeshError("region '" + r.name + "' is entirely covered by later regions");
+      throw MeshError("region '" + r.name +
+                      "' is entirely covered by regions of higher priority (or of equal "
+                      "priority later in the deck)");
   }
   compact_nodes(mesh);
   orient_positively(mesh);

@@ -68,12 +68,18 @@ long count_uncovered_polygons(const Mesh& mesh, const Plc& plc, const FaceTable&
 /// PLC edges (deduplicated) that are not chains of mesh edges.
 long count_broken_plc_edges(const Mesh& mesh, const Plc& plc, const EdgeTable& edges, double tol) {
   std::map<std::pair<Vec3, Vec3>, char> segments;
-  for (const PlcPolygon& poly : plc.polygons)
-    for (size_t i = 0; i < poly.vertices.size(); ++i) {
-      Vec3 a = poly.vertices[i], b = poly.vertices[(i + 1) % poly.vertices.size()];
+  auto add_ring = [&segments](const std::vector<Vec3>& ring) {
+    for (size_t i = 0; i < ring.size(); ++i) {
+      Vec3 a = ring[i], b = ring[(i + 1) % ring.size()];
       if (b < a) std::swap(a, b);
       segments[{a, b}] = 1;
     }
+  };
+  // Hole boundaries are PLC edges too.
+  for (const PlcPolygon& poly : plc.polygons) {
+    add_ring(poly.vertices);
+    for (const auto& hole : poly.holes) add_ring(hole);
+  }
   long count = 0;
   for (const auto& [segment, unused] : segments) {
     std::vector<std::pair<double, int>> along;

@@ -2,9 +2,11 @@
 // The [device] table and the [[region]] array, and the helpers the other
 // array readers share.
 #include <filesystem>
+#include <utility>
 
 #include "io/detail/deck_box.hpp"
 #include "io/detail/deck_materials.hpp"
+#include "io/detail/deck_prism.hpp"
 #include "io/detail/deck_sections.hpp"
 #include "io/detail/deck_suggest.hpp"
 
@@ -88,15 +90,66 @@ bool use_material(TableReader& region, const std::string& material, DeviceDraft&
 
 }  // namespace
 
+namespace {
+
+/// A region's shape: its `box`, or its `prism` and the prism's bounding
+/// box. Exactly one of the two keys must be given; nullopt after a report.
+std::optional<std::pair<Box, std::optional<Prism>>> read_shape(TableReader& region) {
+  region.require_one_of("box", "prism");
+  const toml::node* box_node = region.find("box");
+  const toml::node* prism_node = region.find("prism");
+  if (box_node == nullptr && prism_node == nullptr) return std::nullopt;
+  if (box_node != nullptr && prism_node != nullptr) {
+    region.problems().add(*prism_node, region.describe("prism") +
+                                           ": a region has either a box or a prism, not both");
+    return std::nullopt;
+  }
+  if (box_node != nullptr) {
+    const std::optional<Box> box = read_box(region, "box", BoxShape::solid, true);
+    if (!box) return std::nullopt;
+    return std::pair{*box, std::optional<Prism>{}};
+  }
+  const std::optional<Prism> prism = read_prism(region, "prism");
+  if (!prism) return std::nullopt;
+  return std::pair{prism->bounds(), prism};
+}
+
+/// The first prism's region and axis: build_plc extrudes every prism along
+/// one axis, so a prism along another is reported where it is written.
+struct FirstPrism {
+  std::string region;
+  int axis = -1;
+};
+
+void check_prism_axis(TableReader& region, const std::string& name, const Prism& prism,
+                      FirstPrism& first) {
+  if (first.axis < 0) {
+    first = {name, prism.axis};
+    return;
+  }
+  if (prism.axis == first.axis) return;
+  const auto axis_name = [](int axis) { return std::string(1, char('x' + axis)); };
+  region.problems().add(*region.find("prism"),
+                        region.describe("prism") + ": extruded along " + axis_name(prism.axis) +
+                            ", but region '" + first.region + "' is extruded along " +
+                            axis_name(first.axis) +
+                            "; mixed extrusion axes are not supported, all prisms must share one");
+}
+
+}  // namespace
+
 void read_regions(TableReader& root, DeviceDraft& draft) {
   const std::vector<const toml::table*> tables = root.table_array("region");
-  if (tables.empty()) report_empty_array(root, "region", "region", "with name, material and box");
+  if (tables.empty())
+    report_empty_array(root, "region", "region", "with name, material and box (or prism)");
   std::map<std::string, Location> seen;
+  FirstPrism first_prism;
   for (const toml::table* table : tables) {
     TableReader region(root.values(), *table, element_label("region", *table));
     const std::optional<std::string> name = region.required_string("name");
     const std::optional<std::string> material = region.required_string("material");
-    const std::optional<Box> box = read_box(region, "box", BoxShape::solid, true);
+    const auto shape = read_shape(region);
+    const std::optional<long> priority = region.integer("priority");
     region.report_key_problems();
     const bool material_ok = material && use_material(region, *material, draft);
     // A region without a name cannot be referred to, so nothing more to check.
@@ -104,8 +157,11 @@ void read_regions(TableReader& root, DeviceDraft& draft) {
       draft.region_left_out = true;
       continue;
     }
-    draft.spec.regions.push_back(Region{*name, material.value_or(""), box.value_or(Box{})});
-    if (!material_ok || !box) draft.incomplete_regions.insert(*name);
+    if (shape && shape->second) check_prism_axis(region, *name, *shape->second, first_prism);
+    Region r{*name, material.value_or(""), shape ? shape->first : Box{},
+             shape ? shape->second : std::nullopt, static_cast<int>(priority.value_or(0))};
+    draft.spec.regions.push_back(std::move(r));
+    if (!material_ok || !shape) draft.incomplete_regions.insert(*name);
   }
 }
 

@@ -6,7 +6,7 @@ namespace tessera::io_detail {
 
 namespace {
 
-const std::vector<std::string> kMeshTypes{"tensor"};
+const std::vector<std::string> kMeshTypes{"tensor", "boundary_first", "file"};
 const std::vector<std::string> kAxisKeys{"x", "y", "z"};
 
 std::vector<double> read_lines(TableReader& axis) {
@@ -80,10 +80,13 @@ MesherOptions read_mesh(TableReader& root) {
   const toml::table* table = root.required_subtable("mesh");
   if (table == nullptr) return options;
   TableReader mesh(root.values(), *table, root.child_name("mesh"));
-  mesh.choice("type", kMeshTypes, 0);
-  for (std::size_t axis = 0; axis < kAxisKeys.size(); ++axis) {
-    options.axes[axis] = read_axis(mesh, kAxisKeys[axis]);
-  }
+  // kMeshTypes is in the order of enum MeshType.
+  options.type = static_cast<MeshType>(mesh.choice("type", kMeshTypes, 0).value_or(0));
+  if (options.type == MeshType::tensor)
+    for (std::size_t axis = 0; axis < kAxisKeys.size(); ++axis)
+      options.axes[axis] = read_axis(mesh, kAxisKeys[axis]);
+  if (options.type == MeshType::boundary_first) options.cells = read_cell_options(mesh);
+  if (options.type == MeshType::file) read_mesh_file_options(mesh, options);
   mesh.report_key_problems();
   return options;
 }

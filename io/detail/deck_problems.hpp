@@ -34,6 +34,7 @@ class DeckProblems {
   void add(const toml::node& where, std::string message) { add(locate(where), std::move(message)); }
   void add_for_override(const std::string& key, std::string message);
 
+  const std::string& deck_path() const { return deck_path_; }
   bool empty() const { return problems_.empty(); }
   std::size_t size() const { return problems_.size(); }
 

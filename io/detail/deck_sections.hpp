@@ -39,6 +39,10 @@ void read_contacts(TableReader& root, DeviceDraft& draft);
 void read_interfaces(TableReader& root, DeviceDraft& draft);
 
 MesherOptions read_mesh(TableReader& root);
+/// The boundary-first mesher's keys of [mesh].
+CellOptions read_cell_options(TableReader& mesh);
+/// type = "file": `file` (relative to the deck's directory) and `scale`.
+void read_mesh_file_options(TableReader& mesh, MesherOptions& options);
 PhysicsOptions read_physics(TableReader& root);
 SolverOptions read_solver(TableReader& root);
 OutputOptions read_output(TableReader& root);

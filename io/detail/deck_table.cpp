@@ -38,6 +38,15 @@ const toml::node* TableReader::require(std::string_view key) {
   return node;
 }
 
+void TableReader::require_one_of(std::string_view first, std::string_view second) {
+  const bool present = find(first) != nullptr;
+  if (find(second) != nullptr || present) return;
+  missing_.push_back({std::string(first),
+                      "missing required key '" + std::string(first) + "' or '" +
+                          std::string(second) + "' in " + name_,
+                      std::string(second)});
+}
+
 std::optional<double> TableReader::number(std::string_view key, Bound bound) {
   const toml::node* node = find(key);
   return node ? values_.number(*node, describe(key), bound) : std::nullopt;
@@ -151,7 +160,10 @@ void TableReader::report_key_problems() const {
     problems().add(problems().locate(key, value), std::move(message));
   }
   for (const MissingKey& missing : missing_) {
-    if (std::find(misspelt.begin(), misspelt.end(), missing.key) != misspelt.end()) continue;
+    auto misspelt_key = [&misspelt](const std::string& key) {
+      return !key.empty() && std::find(misspelt.begin(), misspelt.end(), key) != misspelt.end();
+    };
+    if (misspelt_key(missing.key) || misspelt_key(missing.other_key)) continue;
     problems().add(table_, missing.message);
   }
 }

@@ -38,6 +38,9 @@ class TableReader {
   const toml::node* find(std::string_view key);
   /// As find(); a missing key is reported by report_key_problems().
   const toml::node* require(std::string_view key);
+  /// Asks for both keys; report_key_problems() reports it if neither is
+  /// present (whether both are is for the caller to judge).
+  void require_one_of(std::string_view first, std::string_view second);
 
   std::optional<double> number(std::string_view key, Bound bound = Bound::any);
   std::optional<double> required_number(std::string_view key, Bound bound = Bound::any);
@@ -71,6 +74,7 @@ class TableReader {
   struct MissingKey {
     std::string key;
     std::string message;
+    std::string other_key{};  ///< for require_one_of: either key would do
   };
 
   const ValueReader& values_;

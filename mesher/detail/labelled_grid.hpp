@@ -21,8 +21,8 @@ struct LabelledGrid {
   int label(int i, int j, int k) const;
 };
 
-/// Labels each cell with the last region whose box contains its center
-/// (later regions take precedence where boxes overlap).
+/// Labels each cell with the region that owns its center after priorities
+/// (DeviceSpec::region_at: highest priority, then the later region).
 LabelledGrid label_grid(const DeviceSpec& device, std::array<std::vector<double>, 3> lines);
 
 /// The faces between differently labelled cells, merged into rectangles.

@@ -8,14 +8,15 @@ namespace tessera::detail {
 struct PolygonGeometry {
   Vec3 normal{};  ///< unit
   double offset = 0;
-  double area = 0;
+  double area = 0;   ///< outer area minus the holes' areas
   Vec3 lo{}, hi{};    ///< bounding box
   int drop_axis = 0;  ///< axis dropped to test containment in 2D
 };
 
 PolygonGeometry polygon_geometry(const PlcPolygon& polygon);
 
-/// True if p lies on the polygon (its plane, inside or on its boundary).
+/// True if p lies on the polygon (its plane, inside or on its boundary or a
+/// hole's boundary, not inside a hole).
 bool on_polygon(const PlcPolygon& polygon, const PolygonGeometry& g, const Vec3& p, double tol);
 
 /// Parameter t of p on segment ab if p lies on it within tol, else a negative number.

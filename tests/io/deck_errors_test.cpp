@@ -340,7 +340,8 @@ TEST(DeckErrors, NoRegionOrNoContact) {
   const std::vector<std::string> empty = problems_of(no_regions);
   ASSERT_EQ(empty.size(), 2u) << ::testing::PrintToString(empty);
   EXPECT_EQ(empty[0],
-            "1:1: the deck defines no region: add a [[region]] with name, material and box");
+            "1:1: the deck defines no region: add a [[region]] with name, material and box (or "
+            "prism)");
   EXPECT_EQ(empty[1], "1:1: the deck defines no contact: add a [[contact]] with name and box");
 }
 

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// A deck's mesh read from a file (`[mesh] type = "file"`): its regions
+// matched to the deck's by name, its contacts from surface groups of the
+// contacts' names or, for the others, found as for a built mesh.
+#include <map>
+
+#include "app/pipeline.hpp"
+
+namespace tessera::app {
+
+namespace {
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
+  return out.empty() ? "none" : out;
+}
+
+std::vector<std::string> region_names(const DeviceSpec& device) {
+  std::vector<std::string> names;
+  for (const Region& r : device.regions) names.push_back(r.name);
+  return names;
+}
+
+/// Renumbers the tetrahedra's regions to the deck's region indices, which
+/// the physics relies on, and takes the materials from the deck.
+void map_regions(const DeviceSpec& device, const std::string& file, Mesh& mesh) {
+  std::vector<std::string> mesh_names, unknown, absent;
+  std::vector<int> to_device(mesh.regions.size(), -1);
+  std::vector<char> present(device.regions.size(), 0);
+  for (std::size_t r = 0; r < mesh.regions.size(); ++r) {
+    mesh_names.push_back(mesh.regions[r].name);
+    to_device[r] = device.region_index(mesh.regions[r].name);
+    if (to_device[r] < 0)
+      unknown.push_back(mesh.regions[r].name);
+    else
+      present[to_device[r]] = 1;
+  }
+  for (std::size_t r = 0; r < device.regions.size(); ++r)
+    if (!present[r]) absent.push_back(device.regions[r].name);
+  if (!unknown.empty())
+    throw MeshError(file + ": mesh region " + join_names(unknown) +
+                    " is not a region of the deck (the deck has " +
+                    join_names(region_names(device)) +
+                    "); name the mesh's physical volumes after the deck's regions");
+  if (!absent.empty())
+    throw MeshError(file + ": the mesh has no region " + join_names(absent) +
+                    " of the deck (the mesh has " + join_names(mesh_names) + ")");
+  for (int& r : mesh.tet_region) r = to_device[r];
+  mesh.regions.clear();
+  for (const Region& r : device.regions) mesh.regions.push_back({r.name, r.material});
+}
+
+/// An ohmic contact must touch the semiconductor, a gate must not.
+void check_contact_nodes(const DeviceSpec& device, const std::string& file, const Mesh& mesh,
+                         const Contact& contact, const std::vector<int>& nodes) {
+  std::vector<char> semiconductor(mesh.points.size(), 0);
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    if (device.material_of(mesh.tet_region[t]).kind == MaterialKind::semiconductor)
+      for (int v : mesh.tets[t]) semiconductor[v] = 1;
+  long touching = 0;
+  for (int v : nodes) touching += semiconductor[v];
+  if (contact.kind == ContactKind::ohmic && touching == 0)
+    throw MeshError(file + ": surface group '" + contact.name +
+                    "' (an ohmic contact) has no node on a semiconductor region");
+  if (contact.kind == ContactKind::gate && touching > 0)
+    throw MeshError(file + ": surface group '" + contact.name +
+                    "' (a gate) reaches a semiconductor node; a gate lies on an insulator");
+}
+
+/// Contacts in the deck's order: from the file's surface groups where one
+/// has the contact's name, else by the contact's box.
+void map_contacts(const DeviceSpec& device, const std::string& file, Mesh& mesh) {
+  std::map<std::string, std::vector<int>> groups;
+  for (MeshContact& c : mesh.contacts) groups[c.name] = std::move(c.nodes);
+  DeviceSpec by_box = device;
+  by_box.contacts.clear();
+  for (const Contact& c : device.contacts)
+    if (!groups.count(c.name)) by_box.contacts.push_back(c);
+  mesh.contacts.clear();
+  if (!by_box.contacts.empty()) assign_contacts(by_box, mesh);
+  std::vector<MeshContact> ordered;
+  for (const Contact& c : device.contacts) {
+    if (const auto it = groups.find(c.name); it != groups.end()) {
+      check_contact_nodes(device, file, mesh, c, it->second);
+      ordered.push_back({c.name, it->second});
+      continue;
+    }
+    for (const MeshContact& m : mesh.contacts)
+      if (m.name == c.name) ordered.push_back(m);
+  }
+  mesh.contacts = std::move(ordered);
+}
+
+}  // namespace
+
+Mesh read_deck_mesh(const DeviceSpec& device, const MesherOptions& options) {
+  device.validate();
+  Mesh mesh = read_mesh_file(options.file, options.file_scale);
+  map_regions(device, options.file, mesh);
+  map_contacts(device, options.file, mesh);
+  return mesh;
+}
+
+}  // namespace tessera::app

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Prisms (polygons extruded along an axis): containment, bounds, and the
+// checks that make a polygon simple.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "device/detail/polygon2d.hpp"
+#include "device/device.hpp"
+
+namespace tessera {
+
+namespace {
+
+using detail::Point2;
+
+std::string describe_point(const Point2& p) {
+  return "(" + detail::format_coordinate(p[0]) + ", " + detail::format_coordinate(p[1]) + ")";
+}
+
+std::string edge_name(size_t k, size_t n) {
+  return "edge " + std::to_string(k + 1) + " (vertex " + std::to_string(k + 1) + " to " +
+         std::to_string((k + 1) % n + 1) + ")";
+}
+
+std::string repeated_vertex(const std::vector<Point2>& polygon) {
+  for (size_t i = 0; i < polygon.size(); ++i)
+    for (size_t j = i + 1; j < polygon.size(); ++j)
+      if (polygon[i] == polygon[j])
+        return "vertices " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
+               " are the same point " + describe_point(polygon[i]);
+  return "";
+}
+
+/// Adjacent edges a-b and b-c overlap beyond b when one end lies on the
+/// other edge: the boundary runs back over itself.
+std::string fold(const std::vector<Point2>& polygon, double tol) {
+  const size_t n = polygon.size();
+  for (size_t k = 0; k < n; ++k) {
+    const Point2& a = polygon[(k + n - 1) % n];
+    const Point2& b = polygon[k];
+    const Point2& c = polygon[(k + 1) % n];
+    if (detail::distance_to_segment(c, a, b) <= tol || detail::distance_to_segment(a, b, c) <= tol)
+      return "folds back on itself at vertex " + std::to_string(k + 1) + " " + describe_point(b);
+  }
+  return "";
+}
+
+std::string crossing(const std::vector<Point2>& polygon, double tol) {
+  const size_t n = polygon.size();
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+      if (detail::segments_touch(polygon[i], polygon[(i + 1) % n], polygon[j],
+                                 polygon[(j + 1) % n], tol))
+        return "intersects itself: " + edge_name(i, n) + " and " + edge_name(j, n) +
+               " touch or cross";
+    }
+  return "";
+}
+
+}  // namespace
+
+std::array<int, 2> polygon_axes(int axis) {
+  if (axis == 0) return {1, 2};
+  if (axis == 1) return {0, 2};
+  return {0, 1};
+}
+
+bool Prism::contains(const Vec3& p, double tol_um) const {
+  if (p[axis] < from - tol_um || p[axis] > to + tol_um) return false;
+  const auto [u, v] = polygon_axes(axis);
+  const Point2 q{p[u], p[v]};
+  for (size_t i = 0; i < polygon.size(); ++i)
+    if (detail::distance_to_segment(q, polygon[i], polygon[(i + 1) % polygon.size()]) <= tol_um)
+      return true;
+  return detail::inside_polygon(polygon, q);
+}
+
+Box Prism::bounds() const {
+  Box box;
+  const auto [u, v] = polygon_axes(axis);
+  box.lo[axis] = from;
+  box.hi[axis] = to;
+  if (polygon.empty()) return box;
+  box.lo[u] = box.hi[u] = polygon.front()[0];
+  box.lo[v] = box.hi[v] = polygon.front()[1];
+  for (const Point2& p : polygon) {
+    box.lo[u] = std::min(box.lo[u], p[0]);
+    box.hi[u] = std::max(box.hi[u], p[0]);
+    box.lo[v] = std::min(box.lo[v], p[1]);
+    box.hi[v] = std::max(box.hi[v], p[1]);
+  }
+  return box;
+}
+
+std::string simple_polygon_problem(const std::vector<std::array<double, 2>>& polygon) {
+  if (polygon.size() < 3)
+    return "has " + std::to_string(polygon.size()) + " vertices; a polygon needs at least 3";
+  if (std::string problem = repeated_vertex(polygon); !problem.empty()) return problem;
+  // Rounding of deck values is relative to the coordinates, hence the scale.
+  const double scale = detail::polygon_scale(polygon);
+  const double tol = 1e-9 * scale;
+  const bool flat = std::fabs(detail::twice_signed_area(polygon)) <= 1e-12 * scale * scale;
+  const std::string folded = fold(polygon, tol);
+  const std::string crossed = folded.empty() ? crossing(polygon, tol) : "";
+  // Collinear vertices fold; a figure eight has zero signed area but crosses.
+  if (flat && crossed.empty()) return "has zero area";
+  return folded.empty() ? crossed : folded;
+}
+
+}  // namespace tessera

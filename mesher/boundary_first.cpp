@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The boundary-first mesher (DESIGN.md, "The mesher"; Tanaka, Notsu and
+// Furukawa): PLC, cells, boundary triangulation first, forbidden region,
+// Delaunay of all points without adding any, labelling by region.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+
+#include "mesher/detail/boundary_triangulation.hpp"
+#include "mesher/detail/cells.hpp"
+#include "mesher/detail/delaunay_3.hpp"
+#include "mesher/detail/forbidden_region.hpp"
+#include "mesher/detail/vec.hpp"
+#include "mesher/mesher.hpp"
+
+namespace tessera {
+
+namespace {
+
+class StageClock {
+ public:
+  explicit StageClock(MeshTimings* timings) : timings_(timings) {}
+  void lap(const std::string& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    if (timings_) (*timings_)[stage] = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  MeshTimings* timings_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+/// Cell apexes that become interior points: inside the device, not on the
+/// boundary, outside the forbidden region.
+std::vector<Vec3> interior_points(const DeviceSpec& device, const detail::CellTree& cells,
+                                  const detail::BoundaryTriangulation& boundary,
+                                  const detail::ForbiddenRegion& forbidden) {
+  const std::set<Vec3> on_boundary(boundary.points.begin(), boundary.points.end());
+  std::vector<Vec3> out;
+  for (const Vec3& p : cells.apexes()) {
+    if (on_boundary.count(p) || forbidden.contains(p)) continue;
+    if (device.region_at(p) < 0) continue;
+    out.push_back(p);
+  }
+  return out;
+}
+
+/// Each tetrahedron takes the region at its centroid; those outside the
+/// device (its convex hull may be larger) are dropped.
+void label_tetrahedra(const DeviceSpec& device, const std::vector<Tet>& tets, Mesh& mesh) {
+  using namespace vec;
+  for (Tet t : tets) {
+    const Vec3 &a = mesh.points[t[0]], &b = mesh.points[t[1]], &c = mesh.points[t[2]],
+               &d = mesh.points[t[3]];
+    const int region = device.region_at(0.25 * (a + b + c + d));
+    if (region < 0) continue;
+    if (signed_volume(a, b, c, d) < 0) std::swap(t[1], t[2]);
+    mesh.tets.push_back(t);
+    mesh.tet_region.push_back(region);
+  }
+}
+
+void drop_unused_points(Mesh& mesh) {
+  std::vector<int> remap(mesh.points.size(), -1);
+  for (const Tet& t : mesh.tets)
+    for (int v : t) remap[v] = 0;
+  std::vector<Vec3> kept;
+  for (size_t v = 0; v < remap.size(); ++v)
+    if (remap[v] == 0) {
+      remap[v] = static_cast<int>(kept.size());
+      kept.push_back(mesh.points[v]);
+    }
+  for (Tet& t : mesh.tets)
+    for (int& v : t) v = remap[v];
+  mesh.points = std::move(kept);
+}
+
+}  // namespace
+
+Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& options,
+                               MeshTimings* timings) {
+  device.validate();
+  StageClock clock(timings);
+  Mesh mesh;
+  mesh.plc = build_plc(device);
+  clock.lap("plc");
+  const detail::CellTree cells(device, options, detail::structure_lines(device));
+  clock.lap("cells");
+  const detail::BoundaryTriangulation boundary =
+      detail::triangulate_boundary(*mesh.plc, cells, options);
+  clock.lap("boundary_triangulation");
+  const detail::ForbiddenRegion forbidden(boundary.points, boundary.triangles);
+  const std::vector<Vec3> interior = interior_points(device, cells, boundary, forbidden);
+  clock.lap("forbidden_region");
+  if (std::getenv("TESSERA_MESH_DEBUG"))
+    std::fprintf(stderr,
+                 "boundary-first: %zu cells, %zu boundary points, %zu boundary triangles, %ld "
+                 "Gabriel splits, %ld polygon points dropped, %zu interior points\n",
+                 cells.leaves().size(), boundary.points.size(), boundary.triangles.size(),
+                 boundary.gabriel_splits, boundary.interior_points_dropped, interior.size());
+  mesh.points = boundary.points;
+  mesh.points.insert(mesh.points.end(), interior.begin(), interior.end());
+  const std::vector<Tet> tets = detail::delaunay_tetrahedra(mesh.points);
+  clock.lap("delaunay");
+  label_tetrahedra(device, tets, mesh);
+  if (std::getenv("TESSERA_MESH_DEBUG_CELLS"))
+    for (const auto& c : cells.leaves())
+      if (c.lo[2] >= 0.5 && c.lo[0] > 0.17 && c.hi[0] < 0.25 && c.lo[1] > 0.05 && c.hi[1] < 0.16)
+        std::fprintf(stderr, "  cell [%g %g] [%g %g] [%g %g]\n", c.lo[0], c.hi[0], c.lo[1], c.hi[1], c.lo[2], c.hi[2]);
+  if (const char* box = std::getenv("TESSERA_MESH_DEBUG_BOX")) {
+    double b[6];
+    std::sscanf(box, "%lf,%lf,%lf,%lf,%lf,%lf", b, b + 1, b + 2, b + 3, b + 4, b + 5);
+    for (size_t i = 0; i < mesh.points.size(); ++i) {
+      const Vec3& p = mesh.points[i];
+      if (p[0] >= b[0] && p[0] <= b[1] && p[1] >= b[2] && p[1] <= b[3] && p[2] >= b[4] &&
+          p[2] <= b[5])
+        std::fprintf(stderr, "  point %zu %s (%.6f %.6f %.6f)\n", i,
+                     i < boundary.points.size() ? "boundary" : "interior", p[0], p[1], p[2]);
+    }
+  }
+  drop_unused_points(mesh);
+  for (const Region& r : device.regions) mesh.regions.push_back({r.name, r.material});
+  assign_contacts(device, mesh);
+  clock.lap("labelling");
+  return mesh;
+}
+
+}  // namespace tessera

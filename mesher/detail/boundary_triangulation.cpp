@@ -1,0 +1,382 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "mesher/detail/boundary_triangulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "mesher/detail/plane_frame.hpp"
+#include "mesher/detail/polygon_cdt.hpp"
+
+namespace tessera::detail {
+
+namespace {
+
+using namespace vec;
+
+/// Boundary points by exact coordinates: a point shared by polygons (a
+/// vertex, an edge split) gets one index.
+class PointRegistry {
+ public:
+  int add(const Vec3& p) {
+    const auto [it, added] = index_.emplace(p, static_cast<int>(points_.size()));
+    if (added) points_.push_back(p);
+    return it->second;
+  }
+  const Vec3& at(int i) const { return points_[i]; }
+  std::vector<Vec3> take() { return std::move(points_); }
+
+ private:
+  std::map<Vec3, int> index_;
+  std::vector<Vec3> points_;
+};
+
+/// A PLC edge and its chain of points from one end to the other.
+struct PlcEdge {
+  std::vector<int> chain;
+  std::vector<int> polygons;
+};
+
+/// One loop of a polygon: its edges, each with the direction it is walked.
+struct LoopEdge {
+  int edge = -1;
+  bool reversed = false;
+};
+
+struct PolygonWork {
+  PlaneFrame frame;
+  std::vector<std::vector<LoopEdge>> loops;
+  std::vector<Vec3> interior;
+  bool dirty = true;
+  PolygonCdt cdt;
+  std::vector<int> local_to_global;  ///< of the last CDT's points
+};
+
+/// The points where segment ab crosses faces of the cells it meets, as
+/// (parameter, axis, plane coordinate, local cell size).
+struct Crossing {
+  double t;
+  int axis;
+  double coordinate;
+  double size;
+};
+
+std::vector<Crossing> cell_crossings(const Vec3& a, const Vec3& b, const CellTree& cells) {
+  Vec3 lo, hi;
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::min(a[k], b[k]);
+    hi[k] = std::max(a[k], b[k]);
+  }
+  std::vector<Crossing> out;
+  for (int leaf : cells.leaves_touching(lo, hi)) {
+    const Cell& c = cells.leaves()[leaf];
+    const double size = std::min({c.hi[0] - c.lo[0], c.hi[1] - c.lo[1], c.hi[2] - c.lo[2]});
+    for (int k = 0; k < 3; ++k) {
+      if (a[k] == b[k]) continue;
+      for (double plane : {c.lo[k], c.hi[k]}) {
+        const double t = (plane - a[k]) / (b[k] - a[k]);
+        if (!(t > 0 && t < 1)) continue;
+        bool inside = true;
+        for (int m = 0; m < 3 && inside; ++m) {
+          if (m == k) continue;
+          const double x = a[m] + t * (b[m] - a[m]);
+          const double tol = 1e-12 * (1 + std::abs(x));
+          inside = x >= c.lo[m] - tol && x <= c.hi[m] + tol;
+        }
+        if (inside) out.push_back({t, k, plane, size});
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const Crossing& x, const Crossing& y) { return x.t < y.t; });
+  return out;
+}
+
+Vec3 point_on_segment(const Vec3& a, const Vec3& b, double t, int axis, double coordinate) {
+  Vec3 p;
+  for (int k = 0; k < 3; ++k) p[k] = a[k] == b[k] ? a[k] : a[k] + t * (b[k] - a[k]);
+  if (axis >= 0) p[axis] = coordinate;
+  return p;
+}
+
+/// Splits of edge ab at cell-face crossings, keeping apart by a fraction
+/// of the local cell size so that no subsegment is a sliver of a cell.
+std::vector<int> split_edge(int ia, int ib, const CellTree& cells, double clearance,
+                            PointRegistry& registry) {
+  const Vec3 a = registry.at(ia), b = registry.at(ib);
+  const double length = norm(b - a);
+  std::vector<Crossing> crossings = cell_crossings(a, b, cells);
+  std::vector<int> chain{ia};
+  double last_t = 0, last_size = cells.local_size(a);
+  const double end_size = cells.local_size(b);
+  for (size_t i = 0; i < crossings.size(); ++i) {
+    // Crossings at one parameter (a cell corner, several faces): keep one.
+    const Crossing& c = crossings[i];
+    if (i + 1 < crossings.size() && crossings[i + 1].t - c.t < 1e-12) continue;
+    const double gap = (c.t - last_t) * length;
+    const double to_end = (1 - c.t) * length;
+    if (gap < clearance * std::min(c.size, last_size)) continue;
+    if (to_end < clearance * std::min(c.size, end_size)) continue;
+    chain.push_back(registry.add(point_on_segment(a, b, c.t, c.axis, c.coordinate)));
+    last_t = c.t;
+    last_size = c.size;
+  }
+  chain.push_back(ib);
+  return chain;
+}
+
+double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  const double ex = a[0] + t * dx - p[0], ey = a[1] + t * dy - p[1];
+  return std::sqrt(ex * ex + ey * ey);
+}
+
+/// The polygon's loops as 2D point lists (outer first).
+std::vector<std::vector<Point2>> loops_in_plane(const PlcPolygon& polygon, const PlaneFrame& f) {
+  std::vector<std::vector<Point2>> loops(1);
+  for (const Vec3& v : polygon.vertices) loops[0].push_back(f.to_plane(v));
+  for (const auto& hole : polygon.holes) {
+    loops.emplace_back();
+    for (const Vec3& v : hole) loops.back().push_back(f.to_plane(v));
+  }
+  return loops;
+}
+
+/// Inside the polygon (even-odd over all loops) and farther than
+/// `clearance` from every loop edge.
+bool inside_with_clearance(const Point2& p, const std::vector<std::vector<Point2>>& loops,
+                           double clearance) {
+  bool inside = false;
+  for (const auto& loop : loops)
+    for (size_t i = 0; i < loop.size(); ++i) {
+      const Point2 &a = loop[i], &b = loop[(i + 1) % loop.size()];
+      if (distance_to_segment(p, a, b) <= clearance) return false;
+      if ((a[1] > p[1]) != (b[1] > p[1])) {
+        const double x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+        if (x > p[0]) inside = !inside;
+      }
+    }
+  return inside;
+}
+
+constexpr std::array<std::array<int, 2>, 12> kCellEdges{{{0, 1},
+                                                         {2, 3},
+                                                         {4, 5},
+                                                         {6, 7},
+                                                         {0, 2},
+                                                         {1, 3},
+                                                         {4, 6},
+                                                         {5, 7},
+                                                         {0, 4},
+                                                         {1, 5},
+                                                         {2, 6},
+                                                         {3, 7}}};
+
+Vec3 corner(const Cell& c, int m) {
+  return {m & 1 ? c.hi[0] : c.lo[0], m & 2 ? c.hi[1] : c.lo[1], m & 4 ? c.hi[2] : c.lo[2]};
+}
+
+/// Points where cell edges cross the polygon (cell corners on it, for a
+/// polygon lying in a cell face), away from its edges.
+std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f,
+                                  const CellTree& cells, double clearance) {
+  Vec3 lo = polygon.vertices.front(), hi = lo;
+  for (const Vec3& v : polygon.vertices)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], v[k]);
+      hi[k] = std::max(hi[k], v[k]);
+    }
+  const auto loops = loops_in_plane(polygon, f);
+  std::set<Vec3> found;
+  for (int leaf : cells.leaves_touching(lo, hi)) {
+    const Cell& c = cells.leaves()[leaf];
+    const double size = std::min({c.hi[0] - c.lo[0], c.hi[1] - c.lo[1], c.hi[2] - c.lo[2]});
+    const double tol = 1e-12 * (1 + norm(c.hi));
+    std::array<double, 8> h;
+    for (int m = 0; m < 8; ++m) {
+      h[m] = f.axis >= 0 ? corner(c, m)[f.axis] - f.origin[f.axis] : f.height(corner(c, m));
+      if (std::abs(h[m]) <= tol) h[m] = 0;
+    }
+    if (*std::min_element(h.begin(), h.end()) > 0 || *std::max_element(h.begin(), h.end()) < 0)
+      continue;
+    for (const auto& [i, j] : kCellEdges) {
+      Vec3 p;
+      if (h[i] == 0)
+        p = corner(c, i);
+      else if (h[j] == 0)
+        p = corner(c, j);
+      else if ((h[i] < 0) != (h[j] < 0)) {
+        const Vec3 a = corner(c, i), b = corner(c, j);
+        p = point_on_segment(a, b, h[i] / (h[i] - h[j]), -1, 0);
+      } else
+        continue;
+      if (found.count(p)) continue;
+      if (inside_with_clearance(f.to_plane(p), loops, clearance * size)) found.insert(p);
+    }
+  }
+  return {found.begin(), found.end()};
+}
+
+class Triangulator {
+ public:
+  Triangulator(const Plc& plc, const CellTree& cells, const CellOptions& options)
+      : plc_(plc), cells_(cells), options_(options) {}
+
+  BoundaryTriangulation run() {
+    collect_edges();
+    for (size_t p = 0; p < plc_.polygons.size(); ++p)
+      work_[p].interior =
+          interior_points(plc_.polygons[p], work_[p].frame, cells_, options_.edge_clearance);
+    for (int round = 0;; ++round) {
+      if (round > kMaxRounds)
+        throw MeshError("the boundary triangulation did not become Gabriel after " +
+                        std::to_string(kMaxRounds) + " rounds of edge splits");
+      if (!refine_round()) break;
+    }
+    return emit();
+  }
+
+ private:
+  static constexpr int kMaxRounds = 60;
+
+  int edge_id(int a, int b) {
+    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+    const auto [it, added] = edge_index_.emplace(key, static_cast<int>(edges_.size()));
+    if (added) edges_.push_back({{key.first, key.second}, {}});
+    return it->second;
+  }
+
+  void collect_edges() {
+    for (size_t p = 0; p < plc_.polygons.size(); ++p) {
+      const PlcPolygon& poly = plc_.polygons[p];
+      work_.push_back({PlaneFrame(poly), {}, {}, true, {}, {}});
+      std::vector<const std::vector<Vec3>*> loops{&poly.vertices};
+      for (const auto& h : poly.holes) loops.push_back(&h);
+      for (const auto* loop : loops) {
+        std::vector<LoopEdge> edges;
+        for (size_t i = 0; i < loop->size(); ++i) {
+          const int a = registry_.add((*loop)[i]), b = registry_.add((*loop)[(i + 1) % loop->size()]);
+          const int e = edge_id(a, b);
+          edges.push_back({e, a > b});
+          edges_[e].polygons.push_back(static_cast<int>(p));
+        }
+        work_.back().loops.push_back(std::move(edges));
+      }
+    }
+    for (PlcEdge& e : edges_)
+      e.chain = split_edge(e.chain.front(), e.chain.back(), cells_, options_.edge_clearance,
+                           registry_);
+  }
+
+  /// Triangulates every dirty polygon and applies the fixes it asks for.
+  /// Returns whether anything changed.
+  bool refine_round() {
+    std::map<int, std::set<int>> splits;  // edge -> chain positions to split after
+    bool changed = false;
+    for (size_t p = 0; p < work_.size(); ++p) {
+      PolygonWork& w = work_[p];
+      if (!w.dirty) continue;
+      w.dirty = false;
+      std::vector<std::pair<int, int>> segment_edge;  // (edge, chain position)
+      PolygonCdtInput input = cdt_input(w, segment_edge);
+      w.cdt = triangulate_polygon(input);
+      std::set<int> drop;
+      const int n_boundary = static_cast<int>(w.local_to_global.size() - w.interior.size());
+      for (const Encroachment& e : w.cdt.encroachments) {
+        if (e.point >= n_boundary)
+          drop.insert(e.point - n_boundary);
+        else
+          splits[segment_edge[e.segment].first].insert(segment_edge[e.segment].second);
+      }
+      if (!drop.empty()) {
+        std::vector<Vec3> kept;
+        for (size_t i = 0; i < w.interior.size(); ++i)
+          if (!drop.count(static_cast<int>(i))) kept.push_back(w.interior[i]);
+        result_.interior_points_dropped += static_cast<long>(w.interior.size() - kept.size());
+        w.interior = std::move(kept);
+        w.dirty = changed = true;
+      }
+    }
+    for (const auto& [edge, positions] : splits) {
+      std::vector<int>& chain = edges_[edge].chain;
+      std::vector<int> refined;
+      for (size_t i = 0; i + 1 < chain.size(); ++i) {
+        refined.push_back(chain[i]);
+        if (positions.count(static_cast<int>(i))) {
+          refined.push_back(registry_.add(midpoint(registry_.at(chain[i]), registry_.at(chain[i + 1]))));
+          ++result_.gabriel_splits;
+        }
+      }
+      refined.push_back(chain.back());
+      chain = std::move(refined);
+      for (int p : edges_[edge].polygons) work_[p].dirty = true;
+      changed = true;
+    }
+    return changed;
+  }
+
+  /// The polygon's boundary chain points first, then its interior points.
+  PolygonCdtInput cdt_input(PolygonWork& w, std::vector<std::pair<int, int>>& segment_edge) {
+    PolygonCdtInput input;
+    std::map<int, int> local;
+    w.local_to_global.clear();
+    auto local_index = [&](int global) {
+      const auto [it, added] = local.emplace(global, static_cast<int>(w.local_to_global.size()));
+      if (added) {
+        w.local_to_global.push_back(global);
+        input.points.push_back(w.frame.to_plane(registry_.at(global)));
+      }
+      return it->second;
+    };
+    for (const auto& loop : w.loops)
+      for (const LoopEdge& le : loop) {
+        const std::vector<int>& chain = edges_[le.edge].chain;
+        for (size_t i = 0; i + 1 < chain.size(); ++i) {
+          input.segments.push_back({local_index(chain[i]), local_index(chain[i + 1])});
+          segment_edge.push_back({le.edge, static_cast<int>(i)});
+        }
+      }
+    for (const Vec3& p : w.interior) {
+      w.local_to_global.push_back(-1);
+      input.points.push_back(w.frame.to_plane(p));
+    }
+    return input;
+  }
+
+  BoundaryTriangulation emit() {
+    for (size_t p = 0; p < work_.size(); ++p) {
+      PolygonWork& w = work_[p];
+      const size_t n_boundary = w.local_to_global.size() - w.interior.size();
+      for (size_t i = 0; i < w.interior.size(); ++i)
+        w.local_to_global[n_boundary + i] = registry_.add(w.interior[i]);
+      for (const auto& t : w.cdt.triangles) {
+        result_.triangles.push_back(
+            {w.local_to_global[t[0]], w.local_to_global[t[1]], w.local_to_global[t[2]]});
+        result_.triangle_polygon.push_back(static_cast<int>(p));
+      }
+    }
+    result_.points = registry_.take();
+    return std::move(result_);
+  }
+
+  const Plc& plc_;
+  const CellTree& cells_;
+  const CellOptions& options_;
+  PointRegistry registry_;
+  std::map<std::pair<int, int>, int> edge_index_;
+  std::vector<PlcEdge> edges_;
+  std::vector<PolygonWork> work_;
+  BoundaryTriangulation result_;
+};
+
+}  // namespace
+
+BoundaryTriangulation triangulate_boundary(const Plc& plc, const CellTree& cells,
+                                           const CellOptions& options) {
+  return Triangulator(plc, cells, options).run();
+}
+
+}  // namespace tessera::detail

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Step 3 of the boundary-first mesher: the boundary is triangulated before
+// anything else. Each PLC edge is split where it crosses cell faces, once
+// for every polygon that shares it; each polygon gets the points where cell
+// edges cross it (those too close to its edges dropped) and is triangulated
+// by 2D Delaunay in its own plane, made conforming Gabriel: a boundary
+// subsegment whose diametral circle holds an interior point loses that
+// point, one encroached by another boundary point is split at its midpoint
+// (in every polygon that shares it), until no subsegment is encroached. The
+// triangles' circumcenters then lie inside their polygons.
+#include <vector>
+
+#include "mesher/detail/cells.hpp"
+#include "mesher/mesher.hpp"
+
+namespace tessera::detail {
+
+struct BoundaryTriangulation {
+  std::vector<Vec3> points;  ///< every boundary point, once
+  std::vector<Tri> triangles;
+  std::vector<int> triangle_polygon;  ///< the PLC polygon of each triangle
+  long gabriel_splits = 0;            ///< midpoints added to encroached subsegments
+  long interior_points_dropped = 0;   ///< polygon points removed as encroaching
+};
+
+BoundaryTriangulation triangulate_boundary(const Plc& plc, const CellTree& cells,
+                                           const CellOptions& options);
+
+}  // namespace tessera::detail
