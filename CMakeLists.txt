@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(TESSERA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TESSERA_BUILD_BENCH "Build the benchmark helpers in bench/" ON)
 
 include(cmake/dependencies.cmake)
 
@@ -23,6 +24,10 @@ add_subdirectory(physics)
 add_subdirectory(solver)
 add_subdirectory(io)
 add_subdirectory(app)
+
+if(TESSERA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(TESSERA_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `tessera check` and `tessera mesh`.
+#include <algorithm>
 #include <cstdio>
 
 #include "app/commands.hpp"
@@ -24,11 +25,24 @@ void export_mesh(const std::filesystem::path& dir, const Mesh& mesh, const std::
   if (format == "tetgen") write_tetgen(dir / "mesh", mesh);
 }
 
+/// DIR/plc.poly and DIR/plc.geo; Gmsh's length is the deck's largest cell size.
+void export_plc_files(const std::filesystem::path& dir, const Deck& deck) {
+  deck.device.validate();
+  const Plc plc = build_plc(deck.device);
+  const Vec3& h = deck.mesh.cells.max_size;
+  write_plc_poly(dir / "plc.poly", plc, deck.device);
+  write_plc_geo(dir / "plc.geo", plc, deck.device, std::max({h[0], h[1], h[2]}));
+  std::fprintf(stderr, "plc: %zu polygons -> %s, %s\n", plc.polygons.size(),
+               (dir / "plc.poly").c_str(), (dir / "plc.geo").c_str());
+}
+
 }  // namespace
 
-int mesh_command(const CommonArgs& args, const std::string& out_dir, const std::string& format) {
+int mesh_command(const CommonArgs& args, const std::string& out_dir, const std::string& format,
+                 bool export_plc) {
   const Deck deck = load_deck(args.deck, args.sets);
   prepare_output_dir(out_dir, /*overwrite=*/true, /*resume=*/false);
+  if (export_plc) export_plc_files(out_dir, deck);
   const MeshedDevice meshed = mesh_device(deck);
   write_mesh_outputs(out_dir, meshed);
   export_mesh(out_dir, meshed.mesh, format);

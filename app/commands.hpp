@@ -22,7 +22,10 @@ struct InspectArgs {
 
 int check_command(const CommonArgs& args);
 /// `format`: "" (none), "msh" (4.1), "msh2" (2.2) or "tetgen": DIR/mesh.*.
-int mesh_command(const CommonArgs& args, const std::string& out_dir, const std::string& format);
+/// `export_plc`: also DIR/plc.poly and DIR/plc.geo, the structure's PLC for
+/// TetGen and Gmsh, written before meshing.
+int mesh_command(const CommonArgs& args, const std::string& out_dir, const std::string& format,
+                 bool export_plc = false);
 int inspect_command(const InspectArgs& args);
 int run_command(const CommonArgs& args, const std::string& out_dir, bool overwrite, bool resume,
                 int argc, char** argv);

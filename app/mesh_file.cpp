@@ -2,6 +2,9 @@
 // A deck's mesh read from a file (`[mesh] type = "file"`): its regions
 // matched to the deck's by name, its contacts from surface groups of the
 // contacts' names or, for the others, found as for a built mesh.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "app/pipeline.hpp"
@@ -92,11 +95,36 @@ void map_contacts(const DeviceSpec& device, const std::string& file, Mesh& mesh)
   mesh.contacts = std::move(ordered);
 }
 
+/// A mesh far from the deck's boxes is most often one in other units.
+void warn_if_off_the_device(const DeviceSpec& device, const std::string& file, const Mesh& mesh) {
+  const Box bounds = device.bounds();
+  Box extent{mesh.points.front(), mesh.points.front()};
+  for (const Vec3& p : mesh.points)
+    for (int a = 0; a < 3; ++a) {
+      extent.lo[a] = std::min(extent.lo[a], p[a]);
+      extent.hi[a] = std::max(extent.hi[a], p[a]);
+    }
+  double size = 0, off = 0;
+  for (int a = 0; a < 3; ++a) {
+    size = std::max(size, bounds.hi[a] - bounds.lo[a]);
+    off = std::max(
+        {off, std::abs(extent.lo[a] - bounds.lo[a]), std::abs(extent.hi[a] - bounds.hi[a])});
+  }
+  if (off > 0.01 * size)
+    std::fprintf(stderr,
+                 "warning: %s spans [%g, %g] x [%g, %g] x [%g, %g] um, the deck's regions [%g, %g] "
+                 "x [%g, %g] x [%g, %g] um; is mesh.scale right?\n",
+                 file.c_str(), extent.lo[0], extent.hi[0], extent.lo[1], extent.hi[1], extent.lo[2],
+                 extent.hi[2], bounds.lo[0], bounds.hi[0], bounds.lo[1], bounds.hi[1], bounds.lo[2],
+                 bounds.hi[2]);
+}
+
 }  // namespace
 
 Mesh read_deck_mesh(const DeviceSpec& device, const MesherOptions& options) {
   device.validate();
   Mesh mesh = read_mesh_file(options.file, options.file_scale);
+  warn_if_off_the_device(device, options.file, mesh);
   map_regions(device, options.file, mesh);
   map_contacts(device, options.file, mesh);
   return mesh;

@@ -51,8 +51,8 @@ std::string crossing(const std::vector<Point2>& polygon, double tol) {
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
-      if (detail::segments_touch(polygon[i], polygon[(i + 1) % n], polygon[j],
-                                 polygon[(j + 1) % n], tol))
+      if (detail::segments_touch(polygon[i], polygon[(i + 1) % n], polygon[j], polygon[(j + 1) % n],
+                                 tol))
         return "intersects itself: " + edge_name(i, n) + " and " + edge_name(j, n) +
                " touch or cross";
     }

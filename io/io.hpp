@@ -176,3 +176,33 @@ std::string deck_fingerprint(const std::string& deck_path,
                              const std::vector<std::string>& overrides);
 
 }  // namespace tessera
+
+namespace tessera {
+
+// ---- the PLC for other meshers (bench/mesher) -------------------------------
+//
+// Coordinates in µm, as in tessera. Vertices shared by polygons are merged
+// (build_plc lifts them from one arrangement, so they are equal exactly).
+// Written atomically; throws IoError.
+
+/// A point inside region `region` (index into device.regions), away from
+/// its boundary: the first cell centre, on ever finer grids over the
+/// region's box, whose cell lies in the region by device.region_at.
+/// Throws GeometryError if none is found.
+Vec3 region_interior_point(const DeviceSpec& device, int region);
+
+/// TetGen .poly: the merged vertices, one facet per polygon (its outer ring,
+/// its holes as further rings, a hole point inside each), boundary marker 1
+/// on the outer boundary and 0 inside, no volume holes, and one region point
+/// per region with attribute region index + 1 (read with tetgen -A).
+void write_plc_poly(const std::filesystem::path& path, const Plc& plc, const DeviceSpec& device);
+
+/// Gmsh .geo (built-in kernel): Points, Lines, Curve Loops, Plane Surfaces
+/// with holes, one Surface Loop per closed shell of each region, Volumes
+/// and a Physical Volume named after each region. The characteristic length
+/// is `DefineConstant[lc = max_size_um]`, also Mesh.CharacteristicLengthMax,
+/// so `gmsh -3 plc.geo -setnumber lc V` changes it.
+void write_plc_geo(const std::filesystem::path& path, const Plc& plc, const DeviceSpec& device,
+                   double max_size_um);
+
+}  // namespace tessera

@@ -31,7 +31,7 @@ using Tri = std::array<int, 3>;
 /// polygon's vector area (readers that only need areas may ignore hole
 /// orientation). Polygons meet only along whole edges and at vertices.
 struct PlcPolygon {
-  std::vector<Vec3> vertices;  ///< outer boundary, in order around the polygon
+  std::vector<Vec3> vertices;            ///< outer boundary, in order around the polygon
   std::vector<std::vector<Vec3>> holes;  ///< inner boundaries, each in order, opposite sense
   std::array<int, 2> regions{-1, -1};
 };
@@ -93,8 +93,8 @@ struct RefinementBox {
 /// The boundary-first mesher (DESIGN.md, "The mesher"): recursive cell
 /// subdivision, boundary triangulation first, forbidden region, Delaunay.
 struct CellOptions {
-  Vec3 max_size{0.1, 0.1, 0.1};  ///< µm per axis, everywhere
-  Vec3 min_size{0.0005, 0.0005, 0.0005};  ///< µm per axis: no cell splits below
+  Vec3 max_size{0.1, 0.1, 0.1};                 ///< µm per axis, everywhere
+  Vec3 min_size{0.0005, 0.0005, 0.0005};        ///< µm per axis: no cell splits below
   std::map<std::string, Vec3> region_max_size;  ///< µm per axis, by region name
   std::vector<RefinementBox> refine;
   /// A cell splits along an axis while asinh(N_net / 2 n_i) changes by more

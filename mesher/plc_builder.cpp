@@ -6,6 +6,9 @@
 // cells of different regions within a slab and the caps between slabs. It
 // is conforming because walls follow arrangement edges and slab bounds,
 // and caps are unions of arrangement faces.
+#include <cmath>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,6 +16,7 @@
 #include "mesher/detail/planar_graph.hpp"
 #include "mesher/detail/plc_caps.hpp"
 #include "mesher/detail/slab_labels.hpp"
+#include "mesher/detail/snap.hpp"
 #include "mesher/detail/vec.hpp"
 #include "mesher/mesher.hpp"
 
@@ -99,14 +103,56 @@ void check_every_region_kept(const DeviceSpec& device, const SlabLabels& labels)
                           "priority later in the deck)");
 }
 
+std::string format_um(double x) {
+  std::ostringstream out;
+  out.precision(10);
+  out << x;
+  return out.str();
+}
+
+/// The regions whose edges end at vertex a or b, quoted, for messages.
+std::string regions_at(const DeviceSpec& device, const PlanarGraph& graph, int a, int b) {
+  std::set<int> near;
+  for (int e = 0; e < graph.n_edges(); ++e) {
+    const auto& h = graph.halfedges[2 * e];
+    if (h.source == a || h.source == b || h.target == a || h.target == b)
+      near.insert(graph.edge_polygons[e].begin(), graph.edge_polygons[e].end());
+  }
+  std::string names;
+  for (int r : near) names += (names.empty() ? "'" : ", '") + device.regions[r].name + "'";
+  return names;
+}
+
+/// Snapping removes the near misses of vertices; what it cannot remove
+/// (three edges meeting almost, not exactly, at one point) leaves edges too
+/// short to mesh, which are better refused than meshed.
+void check_no_tiny_edge(const DeviceSpec& device, const Extrusion& extrusion,
+                        const PlanarGraph& graph, double tol) {
+  for (int e = 0; e < graph.n_edges(); ++e) {
+    const auto& h = graph.halfedges[2 * e];
+    const auto& a = graph.vertices[h.source];
+    const auto& b = graph.vertices[h.target];
+    if (std::hypot(b[0] - a[0], b[1] - a[1]) > tol) continue;
+    const char u = char('x' + extrusion.uv[0]), v = char('x' + extrusion.uv[1]);
+    throw GeometryError("regions " + regions_at(device, graph, h.source, h.target) +
+                        " nearly, but not exactly, meet near " + u + " = " + format_um(a[0]) +
+                        ", " + v + " = " + format_um(a[1]) +
+                        ": edges there would be shorter than " + format_um(tol) +
+                        " µm; make the shapes meet exactly or move them apart");
+  }
+}
+
 }  // namespace
 
 Plc build_plc(const DeviceSpec& device) {
   device.validate();
-  const Extrusion extrusion = detail::extrusion_of(device);
+  Extrusion extrusion = detail::extrusion_of(device);
+  const double tol = detail::snap_tolerance(extrusion);
+  detail::snap_sections(extrusion, tol);
   std::vector<std::vector<std::array<double, 2>>> polygons;
   for (const detail::Section& s : extrusion.sections) polygons.push_back(s.polygon);
   const PlanarGraph graph = detail::arrange_polygons(polygons);
+  check_no_tiny_edge(device, extrusion, graph, tol);
   const SlabLabels labels = detail::label_slabs(extrusion, graph);
   check_every_region_kept(device, labels);
   const Lift lift{extrusion, graph};

@@ -64,9 +64,9 @@ bool inside_polygon(const std::vector<Point2>& polygon, const Point2& p) {
 double polygon_scale(const std::vector<Point2>& polygon) {
   double scale = 0.0;
   for (int k = 0; k < 2; ++k) {
-    const auto [lo, hi] = std::minmax_element(
-        polygon.begin(), polygon.end(),
-        [k](const Point2& a, const Point2& b) { return a[k] < b[k]; });
+    const auto [lo, hi] =
+        std::minmax_element(polygon.begin(), polygon.end(),
+                            [k](const Point2& a, const Point2& b) { return a[k] < b[k]; });
     if (lo == polygon.end()) continue;
     scale = std::max({scale, (*hi)[k] - (*lo)[k], std::fabs((*lo)[k]), std::fabs((*hi)[k])});
   }

@@ -17,8 +17,7 @@ double twice_signed_area(const std::vector<Point2>& polygon);
 double distance_to_segment(const Point2& p, const Point2& a, const Point2& b);
 
 /// Whether closed segments ab and cd come within `tol` of each other.
-bool segments_touch(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
-                    double tol);
+bool segments_touch(const Point2& a, const Point2& b, const Point2& c, const Point2& d, double tol);
 
 /// Whether p is strictly inside (even-odd rule); points on an edge may go
 /// either way, so callers test the boundary first.

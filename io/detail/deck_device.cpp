@@ -100,8 +100,8 @@ std::optional<std::pair<Box, std::optional<Prism>>> read_shape(TableReader& regi
   const toml::node* prism_node = region.find("prism");
   if (box_node == nullptr && prism_node == nullptr) return std::nullopt;
   if (box_node != nullptr && prism_node != nullptr) {
-    region.problems().add(*prism_node, region.describe("prism") +
-                                           ": a region has either a box or a prism, not both");
+    region.problems().add(
+        *prism_node, region.describe("prism") + ": a region has either a box or a prism, not both");
     return std::nullopt;
   }
   if (box_node != nullptr) {

@@ -8,13 +8,14 @@ namespace tessera::io_detail {
 namespace {
 
 constexpr long long kMaxCount = 1LL << 40;
+constexpr long long kMaxTag = 1LL << 30;  // tags are ints in Gmsh
 
 /// An entity line: its tag, then (after its coordinates or bounding box,
 /// `skip` values) the count of physical tags and the tags themselves.
 void read_entity(MeshText& text, GmshData& data, int dim) {
   const std::size_t skip = dim == 0 ? 3 : 6;
   text.expect_at_least(2 + skip, "entity");
-  const int tag = static_cast<int>(text.integer(0, "entity tag"));
+  const int tag = static_cast<int>(text.integer_in(0, -kMaxTag, kMaxTag, "entity tag"));
   for (std::size_t k = 0; k < skip; ++k) text.real(1 + k, "entity coordinate");
   const std::size_t count_at = 1 + skip;
   const long long n = text.integer_in(count_at, 0, 1 << 20, "physical tag count");
@@ -25,7 +26,7 @@ void read_entity(MeshText& text, GmshData& data, int dim) {
   physicals.clear();
   for (long long k = 0; k < n; ++k) {
     // Gmsh writes a negative tag for a group that holds the entity reversed.
-    const long long p = text.integer(count_at + 1 + k, "physical tag");
+    const long long p = text.integer_in(count_at + 1 + k, -kMaxTag, kMaxTag, "physical tag");
     if (p != 0) physicals.push_back(static_cast<int>(p < 0 ? -p : p));
   }
 }
@@ -47,8 +48,8 @@ BlockHeader read_block_header(MeshText& text, const std::string& what) {
   text.expect_size(4, what + " block header");
   BlockHeader h;
   h.dim = static_cast<int>(text.integer_in(0, 0, 3, "entity dimension"));
-  h.tag = static_cast<int>(text.integer(1, "entity tag"));
-  h.third = text.integer(2, what == "node" ? "parametric flag" : "element type");
+  h.tag = static_cast<int>(text.integer_in(1, -kMaxTag, kMaxTag, "entity tag"));
+  h.third = text.integer_in(2, 0, kMaxTag, what == "node" ? "parametric flag" : "element type");
   h.count = text.integer_in(3, 0, kMaxCount, what + " count");
   return h;
 }

@@ -25,8 +25,9 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::vector<std::string_view> split(std::string_view s) {
-  std::vector<std::string_view> out;
+/// The blank-separated tokens of `s`, into `out` (reused line after line).
+void split(std::string_view s, std::vector<std::string_view>& out) {
+  out.clear();
   std::size_t i = 0;
   while (i < s.size()) {
     while (i < s.size() && is_blank(s[i])) ++i;
@@ -34,7 +35,6 @@ std::vector<std::string_view> split(std::string_view s) {
     while (i < s.size() && !is_blank(s[i])) ++i;
     if (i > start) out.push_back(s.substr(start, i - start));
   }
-  return out;
 }
 
 }  // namespace
@@ -78,7 +78,7 @@ bool MeshText::next() {
       }
     }
     text_ = trim(raw);
-    tokens_ = split(text_);
+    split(text_, tokens_);
     if (!tokens_.empty()) return true;
   }
   text_ = {};

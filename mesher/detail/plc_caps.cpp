@@ -30,7 +30,8 @@ struct Faces {
 Faces face_keys(const PlanarGraph& graph, const SlabLabels& labels, int level) {
   Faces faces;
   faces.key.resize(graph.n_faces);
-  for (int f = 0; f < graph.n_faces; ++f) faces.key[f] = {labels.at(level - 1, f), labels.at(level, f)};
+  for (int f = 0; f < graph.n_faces; ++f)
+    faces.key[f] = {labels.at(level - 1, f), labels.at(level, f)};
   faces.parent.resize(graph.n_faces);
   std::iota(faces.parent.begin(), faces.parent.end(), 0);
   for (int e = 0; e < graph.n_edges(); ++e) {
@@ -65,8 +66,7 @@ double twice_area(const PlanarGraph& graph, const std::vector<int>& ring) {
 
 }  // namespace
 
-std::vector<CapRings> caps_at_level(const PlanarGraph& graph, const SlabLabels& labels,
-                                    int level) {
+std::vector<CapRings> caps_at_level(const PlanarGraph& graph, const SlabLabels& labels, int level) {
   Faces faces = face_keys(graph, labels, level);
   std::map<int, CapRings> by_root;
   std::vector<char> seen(graph.halfedges.size(), 0);

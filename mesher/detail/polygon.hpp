@@ -8,7 +8,7 @@ namespace tessera::detail {
 struct PolygonGeometry {
   Vec3 normal{};  ///< unit
   double offset = 0;
-  double area = 0;   ///< outer area minus the holes' areas
+  double area = 0;    ///< outer area minus the holes' areas
   Vec3 lo{}, hi{};    ///< bounding box
   int drop_axis = 0;  ///< axis dropped to test containment in 2D
 };

@@ -32,8 +32,8 @@ inline Region prism_region(const std::string& name, const std::string& material,
 
 /// A box given by its (u, v, a) ranges.
 inline Region box_region(const std::string& name, const std::string& material, int axis,
-                         std::array<double, 2> u, std::array<double, 2> v,
-                         std::array<double, 2> a, int priority = 0) {
+                         std::array<double, 2> u, std::array<double, 2> v, std::array<double, 2> a,
+                         int priority = 0) {
   return Region{name, material, Box{uva(axis, u[0], v[0], a[0]), uva(axis, u[1], v[1], a[1])},
                 std::nullopt, priority};
 }
@@ -58,6 +58,6 @@ inline double polygon_area(const Polygon2& p) {
 
 inline const Polygon2 kPentagon{{0, 0}, {2, 0}, {3, 1}, {1.5, 2}, {0, 1}};
 inline const Polygon2 kLShape{{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {0, 2}};  // area 4
-inline const Polygon2 kTrapezoid{{0, 0}, {3, 0}, {2, 1}, {1, 1}};                // area 2
+inline const Polygon2 kTrapezoid{{0, 0}, {3, 0}, {2, 1}, {1, 1}};               // area 2
 
 }  // namespace tessera::test

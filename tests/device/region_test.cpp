@@ -54,11 +54,11 @@ TEST(RegionAt, HigherPriorityWinsWhateverTheOrder) {
   const DeviceSpec d = device_of({box_region("a", "Si", 2, {0, 2}, {0, 1}, {0, 1}, 2),
                                   prism_region("t", "SiO2", 2, test::kTrapezoid, 0, 1, 1),
                                   box_region("c", "Si", 2, {0, 3}, {0, 1}, {0, 1}, -1)});
-  EXPECT_EQ(d.region_at({1.5, 0.5, 0.5}), 0);   // a beats t and c
-  EXPECT_EQ(d.region_at({2.2, 0.5, 0.5}), 1);   // inside the trapezoid, outside a
-  EXPECT_EQ(d.region_at({2.9, 0.9, 0.5}), 2);   // outside the sloped wall
-  EXPECT_EQ(d.region_at({2.0, 0.5, 0.5}), 0);   // interface a/t: the higher priority
-  EXPECT_EQ(d.region_at({2.5, 0.5, 0.5}), 1);   // on the sloped wall t/c
+  EXPECT_EQ(d.region_at({1.5, 0.5, 0.5}), 0);  // a beats t and c
+  EXPECT_EQ(d.region_at({2.2, 0.5, 0.5}), 1);  // inside the trapezoid, outside a
+  EXPECT_EQ(d.region_at({2.9, 0.9, 0.5}), 2);  // outside the sloped wall
+  EXPECT_EQ(d.region_at({2.0, 0.5, 0.5}), 0);  // interface a/t: the higher priority
+  EXPECT_EQ(d.region_at({2.5, 0.5, 0.5}), 1);  // on the sloped wall t/c
 }
 
 std::string validate_message(const DeviceSpec& d) {

@@ -108,7 +108,7 @@ material = "SiO2"
 prism = { axis = "z", polygon = [[0, 0], [1, 0], [0, 1]], range = [1, 2] }
 )";
   expect_problem(with(kPrismDeck, "\n[[doping]]", second + "\n[[doping]]"),
-                 "21:9: 'prism' in [[region]] 'cap': extruded along z, but region 'trench' is "
+                 "20:9: 'prism' in [[region]] 'cap': extruded along z, but region 'trench' is "
                  "extruded along y; mixed extrusion axes are not supported, all prisms must "
                  "share one");
 }

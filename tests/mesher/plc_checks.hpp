@@ -85,7 +85,13 @@ inline void expect_conforming(const Plc& plc, double tol) {
     for (const auto* ring : rings(p))
       for (size_t i = 0; i < ring->size(); ++i)
         for (const Vec3& v : vertices)
-          hanging += strictly_inside_segment((*ring)[i], (*ring)[(i + 1) % ring->size()], v, tol);
+          if (strictly_inside_segment((*ring)[i], (*ring)[(i + 1) % ring->size()], v, tol)) {
+            ++hanging;
+            const Vec3 &a = (*ring)[i], &b = (*ring)[(i + 1) % ring->size()];
+            ADD_FAILURE() << "vertex " << v[0] << " " << v[1] << " " << v[2] << " inside edge "
+                          << a[0] << " " << a[1] << " " << a[2] << " -> " << b[0] << " " << b[1]
+                          << " " << b[2];
+          }
   EXPECT_EQ(hanging, 0) << "vertices inside PLC edges";
 }
 
@@ -100,12 +106,13 @@ inline void expect_planar(const PlcPolygon& p, double tol) {
     }
 }
 
-/// The checks of the file comment; `volumes[r]` is region r's expected volume.
-inline void expect_closed_regions(const Plc& plc, const std::vector<double>& volumes) {
+/// The checks of the file comment for regions 0..n_regions-1 (-1 for the
+/// outside); returns each region's volume by the divergence theorem.
+inline std::vector<double> expect_closed(const Plc& plc, size_t n_regions) {
   const double scale = plc_scale(plc);
-  std::vector<Vec3> area(volumes.size(), Vec3{0, 0, 0});
-  std::vector<double> volume(volumes.size(), 0.0);
-  std::vector<std::map<std::pair<Vec3, Vec3>, int>> edge_uses(volumes.size());
+  std::vector<Vec3> area(n_regions, Vec3{0, 0, 0});
+  std::vector<double> volume(n_regions, 0.0);
+  std::vector<std::map<std::pair<Vec3, Vec3>, int>> edge_uses(n_regions);
   for (const PlcPolygon& p : plc.polygons) {
     EXPECT_NE(p.regions[0], p.regions[1]);
     expect_planar(p, 1e-12 * scale);
@@ -114,7 +121,8 @@ inline void expect_closed_regions(const Plc& plc, const std::vector<double>& vol
     for (int side = 0; side < 2; ++side) {
       const int r = p.regions[side];
       if (r < 0) continue;
-      ASSERT_LT(r, static_cast<int>(volumes.size()));
+      EXPECT_LT(r, static_cast<int>(n_regions));
+      if (r >= static_cast<int>(n_regions)) continue;
       // The normal points from regions[0] into regions[1]: outward of regions[0].
       const double sign = side == 0 ? 1.0 : -1.0;
       for (int k = 0; k < 3; ++k) area[r][k] += sign * n[k];
@@ -127,15 +135,33 @@ inline void expect_closed_regions(const Plc& plc, const std::vector<double>& vol
         }
     }
   }
-  for (size_t r = 0; r < volumes.size(); ++r) {
+  for (size_t r = 0; r < n_regions; ++r) {
     SCOPED_TRACE("region " + std::to_string(r));
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(area[r][k], 0, 1e-12 * scale * scale);
-    EXPECT_NEAR(volume[r], volumes[r], 1e-12 * scale * scale * scale);
     long odd = 0;
     for (const auto& [edge, uses] : edge_uses[r]) odd += uses % 2;
     EXPECT_EQ(odd, 0) << "edges used an odd number of times";
   }
   expect_conforming(plc, 1e-12 * scale);
+  return volume;
+}
+
+/// expect_closed, and `volumes[r]` is region r's expected volume.
+inline void expect_closed_regions(const Plc& plc, const std::vector<double>& volumes) {
+  const std::vector<double> volume = expect_closed(plc, volumes.size());
+  const double scale = plc_scale(plc);
+  for (size_t r = 0; r < volumes.size(); ++r)
+    EXPECT_NEAR(volume[r], volumes[r], 1e-12 * scale * scale * scale) << "region " << r;
+}
+
+/// The volume inside the device's outer boundary (the polygons facing -1).
+inline double outer_volume(const Plc& plc) {
+  double volume = 0;
+  for (const PlcPolygon& p : plc.polygons) {
+    if (p.regions[0] >= 0 && p.regions[1] < 0) volume += x_flux(p);
+    if (p.regions[0] < 0 && p.regions[1] >= 0) volume -= x_flux(p);
+  }
+  return volume;
 }
 
 }  // namespace tessera::test

@@ -3,6 +3,8 @@
 // priority, give a PLC whose regions are closed and have the right volume.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "mesher/mesher.hpp"
@@ -15,6 +17,7 @@ namespace {
 
 using test::box_region;
 using test::device_of;
+using test::expect_closed;
 using test::expect_closed_regions;
 using test::prism_region;
 
@@ -77,9 +80,8 @@ TEST(BuildPlc, BoxCutByHigherPriorityPrism) {
   const test::Polygon2 trench{{1, 1}, {3, 1}, {2.5, 3}, {1.5, 3}};  // area 3
   for (int axis : kAxes) {
     SCOPED_TRACE("axis " + std::to_string(axis));
-    const DeviceSpec device =
-        device_of({prism_region("trench", "SiO2", axis, trench, 1, 3, 1),
-                   box_region("bulk", "Si", axis, {0, 4}, {0, 2}, {0, 2})});
+    const DeviceSpec device = device_of({prism_region("trench", "SiO2", axis, trench, 1, 3, 1),
+                                         box_region("bulk", "Si", axis, {0, 4}, {0, 2}, {0, 2})});
     // Overlap: the trench's v in [1, 2] part (area 1.75) over a in [1, 2].
     expect_closed_regions(build_plc(device), {3 * 2.0, 4 * 2 * 2 - 1.75});
   }
@@ -174,6 +176,86 @@ TEST(BuildPlc, SiliconSlopedIsolationOxideStack) {
   }
 }
 
+// Region "ring" keeps a C-shaped cross-section whose ends touch at one
+// vertex: its caps pass through that vertex twice.
+TEST(BuildPlc, CapTouchingItselfAtAVertex) {
+  const DeviceSpec device = device_of({box_region("ring", "Si", 2, {0, 3}, {0, 3}, {0, 1}),
+                                       box_region("core", "SiO2", 2, {1, 2}, {1, 2}, {0, 1}, 1),
+                                       box_region("notch", "SiO2", 2, {0, 1}, {0, 1}, {0, 1}, 1)});
+  expect_closed_regions(build_plc(device), {7.0, 1.0, 1.0});
+}
+
+// Sloped prisms crossing each other at odd angles, with mixed priorities
+// and ranges: every region stays closed and they fill the outer boundary.
+TEST(BuildPlc, CrossingSlopedPrismsStayClosed) {
+  for (int axis : kAxes) {
+    SCOPED_TRACE("axis " + std::to_string(axis));
+    const DeviceSpec device = device_of(
+        {prism_region("a", "Si", axis, {{0, 0}, {4, 0.3}, {3.7, 2.9}, {0.2, 2.5}}, 0, 2),
+         prism_region("b", "SiO2", axis, {{1, -1}, {2.3, 0.7}, {1.1, 3.3}, {0.1, 1.4}}, 0.5, 1.7,
+                      2),
+         prism_region("c", "Si", axis, {{2, 1}, {5, 1.3}, {2.5, 1.31}, {3.3, 2.7}}, 1.2, 3, 1),
+         prism_region("d", "SiO2", axis, test::kTrapezoid, 0.5, 2.5, -1)});
+    const Plc plc = build_plc(device);
+    const std::vector<double> volume = expect_closed(plc, 4);
+    double sum = 0;
+    for (double v : volume) {
+      EXPECT_GT(v, 0);
+      sum += v;
+    }
+    EXPECT_NEAR(sum, test::outer_volume(plc), 1e-11);
+    // Region b has the highest priority: nothing cuts it.
+    EXPECT_NEAR(volume[1], 1.2 * test::polygon_area(device.regions[1].prism->polygon), 1e-12);
+  }
+}
+
+double shortest_edge(const Plc& plc) {
+  double shortest = 1e300;
+  for (const PlcPolygon& p : plc.polygons)
+    for (const auto* ring : test::rings(p))
+      for (size_t i = 0; i < ring->size(); ++i) {
+        const Vec3 d = test::sub((*ring)[(i + 1) % ring->size()], (*ring)[i]);
+        shortest = std::min(shortest, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+      }
+  return shortest;
+}
+
+// 0.1*3 is 0.30000000000000004: the two boxes still share one interface.
+TEST(BuildPlc, BoundsThatDifferByRoundingSnap) {
+  const DeviceSpec device = device_of({box_region("a", "Si", 2, {0, 1}, {0, 1}, {0, 0.1 * 3}),
+                                       box_region("b", "SiO2", 2, {0, 1}, {0, 1}, {0.3, 1})});
+  const Plc plc = build_plc(device);
+  EXPECT_EQ(plc.polygons.size(), 11u);
+  EXPECT_GT(shortest_edge(plc), 0.1);
+  expect_closed_regions(plc, {0.3, 0.7});
+}
+
+// (2.3, 0.7) lies on the trapezoid's wall x + y = 3, but not in doubles.
+TEST(BuildPlc, VertexOnASlopedEdgeSnaps) {
+  const DeviceSpec device =
+      device_of({prism_region("t", "Si", 2, test::kTrapezoid, 0, 1),
+                 prism_region("q", "SiO2", 2, {{2.3, 0.7}, {4, 0.5}, {4, 2}}, 0, 1)});
+  const Plc plc = build_plc(device);
+  EXPECT_GT(shortest_edge(plc), 0.1);
+  expect_closed(plc, 2);
+}
+
+// Three edges through (1, 1) in decimals, not in doubles, and no vertex
+// there to snap to.
+TEST(BuildPlc, NearlyConcurrentEdgesAreRefused) {
+  const DeviceSpec device =
+      device_of({prism_region("a", "Si", 2, {{0, 0}, {3, 0}, {3, 3}}, 0, 1),
+                 prism_region("b", "Si", 2, {{0, 0}, {2, 0}, {0, 2}}, 0, 1),
+                 prism_region("c", "Si", 2, {{0.1, 0.7}, {1.9, 0.7}, {1.9, 1.3}}, 0, 1)});
+  try {
+    build_plc(device);
+    FAIL() << "no GeometryError";
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("nearly, but not exactly, meet"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(BuildPlc, LayeredBoxStack) {
   expect_closed_regions(build_plc(test::layered_stack()), {2 - 0.25, 0.4, 0.25});
 }
@@ -193,8 +275,9 @@ TEST(BuildPlc, MixedExtrusionAxesAreAnError) {
 }
 
 TEST(BuildPlc, RegionLeftEmptyByPrioritiesIsAnError) {
-  const DeviceSpec device = device_of({box_region("hidden", "Si", 2, {1, 2}, {1, 2}, {0, 1}),
-                                       prism_region("cover", "SiO2", 2, {{0, 0}, {3, 0}, {3, 3}, {0, 3}}, 0, 1)});
+  const DeviceSpec device =
+      device_of({box_region("hidden", "Si", 2, {1, 2}, {1, 2}, {0, 1}),
+                 prism_region("cover", "SiO2", 2, {{0, 0}, {3, 0}, {3, 3}, {0, 3}}, 0, 1)});
   try {
     build_plc(device);
     FAIL() << "no GeometryError";
