@@ -119,7 +119,8 @@ void append_ring(std::string& out, const std::vector<Vec3>& ring, VertexNumberin
 
 // ---- Gmsh .geo ------------------------------------------------------------
 
-/// Gmsh lines, one per PLC edge, numbered from 1 in order of first use.
+/// Gmsh lines, one per PLC edge (running from its lower to its higher vertex
+/// number), numbered from 1 in order of first use.
 class LineNumbering {
  public:
   /// The signed line of the edge a -> b (negative: the line runs b -> a).
@@ -127,8 +128,8 @@ class LineNumbering {
     const auto [it, inserted] =
         index_.try_emplace({std::min(a, b), std::max(a, b)}, static_cast<int>(index_.size()) + 1);
     if (inserted)
-      out += "Line(" + std::to_string(it->second) + ") = {" + std::to_string(a + 1) + ", " +
-             std::to_string(b + 1) + "};\n";
+      out += "Line(" + std::to_string(it->second) + ") = {" + std::to_string(std::min(a, b) + 1) +
+             ", " + std::to_string(std::max(a, b) + 1) + "};\n";
     return a < b ? it->second : -it->second;
   }
   /// The unsigned line of an edge already numbered.

@@ -136,6 +136,18 @@ void check_prism_axis(TableReader& region, const std::string& name, const Prism&
                             "; mixed extrusion axes are not supported, all prisms must share one");
 }
 
+/// `priority`, an integer that fits an int (0 when absent or invalid).
+int read_priority(TableReader& region) {
+  const std::optional<long> priority = region.integer("priority");
+  if (!priority) return 0;
+  constexpr long kLimit = 1'000'000'000;
+  if (*priority >= -kLimit && *priority <= kLimit) return static_cast<int>(*priority);
+  region.problems().add(
+      *region.find("priority"),
+      region.describe("priority") + " must lie in [-1e9, 1e9], got " + std::to_string(*priority));
+  return 0;
+}
+
 }  // namespace
 
 void read_regions(TableReader& root, DeviceDraft& draft) {
@@ -149,7 +161,7 @@ void read_regions(TableReader& root, DeviceDraft& draft) {
     const std::optional<std::string> name = region.required_string("name");
     const std::optional<std::string> material = region.required_string("material");
     const auto shape = read_shape(region);
-    const std::optional<long> priority = region.integer("priority");
+    const int priority = read_priority(region);
     region.report_key_problems();
     const bool material_ok = material && use_material(region, *material, draft);
     // A region without a name cannot be referred to, so nothing more to check.
@@ -159,7 +171,7 @@ void read_regions(TableReader& root, DeviceDraft& draft) {
     }
     if (shape && shape->second) check_prism_axis(region, *name, *shape->second, first_prism);
     Region r{*name, material.value_or(""), shape ? shape->first : Box{},
-             shape ? shape->second : std::nullopt, static_cast<int>(priority.value_or(0))};
+             shape ? shape->second : std::nullopt, priority};
     draft.spec.regions.push_back(std::move(r));
     if (!material_ok || !shape) draft.incomplete_regions.insert(*name);
   }

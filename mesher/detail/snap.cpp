@@ -88,6 +88,16 @@ void snap_levels(std::vector<Section>& sections, double tol) {
   }
 }
 
+/// Merging may join neighbours of one ring only for shapes far below the
+/// tolerance; drop such repeats so that no edge has zero length.
+void drop_repeated_neighbours(std::vector<Section>& sections) {
+  for (Section& s : sections) {
+    Ring& ring = s.polygon;
+    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+    while (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+  }
+}
+
 }  // namespace
 
 double snap_tolerance(const Extrusion& extrusion) {
@@ -101,6 +111,7 @@ double snap_tolerance(const Extrusion& extrusion) {
 
 void snap_sections(Extrusion& extrusion, double tol) {
   merge_close_vertices(extrusion.sections, tol);
+  drop_repeated_neighbours(extrusion.sections);
   // An inserted vertex moves an edge, which may bring it near another
   // vertex; a few rounds settle it (each only adds vertices).
   for (int round = 0; round < 4; ++round) {
