@@ -106,21 +106,6 @@ Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& opti
   const std::vector<Tet> tets = detail::delaunay_tetrahedra(mesh.points);
   clock.lap("delaunay");
   label_tetrahedra(device, tets, mesh);
-  if (std::getenv("TESSERA_MESH_DEBUG_CELLS"))
-    for (const auto& c : cells.leaves())
-      if (c.lo[2] >= 0.5 && c.lo[0] > 0.17 && c.hi[0] < 0.25 && c.lo[1] > 0.05 && c.hi[1] < 0.16)
-        std::fprintf(stderr, "  cell [%g %g] [%g %g] [%g %g]\n", c.lo[0], c.hi[0], c.lo[1], c.hi[1], c.lo[2], c.hi[2]);
-  if (const char* box = std::getenv("TESSERA_MESH_DEBUG_BOX")) {
-    double b[6];
-    std::sscanf(box, "%lf,%lf,%lf,%lf,%lf,%lf", b, b + 1, b + 2, b + 3, b + 4, b + 5);
-    for (size_t i = 0; i < mesh.points.size(); ++i) {
-      const Vec3& p = mesh.points[i];
-      if (p[0] >= b[0] && p[0] <= b[1] && p[1] >= b[2] && p[1] <= b[3] && p[2] >= b[4] &&
-          p[2] <= b[5])
-        std::fprintf(stderr, "  point %zu %s (%.6f %.6f %.6f)\n", i,
-                     i < boundary.points.size() ? "boundary" : "interior", p[0], p[1], p[2]);
-    }
-  }
   drop_unused_points(mesh);
   for (const Region& r : device.regions) mesh.regions.push_back({r.name, r.material});
   assign_contacts(device, mesh);

@@ -69,5 +69,4 @@ void assign_contacts(const DeviceSpec& device, Mesh& mesh) {
   }
 }
 
-
 }  // namespace tessera

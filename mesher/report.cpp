@@ -28,8 +28,7 @@ void list_sites(const Mesh& mesh, const MeshFlags& flags, MeshReport& r) {
 
 }  // namespace
 
-MeshReport make_mesh_report(const Mesh& mesh, const MeshQuality& quality,
-                            const MeshFlags* flags) {
+MeshReport make_mesh_report(const Mesh& mesh, const MeshQuality& quality, const MeshFlags* flags) {
   MeshReport r;
   r.nodes = static_cast<long>(mesh.points.size());
   r.tetrahedra = static_cast<long>(mesh.tets.size());

@@ -258,7 +258,8 @@ class Triangulator {
       for (const auto* loop : loops) {
         std::vector<LoopEdge> edges;
         for (size_t i = 0; i < loop->size(); ++i) {
-          const int a = registry_.add((*loop)[i]), b = registry_.add((*loop)[(i + 1) % loop->size()]);
+          const int a = registry_.add((*loop)[i]),
+                    b = registry_.add((*loop)[(i + 1) % loop->size()]);
           const int e = edge_id(a, b);
           edges.push_back({e, a > b});
           edges_[e].polygons.push_back(static_cast<int>(p));
@@ -267,8 +268,8 @@ class Triangulator {
       }
     }
     for (PlcEdge& e : edges_)
-      e.chain = split_edge(e.chain.front(), e.chain.back(), cells_, options_.edge_clearance,
-                           registry_);
+      e.chain =
+          split_edge(e.chain.front(), e.chain.back(), cells_, options_.edge_clearance, registry_);
   }
 
   /// Triangulates every dirty polygon and applies the fixes it asks for.
@@ -306,7 +307,8 @@ class Triangulator {
       for (size_t i = 0; i + 1 < chain.size(); ++i) {
         refined.push_back(chain[i]);
         if (positions.count(static_cast<int>(i))) {
-          refined.push_back(registry_.add(midpoint(registry_.at(chain[i]), registry_.at(chain[i + 1]))));
+          refined.push_back(
+              registry_.add(midpoint(registry_.at(chain[i]), registry_.at(chain[i + 1]))));
           ++result_.gabriel_splits;
         }
       }

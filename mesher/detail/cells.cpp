@@ -39,7 +39,8 @@ std::array<std::array<double, 3>, 3> sample_coordinates(const Cell& c) {
 bool boxes_overlap(const Box& b, const Cell& c) {
   for (int a = 0; a < 3; ++a) {
     const bool flat = b.hi[a] == b.lo[a];
-    if (flat ? (b.hi[a] < c.lo[a] || b.lo[a] > c.hi[a]) : (b.hi[a] <= c.lo[a] || b.lo[a] >= c.hi[a]))
+    if (flat ? (b.hi[a] < c.lo[a] || b.lo[a] > c.hi[a])
+             : (b.hi[a] <= c.lo[a] || b.lo[a] >= c.hi[a]))
       return false;
   }
   return true;
@@ -264,9 +265,11 @@ void CellTree::collect_nodes(const Vec3& lo, const Vec3& hi, std::vector<int>& o
     const size_t n = l.size() - 1;
     // Root cell i spans [l[i], l[i+1]]: it touches [lo, hi] when
     // l[i+1] >= lo and l[i] <= hi.
-    const size_t first = static_cast<size_t>(std::lower_bound(l.begin(), l.end(), lo[a]) - l.begin());
+    const size_t first =
+        static_cast<size_t>(std::lower_bound(l.begin(), l.end(), lo[a]) - l.begin());
     from[a] = first == 0 ? 0 : first - 1;
-    to[a] = std::min(n, static_cast<size_t>(std::upper_bound(l.begin(), l.end(), hi[a]) - l.begin()));
+    to[a] =
+        std::min(n, static_cast<size_t>(std::upper_bound(l.begin(), l.end(), hi[a]) - l.begin()));
   }
   const size_t nx = root_lines_[0].size() - 1, ny = root_lines_[1].size() - 1;
   for (size_t k = from[2]; k < to[2]; ++k)
@@ -282,8 +285,8 @@ std::vector<Vec3> CellTree::apexes() const {
   out.reserve(leaves_.size() * 2);
   for (const Cell& c : leaves_)
     for (int m = 0; m < 8; ++m)
-      out.push_back({m & 1 ? c.hi[0] : c.lo[0], m & 2 ? c.hi[1] : c.lo[1],
-                     m & 4 ? c.hi[2] : c.lo[2]});
+      out.push_back(
+          {m & 1 ? c.hi[0] : c.lo[0], m & 2 ? c.hi[1] : c.lo[1], m & 4 ? c.hi[2] : c.lo[2]});
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

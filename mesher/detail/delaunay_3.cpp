@@ -30,8 +30,8 @@ std::vector<Tet> delaunay_tetrahedra(const std::vector<Vec3>& points) {
   tets.reserve(dt.number_of_finite_cells());
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
     // CGAL's cells are positively oriented: orientation(p0, p1, p2, p3) > 0.
-    tets.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
-                    c->vertex(3)->info()});
+    tets.push_back(
+        {c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
   }
   return tets;
 }

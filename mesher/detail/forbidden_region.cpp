@@ -56,8 +56,8 @@ std::vector<int> ForbiddenRegion::spheres_containing(const Vec3& p, int ignore) 
     if (it == L.buckets.end()) continue;
     for (int s : it->second) {
       const Sphere& sp = spheres_[s];
-      if (ignore >= 0 && (sp.vertices[0] == ignore || sp.vertices[1] == ignore ||
-                          sp.vertices[2] == ignore))
+      if (ignore >= 0 &&
+          (sp.vertices[0] == ignore || sp.vertices[1] == ignore || sp.vertices[2] == ignore))
         continue;
       if (norm2(p - sp.center) < sp.radius2 * (1 - 1e-9)) out.push_back(s);
     }

@@ -10,8 +10,8 @@ namespace tessera::detail {
 using Point2 = std::array<double, 2>;
 
 struct PolygonCdtInput {
-  std::vector<Point2> points;                 ///< in the polygon's plane
-  std::vector<std::array<int, 2>> segments;   ///< boundary subsegments (point indices)
+  std::vector<Point2> points;                ///< in the polygon's plane
+  std::vector<std::array<int, 2>> segments;  ///< boundary subsegments (point indices)
 };
 
 struct Encroachment {
