@@ -7,9 +7,12 @@
 #include <charconv>
 
 #include "io/detail/mesh_import.hpp"
+#include "io/detail/mesh_text.hpp"
 #include "io/io.hpp"
 
 namespace tessera {
+
+using io_detail::append_number;
 
 namespace {
 
@@ -20,12 +23,6 @@ struct Group {
 };
 
 /// Shortest text that reads back as the same double.
-void append_number(std::string& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
-
 void append_ints(std::string& out, std::initializer_list<long long> values) {
   bool first = true;
   for (long long v : values) {

@@ -7,17 +7,14 @@
 #include <map>
 #include <numeric>
 
+#include "io/detail/mesh_text.hpp"
 #include "io/io.hpp"
 
 namespace tessera {
 
-namespace {
+using io_detail::append_number;
 
-void append_number(std::string& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
+namespace {
 
 void append_point(std::string& out, const Vec3& p, const char* separator) {
   for (int a = 0; a < 3; ++a) {

@@ -7,17 +7,14 @@
 #include <charconv>
 
 #include "io/detail/mesh_import.hpp"
+#include "io/detail/mesh_text.hpp"
 #include "io/io.hpp"
 
 namespace tessera {
 
-namespace {
+using io_detail::append_number;
 
-void append_number(std::string& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
+namespace {
 
 /// A name in a comment line must not end the line.
 std::string one_line(std::string name) {

@@ -12,6 +12,7 @@
 #include "mesher/detail/cells.hpp"
 #include "mesher/detail/delaunay_3.hpp"
 #include "mesher/detail/forbidden_region.hpp"
+#include "mesher/detail/topology.hpp"
 #include "mesher/detail/vec.hpp"
 #include "mesher/mesher.hpp"
 
@@ -63,21 +64,6 @@ void label_tetrahedra(const DeviceSpec& device, const std::vector<Tet>& tets, Me
   }
 }
 
-void drop_unused_points(Mesh& mesh) {
-  std::vector<int> remap(mesh.points.size(), -1);
-  for (const Tet& t : mesh.tets)
-    for (int v : t) remap[v] = 0;
-  std::vector<Vec3> kept;
-  for (size_t v = 0; v < remap.size(); ++v)
-    if (remap[v] == 0) {
-      remap[v] = static_cast<int>(kept.size());
-      kept.push_back(mesh.points[v]);
-    }
-  for (Tet& t : mesh.tets)
-    for (int& v : t) v = remap[v];
-  mesh.points = std::move(kept);
-}
-
 }  // namespace
 
 Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& options,
@@ -106,7 +92,7 @@ Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& opti
   const std::vector<Tet> tets = detail::delaunay_tetrahedra(mesh.points);
   clock.lap("delaunay");
   label_tetrahedra(device, tets, mesh);
-  drop_unused_points(mesh);
+  detail::drop_unused_nodes(mesh);
   for (const Region& r : device.regions) mesh.regions.push_back({r.name, r.material});
   assign_contacts(device, mesh);
   clock.lap("labelling");

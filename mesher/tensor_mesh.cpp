@@ -58,22 +58,6 @@ void orient_positively(Mesh& mesh) {
       std::swap(t[1], t[2]);
 }
 
-/// Drops grid nodes that no tetrahedron uses and renumbers the rest.
-void compact_nodes(Mesh& mesh) {
-  std::vector<int> remap(mesh.points.size(), -1);
-  for (const Tet& t : mesh.tets)
-    for (int v : t) remap[v] = 0;
-  std::vector<Vec3> kept;
-  for (size_t v = 0; v < remap.size(); ++v)
-    if (remap[v] == 0) {
-      remap[v] = static_cast<int>(kept.size());
-      kept.push_back(mesh.points[v]);
-    }
-  for (Tet& t : mesh.tets)
-    for (int& v : t) v = remap[v];
-  mesh.points = std::move(kept);
-}
-
 /// Grid boxes can only follow box-shaped regions.
 void check_boxes_only(const DeviceSpec& device) {
   for (const Region& r : device.regions)
@@ -119,7 +103,7 @@ Mesh build_tensor_mesh(const DeviceSpec& device, const MesherOptions& options) {
                       "' is entirely covered by regions of higher priority (or of equal "
                       "priority later in the deck)");
   }
-  compact_nodes(mesh);
+  detail::drop_unused_nodes(mesh);
   orient_positively(mesh);
   assign_contacts(device, mesh);
   return mesh;

@@ -59,4 +59,19 @@ EdgeTable build_edge_table(const std::vector<Tet>& tets) {
   return table;
 }
 
+void drop_unused_nodes(Mesh& mesh) {
+  std::vector<int> remap(mesh.points.size(), -1);
+  for (const Tet& t : mesh.tets)
+    for (int v : t) remap[v] = 0;
+  std::vector<Vec3> kept;
+  for (size_t v = 0; v < remap.size(); ++v)
+    if (remap[v] == 0) {
+      remap[v] = static_cast<int>(kept.size());
+      kept.push_back(mesh.points[v]);
+    }
+  for (Tet& t : mesh.tets)
+    for (int& v : t) v = remap[v];
+  mesh.points = std::move(kept);
+}
+
 }  // namespace tessera::detail

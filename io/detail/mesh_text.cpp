@@ -47,6 +47,12 @@ std::string quote_token(std::string_view token) {
   return "'" + shown + (token.size() > kMax ? "...'" : "'");
 }
 
+void append_number(std::string& out, double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, result.ptr);
+}
+
 std::string plural(std::size_t n, const std::string& noun) {
   return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
 }

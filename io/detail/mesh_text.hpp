@@ -59,6 +59,10 @@ class MeshText {
   std::vector<std::string> comments_;
 };
 
+/// Appends the shortest text that reads back as exactly `value`, as the
+/// mesh and PLC writers need (no precision lost in a round trip).
+void append_number(std::string& out, double value);
+
 /// "3 values", "1 value": a count with its noun, for messages.
 std::string plural(std::size_t n, const std::string& noun);
 

@@ -27,4 +27,7 @@ struct EdgeTable {
 
 EdgeTable build_edge_table(const std::vector<Tet>& tets);
 
+/// Drops nodes that no tetrahedron uses and renumbers the rest in order.
+void drop_unused_nodes(Mesh& mesh);
+
 }  // namespace tessera::detail
