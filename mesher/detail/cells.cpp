@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mesher/detail/cells.hpp"
 
+#include "mesher/detail/labelled_grid.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -68,11 +70,8 @@ Vec3 size_limit(const Cell& c, const DeviceSpec& device, const CellOptions& o,
 
 std::array<std::vector<double>, 3> structure_lines(const DeviceSpec& device) {
   std::array<std::vector<double>, 3> lines;
+  for (int a = 0; a < 3; ++a) lines[a] = region_bounds(device, a);
   for (const Region& r : device.regions) {
-    for (int a = 0; a < 3; ++a) {
-      lines[a].push_back(r.box.lo[a]);
-      lines[a].push_back(r.box.hi[a]);
-    }
     if (!r.prism) continue;
     const int u = r.prism->axis == 0 ? 1 : 0, v = r.prism->axis == 2 ? 1 : 2;
     for (const auto& p : r.prism->polygon) {

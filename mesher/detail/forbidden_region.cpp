@@ -20,7 +20,7 @@ ForbiddenRegion::ForbiddenRegion(const std::vector<Vec3>& points,
   for (const Tri& t : triangles) {
     const Vec3 c = circumcenter(points[t[0]], points[t[1]], points[t[2]]);
     const double r2 = norm2(points[t[0]] - c);
-    spheres_.push_back({c, r2, t});
+    spheres_.push_back({c, r2});
     const double d = 2 * std::sqrt(r2);
     if (d > 0 && (smallest == 0 || d < smallest)) smallest = d;
   }
@@ -46,27 +46,17 @@ ForbiddenRegion::ForbiddenRegion(const std::vector<Vec3>& points,
   }
 }
 
-std::vector<int> ForbiddenRegion::spheres_containing(const Vec3& p, int ignore) const {
-  std::vector<int> out;
+bool ForbiddenRegion::contains(const Vec3& p) const {
   for (const Level& L : levels_) {
     long long b[3];
     for (int a = 0; a < 3; ++a)
       b[a] = static_cast<long long>(std::floor((p[a] - origin_[a]) / L.bucket));
     const auto it = L.buckets.find(key(b[0], b[1], b[2]));
     if (it == L.buckets.end()) continue;
-    for (int s : it->second) {
-      const Sphere& sp = spheres_[s];
-      if (ignore >= 0 &&
-          (sp.vertices[0] == ignore || sp.vertices[1] == ignore || sp.vertices[2] == ignore))
-        continue;
-      if (norm2(p - sp.center) < sp.radius2 * (1 - 1e-9)) out.push_back(s);
-    }
+    for (int s : it->second)
+      if (norm2(p - spheres_[s].center) < spheres_[s].radius2 * (1 - 1e-9)) return true;
   }
-  return out;
-}
-
-bool ForbiddenRegion::contains(const Vec3& p, int ignore) const {
-  return !spheres_containing(p, ignore).empty();
+  return false;
 }
 
 }  // namespace tessera::detail

@@ -16,16 +16,13 @@ class ForbiddenRegion {
   ForbiddenRegion(const std::vector<Vec3>& points, const std::vector<Tri>& triangles);
   /// Whether p lies strictly inside some diametral sphere (relative
   /// tolerance: a point on a sphere, as cospherical grid points are, is
-  /// allowed). `ignore` skips the spheres of triangles with that vertex.
-  bool contains(const Vec3& p, int ignore = -1) const;
-  /// The triangles whose spheres hold p strictly inside.
-  std::vector<int> spheres_containing(const Vec3& p, int ignore = -1) const;
+  /// allowed).
+  bool contains(const Vec3& p) const;
 
  private:
   struct Sphere {
     Vec3 center;
     double radius2;
-    Tri vertices;
   };
   /// Spheres are filed by size: level L has buckets 2^L times the finest,
   /// and a sphere goes to the finest level whose buckets are at least its
