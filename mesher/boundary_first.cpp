@@ -4,6 +4,7 @@
 // Delaunay of all points without adding any, labelling by region.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
@@ -12,6 +13,7 @@
 #include "mesher/detail/cells.hpp"
 #include "mesher/detail/delaunay_3.hpp"
 #include "mesher/detail/forbidden_region.hpp"
+#include "mesher/detail/plane_frame.hpp"
 #include "mesher/detail/topology.hpp"
 #include "mesher/detail/vec.hpp"
 #include "mesher/mesher.hpp"
@@ -64,6 +66,30 @@ void label_tetrahedra(const DeviceSpec& device, const std::vector<Tet>& tets, Me
   }
 }
 
+/// Tie-breaking weights for the tetrahedralization (delaunay_3.hpp): 0 for
+/// interior points, w on axis-aligned boundary faces, 2w on oblique ones,
+/// with w far below any squared spacing (1e-20 of the squared extent).
+std::vector<double> tie_weights(const Plc& plc, const detail::BoundaryTriangulation& boundary,
+                                const std::vector<Vec3>& points) {
+  using namespace vec;
+  Vec3 lo = points.front(), hi = lo;
+  for (const Vec3& p : points)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
+  const double w = 1e-20 * norm2(hi - lo);
+  std::vector<double> oblique(plc.polygons.size());
+  for (size_t p = 0; p < plc.polygons.size(); ++p) {
+    oblique[p] = detail::PlaneFrame(plc.polygons[p]).axis >= 0 ? 1 : 2;
+  }
+  std::vector<double> weights(points.size(), 0.0);
+  for (size_t t = 0; t < boundary.triangles.size(); ++t)
+    for (int v : boundary.triangles[t])
+      weights[v] = std::max(weights[v], w * oblique[boundary.triangle_polygon[t]]);
+  return weights;
+}
+
 }  // namespace
 
 Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& options,
@@ -84,12 +110,15 @@ Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& opti
   if (std::getenv("TESSERA_MESH_DEBUG"))
     std::fprintf(stderr,
                  "boundary-first: %zu cells, %zu boundary points, %zu boundary triangles, %ld "
-                 "Gabriel splits, %ld polygon points dropped, %zu interior points\n",
+                 "Gabriel splits, %ld polygon points dropped, %ld repair points (%ld triangles "
+                 "left encroached), %zu interior points\n",
                  cells.leaves().size(), boundary.points.size(), boundary.triangles.size(),
-                 boundary.gabriel_splits, boundary.interior_points_dropped, interior.size());
+                 boundary.gabriel_splits, boundary.interior_points_dropped, boundary.repair_points,
+                 boundary.repair_unresolved, interior.size());
   mesh.points = boundary.points;
   mesh.points.insert(mesh.points.end(), interior.begin(), interior.end());
-  const std::vector<Tet> tets = detail::delaunay_tetrahedra(mesh.points);
+  const std::vector<Tet> tets =
+      detail::delaunay_tetrahedra(mesh.points, tie_weights(*mesh.plc, boundary, mesh.points));
   clock.lap("delaunay");
   label_tetrahedra(device, tets, mesh);
   detail::drop_unused_nodes(mesh);

@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
+#include "mesher/detail/forbidden_region.hpp"
 #include "mesher/detail/plane_frame.hpp"
 #include "mesher/detail/polygon_cdt.hpp"
 
@@ -25,6 +27,7 @@ class PointRegistry {
     return it->second;
   }
   const Vec3& at(int i) const { return points_[i]; }
+  const std::vector<Vec3>& points() const { return points_; }
   std::vector<Vec3> take() { return std::move(points_); }
 
  private:
@@ -92,10 +95,18 @@ std::vector<Crossing> cell_crossings(const Vec3& a, const Vec3& b, const CellTre
   return out;
 }
 
-Vec3 point_on_segment(const Vec3& a, const Vec3& b, double t, int axis, double coordinate) {
+/// The point of segment ab where coordinate `axis` equals `coordinate`,
+/// computed from the endpoints in lexicographic order: every polygon edge
+/// and cell edge that meets the same crossing then gets the same bits, so
+/// the points of an oblique wall in one row share their in-plane position
+/// exactly and any four of them from two rows are exactly coplanar (which
+/// keeps flat tetrahedra off the wall).
+Vec3 crossing_point(Vec3 a, Vec3 b, int axis, double coordinate) {
+  if (b < a) std::swap(a, b);
+  const double s = (coordinate - a[axis]) / (b[axis] - a[axis]);
   Vec3 p;
-  for (int k = 0; k < 3; ++k) p[k] = a[k] == b[k] ? a[k] : a[k] + t * (b[k] - a[k]);
-  if (axis >= 0) p[axis] = coordinate;
+  for (int k = 0; k < 3; ++k) p[k] = a[k] == b[k] ? a[k] : a[k] + s * (b[k] - a[k]);
+  p[axis] = coordinate;
   return p;
 }
 
@@ -110,14 +121,18 @@ std::vector<int> split_edge(int ia, int ib, const CellTree& cells, double cleara
   double last_t = 0, last_size = cells.local_size(a);
   const double end_size = cells.local_size(b);
   for (size_t i = 0; i < crossings.size(); ++i) {
-    // Crossings at one parameter (a cell corner, several faces): keep one.
+    // Crossings at one parameter (a cell edge or corner, several faces):
+    // one point, exact in every crossed plane.
     const Crossing& c = crossings[i];
     if (i + 1 < crossings.size() && crossings[i + 1].t - c.t < 1e-12) continue;
+    Vec3 p = crossing_point(a, b, c.axis, c.coordinate);
+    for (size_t j = i; j > 0 && c.t - crossings[j - 1].t < 1e-12; --j)
+      p[crossings[j - 1].axis] = crossings[j - 1].coordinate;
     const double gap = (c.t - last_t) * length;
     const double to_end = (1 - c.t) * length;
     if (gap < clearance * std::min(c.size, last_size)) continue;
     if (to_end < clearance * std::min(c.size, end_size)) continue;
-    chain.push_back(registry.add(point_on_segment(a, b, c.t, c.axis, c.coordinate)));
+    chain.push_back(registry.add(p));
     last_t = c.t;
     last_size = c.size;
   }
@@ -179,10 +194,67 @@ Vec3 corner(const Cell& c, int m) {
   return {m & 1 ? c.hi[0] : c.lo[0], m & 2 ? c.hi[1] : c.lo[1], m & 4 ? c.hi[2] : c.lo[2]};
 }
 
+/// An oblique polygon that is a 2D segment pq extruded along `axis` (the
+/// wall of a prism).
+struct Wall {
+  int axis = -1;
+  Vec3 p{}, q{};
+};
+
+std::optional<Wall> as_wall(const PlcPolygon& polygon, const PlaneFrame& f) {
+  if (f.axis >= 0 || !polygon.holes.empty()) return std::nullopt;
+  for (int a = 0; a < 3; ++a) {
+    std::set<Vec3> ends;
+    for (Vec3 v : polygon.vertices) {
+      v[a] = 0;
+      ends.insert(v);
+    }
+    if (ends.size() == 2) return Wall{a, *ends.begin(), *ends.rbegin()};
+  }
+  return std::nullopt;
+}
+
+/// Where the cell edges not along the wall's axis cross the wall, each
+/// crossing computed from the wall's own segment so that the points of a
+/// row (one grid line across the wall) share their position exactly.
+std::vector<Vec3> wall_points(const PlcPolygon& polygon, const PlaneFrame& f, const Wall& w,
+                              const CellTree& cells, double clearance) {
+  Vec3 lo = polygon.vertices.front(), hi = lo;
+  for (const Vec3& v : polygon.vertices)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], v[k]);
+      hi[k] = std::max(hi[k], v[k]);
+    }
+  const auto loops = loops_in_plane(polygon, f);
+  std::set<Vec3> found;
+  for (int leaf : cells.leaves_touching(lo, hi)) {
+    const Cell& c = cells.leaves()[leaf];
+    const double size = std::min({c.hi[0] - c.lo[0], c.hi[1] - c.lo[1], c.hi[2] - c.lo[2]});
+    for (int k = 0; k < 3; ++k) {
+      const int m = 3 - w.axis - k;  // the edge runs along k at a fixed m
+      if (k == w.axis || w.p[m] == w.q[m]) continue;
+      for (double along_axis : {c.lo[w.axis], c.hi[w.axis]})
+        for (double fixed : {c.lo[m], c.hi[m]}) {
+          Vec3 a = w.p, b = w.q;
+          a[w.axis] = b[w.axis] = along_axis;
+          if (fixed < std::min(a[m], b[m]) || fixed > std::max(a[m], b[m])) continue;
+          Vec3 x = crossing_point(a, b, m, fixed);
+          const double tol = 1e-12 * (1 + std::abs(x[k]));
+          if (x[k] < c.lo[k] - tol || x[k] > c.hi[k] + tol) continue;
+          if (std::abs(x[k] - c.lo[k]) <= tol) x[k] = c.lo[k];
+          if (std::abs(x[k] - c.hi[k]) <= tol) x[k] = c.hi[k];
+          if (inside_with_clearance(f.to_plane(x), loops, clearance * size)) found.insert(x);
+        }
+    }
+  }
+  return {found.begin(), found.end()};
+}
+
 /// Points where cell edges cross the polygon (cell corners on it, for a
 /// polygon lying in a cell face), away from its edges.
 std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f,
                                   const CellTree& cells, double clearance) {
+  if (const auto wall = as_wall(polygon, f)) return wall_points(polygon, f, *wall, cells, clearance);
   Vec3 lo = polygon.vertices.front(), hi = lo;
   for (const Vec3& v : polygon.vertices)
     for (int k = 0; k < 3; ++k) {
@@ -210,7 +282,7 @@ std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f
         p = corner(c, j);
       else if ((h[i] < 0) != (h[j] < 0)) {
         const Vec3 a = corner(c, i), b = corner(c, j);
-        p = point_on_segment(a, b, h[i] / (h[i] - h[j]), -1, 0);
+        p = a + (h[i] / (h[i] - h[j])) * (b - a);
       } else
         continue;
       if (found.count(p)) continue;
@@ -230,17 +302,125 @@ class Triangulator {
     for (size_t p = 0; p < plc_.polygons.size(); ++p)
       work_[p].interior =
           interior_points(plc_.polygons[p], work_[p].frame, cells_, options_.edge_clearance);
+    make_gabriel();
+    for (int pass = 0; pass < kMaxRepairPasses && repair_round(); ++pass) make_gabriel();
+    return emit();
+  }
+
+ private:
+  static constexpr int kMaxRounds = 60;
+  static constexpr int kMaxRepairPasses = 40;
+  /// Repair stops refining a triangle whose circumradius is below this
+  /// fraction of the local cell size; what is left is reported.
+  static constexpr double kSmallestRepair = 1.0 / 64;
+
+  void make_gabriel() {
     for (int round = 0;; ++round) {
       if (round > kMaxRounds)
         throw MeshError("the boundary triangulation did not become Gabriel after " +
                         std::to_string(kMaxRounds) + " rounds of edge splits");
       if (!refine_round()) break;
     }
-    return emit();
   }
 
- private:
-  static constexpr int kMaxRounds = 60;
+  /// The current triangles over the registry's points followed by every
+  /// polygon's interior points, and the polygon of each triangle.
+  struct Snapshot {
+    std::vector<Vec3> points;
+    std::vector<Tri> triangles;
+    std::vector<int> polygon;
+  };
+
+  Snapshot snapshot() const {
+    Snapshot snap{registry_.points(), {}, {}};
+    for (size_t p = 0; p < work_.size(); ++p) {
+      const PolygonWork& w = work_[p];
+      const int n_boundary = static_cast<int>(w.local_to_global.size() - w.interior.size());
+      const int first = static_cast<int>(snap.points.size());
+      snap.points.insert(snap.points.end(), w.interior.begin(), w.interior.end());
+      auto global = [&](int local) {
+        return local < n_boundary ? w.local_to_global[local] : first + local - n_boundary;
+      };
+      for (const auto& t : w.cdt.triangles) {
+        snap.triangles.push_back({global(t[0]), global(t[1]), global(t[2])});
+        snap.polygon.push_back(static_cast<int>(p));
+      }
+    }
+    return snap;
+  }
+
+  /// Boundary repair (DESIGN.md, step 7): a boundary point strictly inside
+  /// the diametral sphere of another polygon's triangle (faces meeting at an
+  /// edge, an oblique wall beside an axis-aligned cap) can keep that
+  /// triangle out of the Delaunay tetrahedralization. The triangle's
+  /// circumcentre joins its polygon, or, where the centre would encroach a
+  /// subsegment, that subsegment is split (Ruppert's rule). Returns whether
+  /// anything was added.
+  bool repair_round() {
+    const Snapshot snap = snapshot();
+    const ForbiddenRegion spheres(snap.points, snap.triangles);
+    std::set<int> encroached;
+    for (const Vec3& p : snap.points)
+      for (int t : spheres.spheres_containing(p)) encroached.insert(t);
+    std::map<int, std::set<int>> splits;
+    bool changed = false;
+    long unresolved = 0;
+    for (int t : encroached) {
+      const Tri& tri = snap.triangles[t];
+      const Vec3 c = circumcenter(snap.points[tri[0]], snap.points[tri[1]], snap.points[tri[2]]);
+      if (norm(snap.points[tri[0]] - c) < kSmallestRepair * cells_.local_size(c)) {
+        ++unresolved;
+        continue;
+      }
+      PolygonWork& w = work_[snap.polygon[t]];
+      if (const auto segment = encroached_segment(w, c)) {
+        splits[segment->first].insert(segment->second);
+      } else {
+        w.interior.push_back(c);
+        w.dirty = true;
+        ++result_.repair_points;
+      }
+      changed = true;
+    }
+    result_.repair_unresolved = unresolved;
+    apply_splits(splits, result_.repair_points);
+    return changed;
+  }
+
+  /// A subsegment of the polygon (edge, chain position) whose diametral
+  /// circle holds p, if any.
+  std::optional<std::pair<int, int>> encroached_segment(const PolygonWork& w, const Vec3& p) const {
+    for (const auto& loop : w.loops)
+      for (const LoopEdge& le : loop) {
+        const std::vector<int>& chain = edges_[le.edge].chain;
+        for (size_t i = 0; i + 1 < chain.size(); ++i) {
+          const Vec3 &a = registry_.at(chain[i]), &b = registry_.at(chain[i + 1]);
+          if (norm2(p - midpoint(a, b)) < 0.25 * norm2(b - a) * (1 - 1e-9))
+            return std::make_pair(le.edge, static_cast<int>(i));
+        }
+      }
+    return std::nullopt;
+  }
+
+  /// Splits the given subsegments (edge -> chain positions) at their
+  /// midpoints, in every polygon that shares them.
+  void apply_splits(const std::map<int, std::set<int>>& splits, long& counter) {
+    for (const auto& [edge, positions] : splits) {
+      std::vector<int>& chain = edges_[edge].chain;
+      std::vector<int> refined;
+      for (size_t i = 0; i + 1 < chain.size(); ++i) {
+        refined.push_back(chain[i]);
+        if (positions.count(static_cast<int>(i))) {
+          refined.push_back(
+              registry_.add(midpoint(registry_.at(chain[i]), registry_.at(chain[i + 1]))));
+          ++counter;
+        }
+      }
+      refined.push_back(chain.back());
+      chain = std::move(refined);
+      for (int p : edges_[edge].polygons) work_[p].dirty = true;
+    }
+  }
 
   int edge_id(int a, int b) {
     const auto key = std::make_pair(std::min(a, b), std::max(a, b));
@@ -301,22 +481,8 @@ class Triangulator {
         w.dirty = changed = true;
       }
     }
-    for (const auto& [edge, positions] : splits) {
-      std::vector<int>& chain = edges_[edge].chain;
-      std::vector<int> refined;
-      for (size_t i = 0; i + 1 < chain.size(); ++i) {
-        refined.push_back(chain[i]);
-        if (positions.count(static_cast<int>(i))) {
-          refined.push_back(
-              registry_.add(midpoint(registry_.at(chain[i]), registry_.at(chain[i + 1]))));
-          ++result_.gabriel_splits;
-        }
-      }
-      refined.push_back(chain.back());
-      chain = std::move(refined);
-      for (int p : edges_[edge].polygons) work_[p].dirty = true;
-      changed = true;
-    }
+    if (!splits.empty()) changed = true;
+    apply_splits(splits, result_.gabriel_splits);
     return changed;
   }
 

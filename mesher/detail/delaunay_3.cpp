@@ -3,6 +3,7 @@
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Regular_triangulation_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 namespace tessera::detail {
@@ -10,30 +11,53 @@ namespace tessera::detail {
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, K>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, CGAL::Delaunay_triangulation_cell_base_3<K>>;
 using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
 
-}  // namespace
+using RVb = CGAL::Triangulation_vertex_base_with_info_3<int, K,
+                                                        CGAL::Regular_triangulation_vertex_base_3<K>>;
+using RTds =
+    CGAL::Triangulation_data_structure_3<RVb, CGAL::Regular_triangulation_cell_base_3<K>>;
+using Regular = CGAL::Regular_triangulation_3<K, RTds>;
 
-std::vector<Tet> delaunay_tetrahedra(const std::vector<Vec3>& points) {
-  std::vector<std::pair<K::Point_3, int>> input;
-  input.reserve(points.size());
-  for (size_t i = 0; i < points.size(); ++i)
-    input.push_back({K::Point_3(points[i][0], points[i][1], points[i][2]), static_cast<int>(i)});
-  // The range insert sorts the points along a space-filling curve first.
-  Delaunay dt(input.begin(), input.end());
-  if (dt.number_of_vertices() != points.size())
-    throw MeshError("the point set has duplicate points (" + std::to_string(points.size()) +
-                    " given, " + std::to_string(dt.number_of_vertices()) + " distinct)");
+/// Every finite cell, as point indices; CGAL's cells are positively
+/// oriented: orientation(p0, p1, p2, p3) > 0.
+template <class Triangulation>
+std::vector<Tet> finite_cells(const Triangulation& t, size_t n_points) {
+  if (t.number_of_vertices() != n_points)
+    throw MeshError("the point set has duplicate or hidden points (" + std::to_string(n_points) +
+                    " given, " + std::to_string(t.number_of_vertices()) + " kept)");
   std::vector<Tet> tets;
-  tets.reserve(dt.number_of_finite_cells());
-  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
-    // CGAL's cells are positively oriented: orientation(p0, p1, p2, p3) > 0.
+  tets.reserve(t.number_of_finite_cells());
+  for (auto c = t.finite_cells_begin(); c != t.finite_cells_end(); ++c)
     tets.push_back(
         {c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
-  }
   return tets;
+}
+
+}  // namespace
+
+std::vector<Tet> delaunay_tetrahedra(const std::vector<Vec3>& points,
+                                     const std::vector<double>& weights) {
+  // Range inserts sort the points along a space-filling curve first.
+  if (weights.empty()) {
+    std::vector<std::pair<K::Point_3, int>> input;
+    input.reserve(points.size());
+    for (size_t i = 0; i < points.size(); ++i)
+      input.push_back({K::Point_3(points[i][0], points[i][1], points[i][2]), static_cast<int>(i)});
+    const Delaunay dt(input.begin(), input.end());
+    return finite_cells(dt, points.size());
+  }
+  std::vector<std::pair<K::Weighted_point_3, int>> input;
+  input.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+    input.push_back(
+        {K::Weighted_point_3(K::Point_3(points[i][0], points[i][1], points[i][2]), weights[i]),
+         static_cast<int>(i)});
+  const Regular rt(input.begin(), input.end());
+  return finite_cells(rt, points.size());
 }
 
 }  // namespace tessera::detail

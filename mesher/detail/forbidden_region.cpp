@@ -16,15 +16,22 @@ long long ForbiddenRegion::key(long long i, long long j, long long k) {
 
 ForbiddenRegion::ForbiddenRegion(const std::vector<Vec3>& points,
                                  const std::vector<Tri>& triangles) {
-  double smallest = 0;
-  for (const Tri& t : triangles) {
-    const Vec3 c = circumcenter(points[t[0]], points[t[1]], points[t[2]]);
-    const double r2 = norm2(points[t[0]] - c);
-    spheres_.push_back({c, r2});
-    const double d = 2 * std::sqrt(r2);
-    if (d > 0 && (smallest == 0 || d < smallest)) smallest = d;
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    const Tri& tri = triangles[t];
+    const Vec3 c = circumcenter(points[tri[0]], points[tri[1]], points[tri[2]]);
+    spheres_.push_back({c, norm2(points[tri[0]] - c), static_cast<int>(t)});
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 &apex = points[tri[k]], &a = points[tri[(k + 1) % 3]],
+                 &b = points[tri[(k + 2) % 3]];
+      if (dot(a - apex, b - apex) < 0) spheres_.push_back({midpoint(a, b), 0.25 * norm2(b - a), -1});
+    }
   }
   if (spheres_.empty()) return;
+  double smallest = 0;
+  for (const Sphere& sp : spheres_) {
+    const double d = 2 * std::sqrt(sp.radius2);
+    if (d > 0 && (smallest == 0 || d < smallest)) smallest = d;
+  }
   origin_ = points.front();
   for (size_t s = 0; s < spheres_.size(); ++s) {
     const Sphere& sp = spheres_[s];
@@ -46,7 +53,12 @@ ForbiddenRegion::ForbiddenRegion(const std::vector<Vec3>& points,
   }
 }
 
-bool ForbiddenRegion::contains(const Vec3& p) const {
+bool ForbiddenRegion::inside(const Vec3& p, int sphere) const {
+  return norm2(p - spheres_[sphere].center) < spheres_[sphere].radius2 * (1 - kTolerance);
+}
+
+template <class Visit>
+bool ForbiddenRegion::visit_candidates(const Vec3& p, Visit visit) const {
   for (const Level& L : levels_) {
     long long b[3];
     for (int a = 0; a < 3; ++a)
@@ -54,9 +66,22 @@ bool ForbiddenRegion::contains(const Vec3& p) const {
     const auto it = L.buckets.find(key(b[0], b[1], b[2]));
     if (it == L.buckets.end()) continue;
     for (int s : it->second)
-      if (norm2(p - spheres_[s].center) < spheres_[s].radius2 * (1 - 1e-9)) return true;
+      if (visit(s)) return true;
   }
   return false;
+}
+
+bool ForbiddenRegion::contains(const Vec3& p) const {
+  return visit_candidates(p, [&](int s) { return inside(p, s); });
+}
+
+std::vector<int> ForbiddenRegion::spheres_containing(const Vec3& p) const {
+  std::vector<int> out;
+  visit_candidates(p, [&](int s) {
+    if (spheres_[s].triangle >= 0 && inside(p, s)) out.push_back(spheres_[s].triangle);
+    return false;
+  });
+  return out;
 }
 
 }  // namespace tessera::detail

@@ -153,28 +153,16 @@ TEST(BoundaryFirst, SixtyRandomBoxStructuresAreWellFitted) {
   EXPECT_GT(total_nodes, 60 * 100);
 }
 
-// Buried prisms with chamfered (oblique) walls: the tetrahedra fill the
-// device and every violation is located in the report. The counts are not
-// zero yet — oblique faces cut by the cell grid leave cocircular points
-// whose diagonals rounding decides, and a few flat tetrahedra across such a
-// face take the wrong label — which is what boundary repair must fix.
-TEST(BoundaryFirst, RandomSlopedStructuresHaveExactRegionsAndLocatedViolations) {
-  for (unsigned seed = 1; seed <= 10; ++seed) {
+// Buried prisms with chamfered (oblique) walls at random slopes, along a
+// random axis: all six checks zero and the region volumes exact.
+TEST(BoundaryFirst, FiftyRandomSlopedStructuresAreWellFitted) {
+  for (unsigned seed = 1; seed <= 50; ++seed) {
     RandomStructure s = random_structure(seed, /*sloped=*/true);
     const Mesh mesh = build_boundary_first_mesh(s.device, s.options);
-    const std::string what = "seed " + std::to_string(seed);
-    // The tetrahedra fill the device exactly, whatever their labels.
-    const double total = s.expected_volume[0] + s.expected_volume[1] + s.expected_volume[2];
-    EXPECT_NEAR(region_volume(mesh, 0) + region_volume(mesh, 1) + region_volume(mesh, 2), total,
-                1e-9 * total)
-        << what;
-    MeshFlags flags;
-    const MeshQuality q = verify_mesh(mesh, &flags);
-    const MeshReport report = make_mesh_report(mesh, q, &flags);
-    const long flagged_checks = q.non_delaunay_faces + q.circumcenters_outside_region +
-                                q.face_circumcenters_outside_region + q.negative_couplings;
-    if (flagged_checks > 0) EXPECT_FALSE(report.violation_sites.empty()) << what;
-    for (const ViolationSite& v : report.violation_sites) EXPECT_FALSE(v.region.empty()) << what;
+    const std::string what = "sloped seed " + std::to_string(seed);
+    expect_all_six_zero(mesh, what);
+    for (int r = 0; r < 3; ++r)
+      EXPECT_NEAR(region_volume(mesh, r), s.expected_volume[r], 1e-9) << what << " region " << r;
   }
 }
 
