@@ -110,10 +110,33 @@ Vec3 crossing_point(Vec3 a, Vec3 b, int axis, double coordinate) {
   return p;
 }
 
+/// Every cell bound along each axis, sorted.
+using GridCoordinates = std::array<std::vector<double>, 3>;
+
+GridCoordinates grid_coordinates(const CellTree& cells) {
+  GridCoordinates grid;
+  for (const Cell& c : cells.leaves())
+    for (int k = 0; k < 3; ++k) {
+      grid[k].push_back(c.lo[k]);
+      grid[k].push_back(c.hi[k]);
+    }
+  for (auto& g : grid) {
+    std::sort(g.begin(), g.end());
+    g.erase(std::unique(g.begin(), g.end()), g.end());
+  }
+  return grid;
+}
+
+/// The grid coordinate within tol of x, if any, else x; `grid` sorted.
+double snap_to_grid(double x, const std::vector<double>& grid, double tol) {
+  const auto it = std::lower_bound(grid.begin(), grid.end(), x - tol);
+  return it != grid.end() && *it <= x + tol ? *it : x;
+}
+
 /// Splits of edge ab at cell-face crossings, keeping apart by a fraction
 /// of the local cell size so that no subsegment is a sliver of a cell.
-std::vector<int> split_edge(int ia, int ib, const CellTree& cells, double clearance,
-                            PointRegistry& registry) {
+std::vector<int> split_edge(int ia, int ib, const CellTree& cells, const GridCoordinates& grid,
+                            double clearance, PointRegistry& registry) {
   const Vec3 a = registry.at(ia), b = registry.at(ib);
   const double length = norm(b - a);
   std::vector<Crossing> crossings = cell_crossings(a, b, cells);
@@ -125,7 +148,11 @@ std::vector<int> split_edge(int ia, int ib, const CellTree& cells, double cleara
     // one point, exact in every crossed plane.
     const Crossing& c = crossings[i];
     if (i + 1 < crossings.size() && crossings[i + 1].t - c.t < 1e-12) continue;
+    // Where it also meets a grid plane (a cell corner or edge), exactly on
+    // it, as the wall's own points are (wall_points).
     Vec3 p = crossing_point(a, b, c.axis, c.coordinate);
+    for (int k = 0; k < 3; ++k)
+      if (k != c.axis && a[k] != b[k]) p[k] = snap_to_grid(p[k], grid[k], 1e-12 * (1 + std::abs(p[k])));
     for (size_t j = i; j > 0 && c.t - crossings[j - 1].t < 1e-12; --j)
       p[crossings[j - 1].axis] = crossings[j - 1].coordinate;
     const double gap = (c.t - last_t) * length;
@@ -218,7 +245,8 @@ std::optional<Wall> as_wall(const PlcPolygon& polygon, const PlaneFrame& f) {
 /// crossing computed from the wall's own segment so that the points of a
 /// row (one grid line across the wall) share their position exactly.
 std::vector<Vec3> wall_points(const PlcPolygon& polygon, const PlaneFrame& f, const Wall& w,
-                              const CellTree& cells, double clearance) {
+                              const CellTree& cells, const GridCoordinates& grid,
+                              double clearance) {
   Vec3 lo = polygon.vertices.front(), hi = lo;
   for (const Vec3& v : polygon.vertices)
     for (int k = 0; k < 3; ++k) {
@@ -241,8 +269,9 @@ std::vector<Vec3> wall_points(const PlcPolygon& polygon, const PlaneFrame& f, co
           Vec3 x = crossing_point(a, b, m, fixed);
           const double tol = 1e-12 * (1 + std::abs(x[k]));
           if (x[k] < c.lo[k] - tol || x[k] > c.hi[k] + tol) continue;
-          if (std::abs(x[k] - c.lo[k]) <= tol) x[k] = c.lo[k];
-          if (std::abs(x[k] - c.hi[k]) <= tol) x[k] = c.hi[k];
+          // On a grid plane (a corner of this cell or, mid-edge, of a smaller
+          // neighbour): exactly on it, so that the corner is this point.
+          x[k] = snap_to_grid(x[k], grid[k], tol);
           if (inside_with_clearance(f.to_plane(x), loops, clearance * size)) found.insert(x);
         }
     }
@@ -253,8 +282,10 @@ std::vector<Vec3> wall_points(const PlcPolygon& polygon, const PlaneFrame& f, co
 /// Points where cell edges cross the polygon (cell corners on it, for a
 /// polygon lying in a cell face), away from its edges.
 std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f,
-                                  const CellTree& cells, double clearance) {
-  if (const auto wall = as_wall(polygon, f)) return wall_points(polygon, f, *wall, cells, clearance);
+                                  const CellTree& cells, const GridCoordinates& grid,
+                                  double clearance) {
+  if (const auto wall = as_wall(polygon, f))
+    return wall_points(polygon, f, *wall, cells, grid, clearance);
   Vec3 lo = polygon.vertices.front(), hi = lo;
   for (const Vec3& v : polygon.vertices)
     for (int k = 0; k < 3; ++k) {
@@ -295,13 +326,13 @@ std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f
 class Triangulator {
  public:
   Triangulator(const Plc& plc, const CellTree& cells, const CellOptions& options)
-      : plc_(plc), cells_(cells), options_(options) {}
+      : plc_(plc), cells_(cells), options_(options), grid_(grid_coordinates(cells)) {}
 
   BoundaryTriangulation run() {
     collect_edges();
     for (size_t p = 0; p < plc_.polygons.size(); ++p)
-      work_[p].interior =
-          interior_points(plc_.polygons[p], work_[p].frame, cells_, options_.edge_clearance);
+      work_[p].interior = interior_points(plc_.polygons[p], work_[p].frame, cells_, grid_,
+                                          options_.edge_clearance);
     make_gabriel();
     for (int pass = 0; pass < kMaxRepairPasses && repair_round(); ++pass) make_gabriel();
     return emit();
@@ -449,7 +480,8 @@ class Triangulator {
     }
     for (PlcEdge& e : edges_)
       e.chain =
-          split_edge(e.chain.front(), e.chain.back(), cells_, options_.edge_clearance, registry_);
+          split_edge(e.chain.front(), e.chain.back(), cells_, grid_, options_.edge_clearance,
+                   registry_);
   }
 
   /// Triangulates every dirty polygon and applies the fixes it asks for.
@@ -533,6 +565,7 @@ class Triangulator {
   const Plc& plc_;
   const CellTree& cells_;
   const CellOptions& options_;
+  const GridCoordinates grid_;
   PointRegistry registry_;
   std::map<std::pair<int, int>, int> edge_index_;
   std::vector<PlcEdge> edges_;
