@@ -90,6 +90,25 @@ std::vector<double> tie_weights(const Plc& plc, const detail::BoundaryTriangulat
   return weights;
 }
 
+/// The structure's planes, and the deck's per-axis lines where given (one
+/// within rounding of a structure plane is that plane).
+std::array<std::vector<double>, 3> root_lines(const DeviceSpec& device,
+                                              const CellOptions& options) {
+  std::array<std::vector<double>, 3> lines = detail::structure_lines(device);
+  for (int a = 0; a < 3; ++a) {
+    if (!options.grid[a]) continue;
+    const double lo = lines[a].front(), hi = lines[a].back(), tol = 1e-9 * (hi - lo);
+    std::vector<double> merged = lines[a];
+    for (double x : axis_lines(lo, hi, lines[a], *options.grid[a])) {
+      const auto it = std::lower_bound(lines[a].begin(), lines[a].end(), x - tol);
+      if (it == lines[a].end() || *it > x + tol) merged.push_back(x);
+    }
+    std::sort(merged.begin(), merged.end());
+    lines[a] = std::move(merged);
+  }
+  return lines;
+}
+
 }  // namespace
 
 Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& options,
@@ -99,7 +118,7 @@ Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& opti
   Mesh mesh;
   mesh.plc = build_plc(device);
   clock.lap("plc");
-  const detail::CellTree cells(device, options, detail::structure_lines(device));
+  const detail::CellTree cells(device, options, root_lines(device, options));
   clock.lap("cells");
   const detail::BoundaryTriangulation boundary =
       detail::triangulate_boundary(*mesh.plc, cells, options);

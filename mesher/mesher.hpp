@@ -103,6 +103,11 @@ struct CellOptions {
   /// Interior polygon points closer to a polygon edge than this fraction of
   /// the local cell size are dropped.
   double edge_clearance = 0.3;
+  /// Per axis, optional tensor-style lines (spacing, zones, grading) added
+  /// to the structure's planes as the root grid of cells: graded spacing
+  /// where a user wants it, and the same nodes as a tensor mesh when the
+  /// cells split no further.
+  std::array<std::optional<AxisOptions>, 3> grid;
 };
 
 enum class MeshType { tensor, boundary_first, file };

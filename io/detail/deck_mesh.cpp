@@ -58,9 +58,8 @@ std::vector<AxisZone> read_zones(TableReader& axis) {
   return zones;
 }
 
-AxisOptions read_axis(TableReader& mesh, const std::string& key) {
+AxisOptions read_axis(TableReader& mesh, const std::string& key, const toml::table* table) {
   AxisOptions options;
-  const toml::table* table = mesh.required_subtable(key);
   if (table == nullptr) return options;
   TableReader axis(mesh.values(), *table, mesh.child_name(key));
   if (std::optional<double> spacing = axis.required_number("max_spacing", Bound::positive)) {
@@ -84,8 +83,15 @@ MesherOptions read_mesh(TableReader& root) {
   options.type = static_cast<MeshType>(mesh.choice("type", kMeshTypes, 0).value_or(0));
   if (options.type == MeshType::tensor)
     for (std::size_t axis = 0; axis < kAxisKeys.size(); ++axis)
-      options.axes[axis] = read_axis(mesh, kAxisKeys[axis]);
-  if (options.type == MeshType::boundary_first) options.cells = read_cell_options(mesh);
+      options.axes[axis] =
+          read_axis(mesh, kAxisKeys[axis], mesh.required_subtable(kAxisKeys[axis]));
+  if (options.type == MeshType::boundary_first) {
+    options.cells = read_cell_options(mesh);
+    // Optional per-axis lines seed the root grid of cells.
+    for (std::size_t axis = 0; axis < kAxisKeys.size(); ++axis)
+      if (const toml::table* table = mesh.subtable(kAxisKeys[axis]))
+        options.cells.grid[axis] = read_axis(mesh, kAxisKeys[axis], table);
+  }
   if (options.type == MeshType::file) read_mesh_file_options(mesh, options);
   mesh.report_key_problems();
   return options;

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Decks meshed by the boundary-first mesher: the pn diode's I–V matches the
-// tensor mesh's within 1% at the same node spacing along the bar, and the
-// sloped-isolation nMOS mesh passes all six checks.
+// tensor mesh's within 1% at the same node spacing along the bar, the
+// planar short nMOS's Id–Vg matches within 2% with the cells seeded by the
+// tensor mesh's lines, and the sloped-isolation nMOS mesh passes all six
+// checks.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,6 +38,38 @@ TEST(BoundaryFirstDecks, PnDiodeMatchesTheTensorMeshWithinOnePercent) {
   const size_t anode = 2;  // V(anode), V(cathode), I(anode), ...
   for (size_t k = 1; k < a.rows.size(); ++k)
     EXPECT_NEAR(a.rows[k][anode] / b.rows[k][anode], 1.0, 0.01) << "V " << a.rows[k][0];
+}
+
+void expect_all_six_zero(const fs::path& dir) {
+  std::ifstream in(dir / "mesh_report.json");
+  const auto report = nlohmann::json::parse(in);
+  for (const char* check :
+       {"missing_boundary_faces", "non_delaunay_faces", "circumcenters_outside_region",
+        "face_circumcenters_outside_region", "negative_couplings", "isolated_boundary_nodes"})
+    EXPECT_EQ(report["quality"][check].get<long>(), 0) << dir << " " << check;
+}
+
+// The same node spacing: the deck's [mesh.x/y/z] lines seed the cells,
+// which split no further (no doping criterion, sizes above the lines').
+TEST(BoundaryFirstDecks, PlanarNmosIdVgMatchesTheTensorMeshWithinTwoPercent) {
+  const fs::path bf = test::fresh_dir("nmos_bf"), tensor = test::fresh_dir("nmos_tensor");
+  const std::string common = " --set sweep.0.step=0.25 --set output.fields=false";
+  const auto t = test::run_tessera("run " + deck("nmos_idvg.toml") + " -o " + tensor.string() +
+                                   common);
+  ASSERT_EQ(t.status, 0) << t.output;
+  const auto b = test::run_tessera("run " + deck("nmos_idvg.toml") + " -o " + bf.string() +
+                                   common +
+                                   " --set mesh.type=boundary_first --set mesh.doping_step=0"
+                                   " --set mesh.max_size=1");
+  ASSERT_EQ(b.status, 0) << b.output;
+  expect_all_six_zero(bf);
+  const CurveTable x = read_curve_csv(tensor / "idvg.csv"), y = read_curve_csv(bf / "idvg.csv");
+  ASSERT_EQ(x.rows.size(), y.rows.size());
+  ASSERT_GE(x.rows.size(), 14u);  // Vg 0..1.5 by 0.25 at two drain biases
+  const size_t drain = 5;         // V(source), V(drain), V(gate), V(body), I(source), I(drain)
+  for (size_t k = 0; k < x.rows.size(); ++k)
+    EXPECT_NEAR(y.rows[k][drain] / x.rows[k][drain], 1.0, 0.02)
+        << "Vg " << x.rows[k][2] << " Vd " << x.rows[k][1];
 }
 
 TEST(BoundaryFirstDecks, SlopedIsolationNmosMeshPassesAllSixChecks) {
