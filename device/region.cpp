@@ -5,7 +5,9 @@
 namespace tessera {
 
 bool Region::shape_contains(const Vec3& p, double tol_um) const {
-  return prism ? prism->contains(p, tol_um) : box.contains(p, tol_um);
+  // `box` bounds a prism too: most points fail that cheap test first.
+  if (!box.contains(p, tol_um)) return false;
+  return !prism || prism->contains(p, tol_um);
 }
 
 int DeviceSpec::region_at(const Vec3& p_um) const {

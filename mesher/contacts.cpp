@@ -31,9 +31,28 @@ std::vector<char> nodes_on_boundary(const Mesh& mesh, const detail::FaceTable& f
 }  // namespace
 
 void assign_contacts(const DeviceSpec& device, Mesh& mesh) {
-  const auto faces = detail::build_face_table(mesh.tets);
+  const Box bounds = device.bounds();
+  double extent = 0;
+  for (int a = 0; a < 3; ++a) extent = std::max(extent, bounds.hi[a] - bounds.lo[a]);
+  const double tol = 1e-9 * extent;
+  // Only the tetrahedra around nodes in some contact box can decide a
+  // contact node: their faces are all the faces of those nodes.
+  std::vector<char> in_a_box(mesh.points.size(), 0);
+  for (size_t v = 0; v < mesh.points.size(); ++v)
+    for (const Contact& c : device.contacts)
+      if (c.box.contains(mesh.points[v], tol)) in_a_box[v] = 1;
+  std::vector<Tet> near;
+  std::vector<int> near_region;
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    const Tet& k = mesh.tets[t];
+    if (in_a_box[k[0]] || in_a_box[k[1]] || in_a_box[k[2]] || in_a_box[k[3]]) {
+      near.push_back(k);
+      near_region.push_back(mesh.tet_region[t]);
+    }
+  }
+  const auto faces = detail::build_face_table(near);
   auto kind_of = [&](int tet) {
-    return tet < 0 ? MaterialKind::conductor : device.material_of(mesh.tet_region[tet]).kind;
+    return tet < 0 ? MaterialKind::conductor : device.material_of(near_region[tet]).kind;
   };
   auto is = [&](MaterialKind k) {
     return [&, k](int tet) { return tet >= 0 && kind_of(tet) == k; };
@@ -44,13 +63,9 @@ void assign_contacts(const DeviceSpec& device, Mesh& mesh) {
     return kind_of(tet) == MaterialKind::conductor;
   });
   std::vector<char> semi_node(mesh.points.size(), 0);
-  for (size_t t = 0; t < mesh.tets.size(); ++t)
+  for (size_t t = 0; t < near.size(); ++t)
     if (kind_of(static_cast<int>(t)) == MaterialKind::semiconductor)
-      for (int v : mesh.tets[t]) semi_node[v] = 1;
-  const Box bounds = device.bounds();
-  double extent = 0;
-  for (int a = 0; a < 3; ++a) extent = std::max(extent, bounds.hi[a] - bounds.lo[a]);
-  const double tol = 1e-9 * extent;
+      for (int v : near[t]) semi_node[v] = 1;
   for (const Contact& c : device.contacts) {
     const bool gate = c.kind == ContactKind::gate;
     const auto& eligible = gate ? gate_face : semi_boundary;

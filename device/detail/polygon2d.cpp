@@ -34,7 +34,8 @@ double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
   const double len2 = dx * dx + dy * dy;
   double t = len2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2 : 0.0;
   t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p[0] - (a[0] + t * dx), p[1] - (a[1] + t * dy));
+  const double ex = p[0] - (a[0] + t * dx), ey = p[1] - (a[1] + t * dy);
+  return std::sqrt(ex * ex + ey * ey);  // not hypot: µm-scale values cannot overflow, and it is hot
 }
 
 bool segments_touch(const Point2& a, const Point2& b, const Point2& c, const Point2& d,

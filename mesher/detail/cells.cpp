@@ -88,6 +88,12 @@ CellTree::CellTree(const DeviceSpec& device, const CellOptions& options,
     : root_lines_(std::move(root_lines)) {
   for (auto& l : root_lines_)
     if (l.size() < 2) throw MeshError("the structure has no extent along an axis");
+  for (size_t r = 0; r < device.regions.size(); ++r) {
+    const Material& mat = device.material_of(static_cast<int>(r));
+    region_ni_.push_back(mat.kind == MaterialKind::semiconductor
+                             ? intrinsic_density(mat, device.temperature)
+                             : 0.0);
+  }
   const size_t nx = root_lines_[0].size() - 1, ny = root_lines_[1].size() - 1,
                nz = root_lines_[2].size() - 1;
   nodes_.reserve(nx * ny * nz * 4);
@@ -122,9 +128,8 @@ void CellTree::split(int index, const DeviceSpec& device, const CellOptions& opt
         if (region[m] < 0) continue;
         if (std::find(present.begin(), present.end(), region[m]) == present.end())
           present.push_back(region[m]);
-        const Material& mat = device.material_of(region[m]);
-        if (mat.kind != MaterialKind::semiconductor) continue;
-        const double ni = intrinsic_density(mat, device.temperature);
+        const double ni = region_ni_[region[m]];
+        if (ni == 0) continue;
         q[m] = std::asinh(device.doping_at(p, region[m]).net() / (2 * ni));
       }
   const Vec3 h = size_limit(cell, device, options, present);
@@ -144,9 +149,7 @@ void CellTree::split(int index, const DeviceSpec& device, const CellOptions& opt
         if (along == 2) continue;
         const int next = m + stride;
         if (region[m] < 0 || region[next] < 0) continue;
-        if (device.material_of(region[m]).kind != MaterialKind::semiconductor ||
-            device.material_of(region[next]).kind != MaterialKind::semiconductor)
-          continue;
+        if (region_ni_[region[m]] == 0 || region_ni_[region[next]] == 0) continue;
         too_long = std::abs(q[next] - q[m]) > options.doping_step;
       }
     }
@@ -195,8 +198,8 @@ bool CellTree::conform_leaf(int index) {
         !std::binary_search(lines.begin(), lines.end(), c.hi[a]))
       continue;
     const int b0 = (a + 1) % 3, b1 = (a + 2) % 3;
-    const double lateral = 0.5 * std::hypot(c.hi[b0] - c.lo[b0], c.hi[b1] - c.lo[b1]);
-    if (c.hi[a] - c.lo[a] >= lateral) continue;
+    const double w0 = c.hi[b0] - c.lo[b0], w1 = c.hi[b1] - c.lo[b1], t = c.hi[a] - c.lo[a];
+    if (4 * t * t >= w0 * w0 + w1 * w1) continue;  // thickness >= half the face diagonal
     for (double face : {c.lo[a], c.hi[a]}) {
       // Leaves just across this face, and their corners inside it.
       Vec3 lo = c.lo, hi = c.hi;

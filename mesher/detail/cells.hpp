@@ -52,6 +52,9 @@ class CellTree {
   void collect_nodes(const Vec3& lo, const Vec3& hi, std::vector<int>& out) const;
 
   std::array<std::vector<double>, 3> root_lines_;
+  /// Per region: n_i for a semiconductor, 0 otherwise (looked up once, not
+  /// per sample).
+  std::vector<double> region_ni_;
   std::vector<Node> nodes_;  ///< roots first, x fastest
   std::vector<Cell> leaves_;
 };
