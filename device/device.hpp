@@ -74,6 +74,15 @@ struct SlotboomParams {
   double C = 0.5;
 };
 
+namespace constants {
+inline constexpr double q = 1.602176634e-19;      ///< C
+inline constexpr double k_B = 1.380649e-23;       ///< J/K
+inline constexpr double eps0 = 8.8541878128e-14;  ///< F/cm
+inline double thermal_voltage(double T) {
+  return k_B * T / q;
+}  ///< V
+}  // namespace constants
+
 /// A material and every parameter the physics reads from it. The
 /// defaults for silicon are in material_defaults(); each is documented there.
 struct Material {
@@ -97,6 +106,10 @@ double poly_work_function(const Material& semiconductor, bool n_type);
 
 /// Built-in materials ("Si", "SiO2"); throws GeometryError for an unknown name.
 Material material_defaults(const std::string& name);
+
+/// Intrinsic density n_i (cm^-3) of a semiconductor at T (K): the
+/// material's own value when given, else sqrt(Nc Nv) exp(-Eg / 2kT).
+double intrinsic_density(const Material& m, double T);
 bool is_known_material(const std::string& name);
 
 /// A simple polygon (convex or not, no repeated vertex, no self-crossing)

@@ -2,6 +2,8 @@
 // Built-in materials. Every default is stated with its source.
 #include <string>
 
+#include <cmath>
+
 #include "device/device.hpp"
 
 namespace tessera {
@@ -70,6 +72,11 @@ Material material_defaults(const std::string& name) {
   if (name == "Si") return silicon();
   if (name == "SiO2") return silicon_dioxide();
   throw GeometryError("unknown material '" + name + "' (built in: Si, SiO2)");
+}
+
+double intrinsic_density(const Material& m, double T) {
+  if (m.ni) return *m.ni;
+  return std::sqrt(m.Nc * m.Nv) * std::exp(-m.band_gap / (2.0 * constants::thermal_voltage(T)));
 }
 
 }  // namespace tessera

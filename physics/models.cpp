@@ -42,10 +42,4 @@ double bernoulli_derivative(double x) {
   return b * (1.0 - b) / x - b;
 }
 
-double intrinsic_density(const Material& m, double T) {
-  if (m.ni) return *m.ni;
-  const double Vt = constants::thermal_voltage(T);
-  return std::sqrt(m.Nc * m.Nv) * std::exp(-m.band_gap / (2.0 * Vt));
-}
-
 }  // namespace tessera

@@ -17,15 +17,6 @@
 
 namespace tessera {
 
-namespace constants {
-inline constexpr double q = 1.602176634e-19;      ///< C
-inline constexpr double k_B = 1.380649e-23;       ///< J/K
-inline constexpr double eps0 = 8.8541878128e-14;  ///< F/cm
-inline double thermal_voltage(double T) {
-  return k_B * T / q;
-}  ///< V
-}  // namespace constants
-
 enum class MobilityModel { constant, masetti, caughey_thomas };
 
 enum class SurfaceMobility { none, lombardi };
@@ -184,6 +175,5 @@ FieldView split_state(const DeviceModel& model, const std::vector<double>& x);
 double mobility(MobilityModel model, const CarrierParams& params, double total_doping);
 double bernoulli(double x);  ///< x / (e^x - 1)
 double bernoulli_derivative(double x);
-double intrinsic_density(const Material& m, double T);
 
 }  // namespace tessera

@@ -152,7 +152,8 @@ std::vector<int> split_edge(int ia, int ib, const CellTree& cells, const GridCoo
     // it, as the wall's own points are (wall_points).
     Vec3 p = crossing_point(a, b, c.axis, c.coordinate);
     for (int k = 0; k < 3; ++k)
-      if (k != c.axis && a[k] != b[k]) p[k] = snap_to_grid(p[k], grid[k], 1e-12 * (1 + std::abs(p[k])));
+      if (k != c.axis && a[k] != b[k])
+        p[k] = snap_to_grid(p[k], grid[k], 1e-12 * (1 + std::abs(p[k])));
     for (size_t j = i; j > 0 && c.t - crossings[j - 1].t < 1e-12; --j)
       p[crossings[j - 1].axis] = crossings[j - 1].coordinate;
     const double gap = (c.t - last_t) * length;
@@ -331,8 +332,8 @@ class Triangulator {
   BoundaryTriangulation run() {
     collect_edges();
     for (size_t p = 0; p < plc_.polygons.size(); ++p)
-      work_[p].interior = interior_points(plc_.polygons[p], work_[p].frame, cells_, grid_,
-                                          options_.edge_clearance);
+      work_[p].interior =
+          interior_points(plc_.polygons[p], work_[p].frame, cells_, grid_, options_.edge_clearance);
     make_gabriel();
     for (int pass = 0; pass < kMaxRepairPasses && repair_round(); ++pass) make_gabriel();
     return emit();
@@ -479,9 +480,8 @@ class Triangulator {
       }
     }
     for (PlcEdge& e : edges_)
-      e.chain =
-          split_edge(e.chain.front(), e.chain.back(), cells_, grid_, options_.edge_clearance,
-                   registry_);
+      e.chain = split_edge(e.chain.front(), e.chain.back(), cells_, grid_, options_.edge_clearance,
+                           registry_);
   }
 
   /// Triangulates every dirty polygon and applies the fixes it asks for.

@@ -22,8 +22,8 @@ struct BoundaryTriangulation {
   std::vector<int> triangle_polygon;  ///< the PLC polygon of each triangle
   long gabriel_splits = 0;            ///< midpoints added to encroached subsegments
   long interior_points_dropped = 0;   ///< polygon points removed as encroaching
-  long repair_points = 0;      ///< points added because another polygon's point encroached
-  long repair_unresolved = 0;  ///< encroached triangles left, too small to refine
+  long repair_points = 0;             ///< points added because another polygon's point encroached
+  long repair_unresolved = 0;         ///< encroached triangles left, too small to refine
 };
 
 BoundaryTriangulation triangulate_boundary(const Plc& plc, const CellTree& cells,

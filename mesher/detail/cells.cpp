@@ -11,14 +11,6 @@ namespace tessera::detail {
 
 namespace {
 
-constexpr double kBoltzmannEv = 8.617333262e-5;  // eV/K
-
-/// n_i of a semiconductor: the material's own value, else from its bands.
-double intrinsic_density(const Material& m, double temperature) {
-  if (m.ni) return *m.ni;
-  return std::sqrt(m.Nc * m.Nv) * std::exp(-m.band_gap / (2 * kBoltzmannEv * temperature));
-}
-
 void sort_unique(std::vector<double>& v) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
@@ -90,9 +82,8 @@ CellTree::CellTree(const DeviceSpec& device, const CellOptions& options,
     if (l.size() < 2) throw MeshError("the structure has no extent along an axis");
   for (size_t r = 0; r < device.regions.size(); ++r) {
     const Material& mat = device.material_of(static_cast<int>(r));
-    region_ni_.push_back(mat.kind == MaterialKind::semiconductor
-                             ? intrinsic_density(mat, device.temperature)
-                             : 0.0);
+    region_ni_.push_back(
+        mat.kind == MaterialKind::semiconductor ? intrinsic_density(mat, device.temperature) : 0.0);
   }
   const size_t nx = root_lines_[0].size() - 1, ny = root_lines_[1].size() - 1,
                nz = root_lines_[2].size() - 1;

@@ -18,10 +18,10 @@ using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, K>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, CGAL::Delaunay_triangulation_cell_base_3<K>>;
 using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
 
-using RVb = CGAL::Triangulation_vertex_base_with_info_3<int, K,
-                                                        CGAL::Regular_triangulation_vertex_base_3<K>>;
-using RTds =
-    CGAL::Triangulation_data_structure_3<RVb, CGAL::Regular_triangulation_cell_base_3<K>>;
+using RVb =
+    CGAL::Triangulation_vertex_base_with_info_3<int, K,
+                                                CGAL::Regular_triangulation_vertex_base_3<K>>;
+using RTds = CGAL::Triangulation_data_structure_3<RVb, CGAL::Regular_triangulation_cell_base_3<K>>;
 using Regular = CGAL::Regular_triangulation_3<K, RTds>;
 
 /// Every finite cell, as point indices; CGAL's cells are positively

@@ -23,7 +23,8 @@ ForbiddenRegion::ForbiddenRegion(const std::vector<Vec3>& points,
     for (int k = 0; k < 3; ++k) {
       const Vec3 &apex = points[tri[k]], &a = points[tri[(k + 1) % 3]],
                  &b = points[tri[(k + 2) % 3]];
-      if (dot(a - apex, b - apex) < 0) spheres_.push_back({midpoint(a, b), 0.25 * norm2(b - a), -1});
+      if (dot(a - apex, b - apex) < 0)
+        spheres_.push_back({midpoint(a, b), 0.25 * norm2(b - a), -1});
     }
   }
   if (spheres_.empty()) return;

@@ -54,11 +54,10 @@ void expect_all_six_zero(const fs::path& dir) {
 TEST(BoundaryFirstDecks, PlanarNmosIdVgMatchesTheTensorMeshWithinTwoPercent) {
   const fs::path bf = test::fresh_dir("nmos_bf"), tensor = test::fresh_dir("nmos_tensor");
   const std::string common = " --set sweep.0.step=0.25 --set output.fields=false";
-  const auto t = test::run_tessera("run " + deck("nmos_idvg.toml") + " -o " + tensor.string() +
-                                   common);
+  const auto t =
+      test::run_tessera("run " + deck("nmos_idvg.toml") + " -o " + tensor.string() + common);
   ASSERT_EQ(t.status, 0) << t.output;
-  const auto b = test::run_tessera("run " + deck("nmos_idvg.toml") + " -o " + bf.string() +
-                                   common +
+  const auto b = test::run_tessera("run " + deck("nmos_idvg.toml") + " -o " + bf.string() + common +
                                    " --set mesh.type=boundary_first --set mesh.doping_step=0"
                                    " --set mesh.max_size=1");
   ASSERT_EQ(b.status, 0) << b.output;
