@@ -128,6 +128,11 @@ struct Prism {
 /// The two polygon axes (u, v) of a prism extruded along `axis`.
 std::array<int, 2> polygon_axes(int axis);
 
+/// Distance (µm) from p to the segment ab in a plane: the 2D geometry of
+/// prism cross-sections, which the mesher shares.
+double distance_to_segment(const std::array<double, 2>& p, const std::array<double, 2>& a,
+                           const std::array<double, 2>& b);
+
 /// Why `polygon` is not a simple polygon of non-zero area — fewer than 3
 /// vertices, a repeated vertex, zero area, an edge folding back on its
 /// neighbour, non-adjacent edges that touch or cross — or "" if it is one.

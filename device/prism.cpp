@@ -40,7 +40,7 @@ std::string fold(const std::vector<Point2>& polygon, double tol) {
     const Point2& a = polygon[(k + n - 1) % n];
     const Point2& b = polygon[k];
     const Point2& c = polygon[(k + 1) % n];
-    if (detail::distance_to_segment(c, a, b) <= tol || detail::distance_to_segment(a, b, c) <= tol)
+    if (distance_to_segment(c, a, b) <= tol || distance_to_segment(a, b, c) <= tol)
       return "folds back on itself at vertex " + std::to_string(k + 1) + " " + describe_point(b);
   }
   return "";
@@ -72,7 +72,7 @@ bool Prism::contains(const Vec3& p, double tol_um) const {
   const auto [u, v] = polygon_axes(axis);
   const Point2 q{p[u], p[v]};
   for (size_t i = 0; i < polygon.size(); ++i)
-    if (detail::distance_to_segment(q, polygon[i], polygon[(i + 1) % polygon.size()]) <= tol_um)
+    if (distance_to_segment(q, polygon[i], polygon[(i + 1) % polygon.size()]) <= tol_um)
       return true;
   return detail::inside_polygon(polygon, q);
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "device/detail/polygon2d.hpp"
 
+#include "device/device.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -27,15 +29,6 @@ double twice_signed_area(const std::vector<Point2>& polygon) {
     sum += a[0] * b[1] - a[1] * b[0];
   }
   return sum;
-}
-
-double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
-  const double dx = b[0] - a[0], dy = b[1] - a[1];
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  const double ex = p[0] - (a[0] + t * dx), ey = p[1] - (a[1] + t * dy);
-  return std::sqrt(ex * ex + ey * ey);  // not hypot: µm-scale values cannot overflow, and it is hot
 }
 
 bool segments_touch(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
@@ -82,3 +75,17 @@ std::string format_coordinate(double x) {
 }
 
 }  // namespace tessera::detail
+
+namespace tessera {
+
+double distance_to_segment(const detail::Point2& p, const detail::Point2& a,
+                           const detail::Point2& b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  const double ex = p[0] - (a[0] + t * dx), ey = p[1] - (a[1] + t * dy);
+  return std::sqrt(ex * ex + ey * ey);  // not hypot: µm-scale values cannot overflow, and it is hot
+}
+
+}  // namespace tessera

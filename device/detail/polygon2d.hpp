@@ -14,8 +14,6 @@ using Point2 = std::array<double, 2>;
 /// Twice the signed area (positive for counterclockwise vertices).
 double twice_signed_area(const std::vector<Point2>& polygon);
 
-double distance_to_segment(const Point2& p, const Point2& a, const Point2& b);
-
 /// Whether closed segments ab and cd come within `tol` of each other.
 bool segments_touch(const Point2& a, const Point2& b, const Point2& c, const Point2& d, double tol);
 

@@ -168,15 +168,6 @@ std::vector<int> split_edge(int ia, int ib, const CellTree& cells, const GridCoo
   return chain;
 }
 
-double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
-  const double dx = b[0] - a[0], dy = b[1] - a[1];
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2 : 0;
-  t = std::clamp(t, 0.0, 1.0);
-  const double ex = a[0] + t * dx - p[0], ey = a[1] + t * dy - p[1];
-  return std::sqrt(ex * ex + ey * ey);
-}
-
 /// The polygon's loops as 2D point lists (outer first).
 std::vector<std::vector<Point2>> loops_in_plane(const PlcPolygon& polygon, const PlaneFrame& f) {
   std::vector<std::vector<Point2>> loops(1);

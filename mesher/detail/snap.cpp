@@ -16,13 +16,6 @@ double distance(const Point2& a, const Point2& b) {
   return std::hypot(a[0] - b[0], a[1] - b[1]);
 }
 
-double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
-  const double dx = b[0] - a[0], dy = b[1] - a[1];
-  const double t =
-      std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-  return std::hypot(p[0] - (a[0] + t * dx), p[1] - (a[1] + t * dy));
-}
-
 /// Replaces every vertex by the first vertex seen within tol of it.
 void merge_close_vertices(std::vector<Section>& sections, double tol) {
   std::vector<Point2> kept;
