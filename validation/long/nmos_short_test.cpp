@@ -61,11 +61,14 @@ void check_family(const std::string& deck) {
   for (size_t k = 0; k < fine.points.size(); ++k) {
     const BiasPoint &a = coarse.points[k], &b = fine.points[k];
     const double change = b.currents[drain] / a.currents[drain] - 1;
-    worst = std::max(worst, std::abs(change));
     newton += b.newton_iterations;
     std::printf("  Vg %.2f Vd %.2f: Id %.5e A -> %.5e A (%+.2f%%), %d Newton\n", b.voltages[2],
                 b.voltages[1], a.currents[drain], b.currents[drain], 100 * change,
                 b.newton_iterations);
+    // At Vd = 0 the drain current is zero and what is left is rounding
+    // (1e-19 A): no ratio to compare.
+    if (b.voltages[1] == 0) continue;
+    worst = std::max(worst, std::abs(change));
     EXPECT_LT(std::abs(change), 0.02) << "Vg " << b.voltages[2] << " Vd " << b.voltages[1];
   }
   std::printf("  worst change %.2f%%; fine mesh: %zu points, %.2f Newton/point, %.2f s/point\n",
