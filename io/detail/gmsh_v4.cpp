@@ -128,20 +128,23 @@ void read_v4_entities(MeshText& text, GmshData& data) {
   expect_section_end(text, "Entities");
 }
 
-void read_v4_nodes(MeshText& text, GmshData& data) {
-  const SectionHeader h = read_section_header(text, "node");
+/// A $Nodes or $Elements section: a header, then blocks whose sizes must
+/// add up to the header's total.
+void read_v4_blocks(MeshText& text, GmshData& data, const std::string& what,
+                    const std::string& section, long long (*read_block)(MeshText&, GmshData&)) {
+  const SectionHeader h = read_section_header(text, what);
   long long found = 0;
-  for (long long b = 0; b < h.blocks; ++b) found += read_node_block(text, data);
-  check_total(text, "node", found, h.total);
-  expect_section_end(text, "Nodes");
+  for (long long b = 0; b < h.blocks; ++b) found += read_block(text, data);
+  check_total(text, what, found, h.total);
+  expect_section_end(text, section);
+}
+
+void read_v4_nodes(MeshText& text, GmshData& data) {
+  read_v4_blocks(text, data, "node", "Nodes", read_node_block);
 }
 
 void read_v4_elements(MeshText& text, GmshData& data) {
-  const SectionHeader h = read_section_header(text, "element");
-  long long found = 0;
-  for (long long b = 0; b < h.blocks; ++b) found += read_element_block(text, data);
-  check_total(text, "element", found, h.total);
-  expect_section_end(text, "Elements");
+  read_v4_blocks(text, data, "element", "Elements", read_element_block);
 }
 
 }  // namespace tessera::io_detail
