@@ -69,21 +69,15 @@ void label_tetrahedra(const DeviceSpec& device, const std::vector<Tet>& tets, Me
 /// Tie-breaking weights for the tetrahedralization (delaunay_3.hpp): 0 for
 /// interior points, w on axis-aligned boundary faces, 2w on oblique ones,
 /// with w far below any squared spacing (1e-20 of the squared extent).
-std::vector<double> tie_weights(const Plc& plc, const detail::BoundaryTriangulation& boundary,
-                                const std::vector<Vec3>& points) {
-  using namespace vec;
-  Vec3 lo = points.front(), hi = lo;
-  for (const Vec3& p : points)
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], p[a]);
-      hi[a] = std::max(hi[a], p[a]);
-    }
-  const double w = 1e-20 * norm2(hi - lo);
+std::vector<double> tie_weights(const DeviceSpec& device, const Plc& plc,
+                                const detail::BoundaryTriangulation& boundary, size_t n_points) {
+  const Box extent = device.bounds();
+  const double w = 1e-20 * vec::norm2(vec::operator-(extent.hi, extent.lo));
   std::vector<double> oblique(plc.polygons.size());
   for (size_t p = 0; p < plc.polygons.size(); ++p) {
     oblique[p] = detail::PlaneFrame(plc.polygons[p]).axis >= 0 ? 1 : 2;
   }
-  std::vector<double> weights(points.size(), 0.0);
+  std::vector<double> weights(n_points, 0.0);
   for (size_t t = 0; t < boundary.triangles.size(); ++t)
     for (int v : boundary.triangles[t])
       weights[v] = std::max(weights[v], w * oblique[boundary.triangle_polygon[t]]);
@@ -136,8 +130,8 @@ Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& opti
                  boundary.repair_unresolved, interior.size());
   mesh.points = boundary.points;
   mesh.points.insert(mesh.points.end(), interior.begin(), interior.end());
-  const std::vector<Tet> tets =
-      detail::delaunay_tetrahedra(mesh.points, tie_weights(*mesh.plc, boundary, mesh.points));
+  const std::vector<Tet> tets = detail::delaunay_tetrahedra(
+      mesh.points, tie_weights(device, *mesh.plc, boundary, mesh.points.size()));
   clock.lap("delaunay");
   label_tetrahedra(device, tets, mesh);
   detail::drop_unused_nodes(mesh);

@@ -74,7 +74,7 @@ std::vector<Crossing> cell_crossings(const Vec3& a, const Vec3& b, const CellTre
   std::vector<Crossing> out;
   for (int leaf : cells.leaves_touching(lo, hi)) {
     const Cell& c = cells.leaves()[leaf];
-    const double size = std::min({c.hi[0] - c.lo[0], c.hi[1] - c.lo[1], c.hi[2] - c.lo[2]});
+    const double size = c.smallest_side();
     for (int k = 0; k < 3; ++k) {
       if (a[k] == b[k]) continue;
       for (double plane : {c.lo[k], c.hi[k]}) {
@@ -108,6 +108,17 @@ Vec3 crossing_point(Vec3 a, Vec3 b, int axis, double coordinate) {
   for (int k = 0; k < 3; ++k) p[k] = a[k] == b[k] ? a[k] : a[k] + s * (b[k] - a[k]);
   p[axis] = coordinate;
   return p;
+}
+
+/// The leaves that meet the polygon's bounding box.
+std::vector<int> leaves_under(const PlcPolygon& polygon, const CellTree& cells) {
+  Vec3 lo = polygon.vertices.front(), hi = lo;
+  for (const Vec3& v : polygon.vertices)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], v[k]);
+      hi[k] = std::max(hi[k], v[k]);
+    }
+  return cells.leaves_touching(lo, hi);
 }
 
 /// Every cell bound along each axis, sorted.
@@ -239,17 +250,11 @@ std::optional<Wall> as_wall(const PlcPolygon& polygon, const PlaneFrame& f) {
 std::vector<Vec3> wall_points(const PlcPolygon& polygon, const PlaneFrame& f, const Wall& w,
                               const CellTree& cells, const GridCoordinates& grid,
                               double clearance) {
-  Vec3 lo = polygon.vertices.front(), hi = lo;
-  for (const Vec3& v : polygon.vertices)
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], v[k]);
-      hi[k] = std::max(hi[k], v[k]);
-    }
   const auto loops = loops_in_plane(polygon, f);
   std::set<Vec3> found;
-  for (int leaf : cells.leaves_touching(lo, hi)) {
+  for (int leaf : leaves_under(polygon, cells)) {
     const Cell& c = cells.leaves()[leaf];
-    const double size = std::min({c.hi[0] - c.lo[0], c.hi[1] - c.lo[1], c.hi[2] - c.lo[2]});
+    const double size = c.smallest_side();
     for (int k = 0; k < 3; ++k) {
       const int m = 3 - w.axis - k;  // the edge runs along k at a fixed m
       if (k == w.axis || w.p[m] == w.q[m]) continue;
@@ -278,17 +283,11 @@ std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f
                                   double clearance) {
   if (const auto wall = as_wall(polygon, f))
     return wall_points(polygon, f, *wall, cells, grid, clearance);
-  Vec3 lo = polygon.vertices.front(), hi = lo;
-  for (const Vec3& v : polygon.vertices)
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], v[k]);
-      hi[k] = std::max(hi[k], v[k]);
-    }
   const auto loops = loops_in_plane(polygon, f);
   std::set<Vec3> found;
-  for (int leaf : cells.leaves_touching(lo, hi)) {
+  for (int leaf : leaves_under(polygon, cells)) {
     const Cell& c = cells.leaves()[leaf];
-    const double size = std::min({c.hi[0] - c.lo[0], c.hi[1] - c.lo[1], c.hi[2] - c.lo[2]});
+    const double size = c.smallest_side();
     const double tol = 1e-12 * (1 + norm(c.hi));
     std::array<double, 8> h;
     for (int m = 0; m < 8; ++m) {
@@ -384,7 +383,7 @@ class Triangulator {
     const ForbiddenRegion spheres(snap.points, snap.triangles);
     std::set<int> encroached;
     for (const Vec3& p : snap.points)
-      for (int t : spheres.spheres_containing(p)) encroached.insert(t);
+      for (int t : spheres.triangles_containing(p)) encroached.insert(t);
     std::map<int, std::set<int>> splits;
     bool changed = false;
     long unresolved = 0;

@@ -290,7 +290,7 @@ double CellTree::local_size(const Vec3& p) const {
   bool found = false;
   for (int leaf : leaves_touching(p, p)) {
     const Cell& c = leaves_[leaf];
-    const double s = std::min({c.hi[0] - c.lo[0], c.hi[1] - c.lo[1], c.hi[2] - c.lo[2]});
+    const double s = c.smallest_side();
     size = found ? std::min(size, s) : s;
     found = true;
   }

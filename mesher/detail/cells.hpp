@@ -6,6 +6,7 @@
 // films get aligned points on both faces); each root cell then splits
 // recursively into 2, 4 or 8 along the axes where it is too long for the
 // size limits or where doping varies too much across it.
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -15,6 +16,8 @@ namespace tessera::detail {
 
 struct Cell {
   Vec3 lo{}, hi{};
+  /// The shortest side: the cell's size where one number is needed.
+  double smallest_side() const { return std::min({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}); }
 };
 
 /// The cell tree. Nodes are stored flat; a node's children are contiguous.

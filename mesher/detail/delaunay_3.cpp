@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mesher/detail/delaunay_3.hpp"
 
-#include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
@@ -14,10 +13,6 @@ namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, K>;
-using Tds = CGAL::Triangulation_data_structure_3<Vb, CGAL::Delaunay_triangulation_cell_base_3<K>>;
-using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
-
 using RVb =
     CGAL::Triangulation_vertex_base_with_info_3<int, K,
                                                 CGAL::Regular_triangulation_vertex_base_3<K>>;
@@ -26,8 +21,7 @@ using Regular = CGAL::Regular_triangulation_3<K, RTds>;
 
 /// Every finite cell, as point indices; CGAL's cells are positively
 /// oriented: orientation(p0, p1, p2, p3) > 0.
-template <class Triangulation>
-std::vector<Tet> finite_cells(const Triangulation& t, const std::vector<Vec3>& points) {
+std::vector<Tet> finite_cells(const Regular& t, const std::vector<Vec3>& points) {
   if (t.number_of_vertices() != points.size()) {
     std::vector<char> kept(points.size(), 0);
     for (auto v = t.finite_vertices_begin(); v != t.finite_vertices_end(); ++v) kept[v->info()] = 1;
@@ -56,15 +50,7 @@ std::vector<Tet> finite_cells(const Triangulation& t, const std::vector<Vec3>& p
 
 std::vector<Tet> delaunay_tetrahedra(const std::vector<Vec3>& points,
                                      const std::vector<double>& weights) {
-  // Range inserts sort the points along a space-filling curve first.
-  if (weights.empty()) {
-    std::vector<std::pair<K::Point_3, int>> input;
-    input.reserve(points.size());
-    for (size_t i = 0; i < points.size(); ++i)
-      input.push_back({K::Point_3(points[i][0], points[i][1], points[i][2]), static_cast<int>(i)});
-    const Delaunay dt(input.begin(), input.end());
-    return finite_cells(dt, points);
-  }
+  // The range insert sorts the points along a space-filling curve first.
   std::vector<std::pair<K::Weighted_point_3, int>> input;
   input.reserve(points.size());
   for (size_t i = 0; i < points.size(); ++i)

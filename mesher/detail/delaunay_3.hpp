@@ -20,10 +20,10 @@
 namespace tessera::detail {
 
 /// Finite cells of the Delaunay tetrahedralization, positively oriented,
-/// as indices into `points`. `weights` (µm², one per point, or empty for
-/// none) break exact cospherical ties; they must be far below the squared
-/// distance between any two points, so that no point is hidden.
+/// as indices into `points`. `weights` (µm², one per point) break exact
+/// cospherical ties; they must be far below the squared distance between
+/// any two points, so that no point is hidden.
 std::vector<Tet> delaunay_tetrahedra(const std::vector<Vec3>& points,
-                                     const std::vector<double>& weights = {});
+                                     const std::vector<double>& weights);
 
 }  // namespace tessera::detail

@@ -76,7 +76,7 @@ bool ForbiddenRegion::contains(const Vec3& p) const {
   return visit_candidates(p, [&](int s) { return inside(p, s); });
 }
 
-std::vector<int> ForbiddenRegion::spheres_containing(const Vec3& p) const {
+std::vector<int> ForbiddenRegion::triangles_containing(const Vec3& p) const {
   std::vector<int> out;
   visit_candidates(p, [&](int s) {
     if (spheres_[s].triangle >= 0 && inside(p, s)) out.push_back(spheres_[s].triangle);

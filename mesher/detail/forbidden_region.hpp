@@ -24,7 +24,7 @@ class ForbiddenRegion {
   /// ties go the boundary's way (delaunay_3.hpp).
   bool contains(const Vec3& p) const;
   /// The triangles (by index) whose own diametral spheres hold p strictly.
-  std::vector<int> spheres_containing(const Vec3& p) const;
+  std::vector<int> triangles_containing(const Vec3& p) const;
 
  private:
   struct Sphere {
