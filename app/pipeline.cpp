@@ -36,9 +36,9 @@ bool is_result(const fs::path& p) {
 MeshedDevice mesh_device(const Deck& deck) {
   MeshedDevice out;
   auto t0 = std::chrono::steady_clock::now();
-  MeshTimings stages;
+  BoundaryFirstLog log;
   if (deck.mesh.type == MeshType::boundary_first)
-    out.mesh = build_boundary_first_mesh(deck.device, deck.mesh.cells, &stages);
+    out.mesh = build_boundary_first_mesh(deck.device, deck.mesh.cells, &log);
   else if (deck.mesh.type == MeshType::file)
     out.mesh = read_deck_mesh(deck.device, deck.mesh);
   else
@@ -48,7 +48,17 @@ MeshedDevice mesh_device(const Deck& deck) {
   const MeshQuality quality = verify_mesh(out.mesh, &out.flags);
   const double t_verify = seconds_since(t0);
   out.report = make_mesh_report(out.mesh, quality, &out.flags);
-  out.report.timings_s = stages;
+  out.report.timings_s = log.timings;
+  if (deck.mesh.type == MeshType::boundary_first) {
+    out.report.layers = log.layers;
+    out.report.repair_points = log.repair_points;
+  }
+  for (const LayerReport& l : log.layers)
+    std::fprintf(stderr,
+                 "layers %s (into %s): %d requested, %d..%d achieved, %ld/%ld interface triangles "
+                 "stacked, first layer %.4g..%.4g µm\n",
+                 l.interface.c_str(), l.side.c_str(), l.requested, l.achieved_min, l.achieved_max,
+                 l.triangles_stacked, l.triangles, l.first_min_um, l.first_max_um);
   out.report.timings_s[stage_name(deck.mesh.type)] = t_mesh;
   out.report.timings_s["verify"] = t_verify;
   std::fprintf(stderr, "mesh: %ld nodes, %ld tetrahedra, %ld violations (%.2f s + %.2f s verify)\n",

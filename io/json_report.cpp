@@ -56,9 +56,20 @@ Json mesh_report_object(const MeshReport& report) {
                      {"region", v.region},
                      {"centroid_um", {v.centroid[0], v.centroid[1], v.centroid[2]}}});
   out["violation_sites"] = sites;
-  // Per interface once the mesher places layers; an object already so that
-  // readers need no change then.
+  // Per layered interface, keyed "a/b" as the deck named it.
   out["layers"] = Json::object();
+  for (const LayerReport& l : report.layers)
+    out["layers"][l.interface] = {
+        {"side", l.side},
+        {"requested", l.requested},
+        {"achieved_min", l.achieved_min},
+        {"achieved_max", l.achieved_max},
+        {"stacks", l.stacks},
+        {"interface_triangles", l.triangles},
+        {"interface_triangles_stacked", l.triangles_stacked},
+        {"first_layer_um",
+         {{"min", l.first_min_um}, {"mean", l.first_mean_um}, {"max", l.first_max_um}}}};
+  if (report.repair_points) out["repair_points"] = *report.repair_points;
   out["timings_s"] = Json::object();
   for (const auto& [stage, seconds] : report.timings_s) out["timings_s"][stage] = seconds;
   return out;

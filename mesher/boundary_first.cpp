@@ -4,15 +4,18 @@
 // Delaunay of all points without adding any, labelling by region.
 #include <algorithm>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <set>
 
 #include "mesher/detail/boundary_triangulation.hpp"
 #include "mesher/detail/cells.hpp"
 #include "mesher/detail/delaunay_3.hpp"
 #include "mesher/detail/forbidden_region.hpp"
+#include "mesher/detail/layers.hpp"
 #include "mesher/detail/plane_frame.hpp"
 #include "mesher/detail/topology.hpp"
 #include "mesher/detail/vec.hpp"
@@ -37,14 +40,15 @@ class StageClock {
 };
 
 /// Cell apexes that become interior points: inside the device, not on the
-/// boundary, outside the forbidden region.
+/// boundary or a layer, outside the forbidden region.
 std::vector<Vec3> interior_points(const DeviceSpec& device, const detail::CellTree& cells,
                                   const detail::BoundaryTriangulation& boundary,
                                   const detail::ForbiddenRegion& forbidden) {
-  const std::set<Vec3> on_boundary(boundary.points.begin(), boundary.points.end());
+  std::set<Vec3> taken(boundary.points.begin(), boundary.points.end());
+  taken.insert(boundary.layer_points.begin(), boundary.layer_points.end());
   std::vector<Vec3> out;
   for (const Vec3& p : cells.apexes()) {
-    if (on_boundary.count(p) || forbidden.contains(p)) continue;
+    if (taken.count(p) || forbidden.contains(p)) continue;
     if (device.region_at(p) < 0) continue;
     out.push_back(p);
   }
@@ -103,32 +107,80 @@ std::array<std::vector<double>, 3> root_lines(const DeviceSpec& device,
   return lines;
 }
 
+/// Per interface: layers requested and achieved, and the first layer's
+/// distance along the normal, measured on the points placed.
+std::vector<LayerReport> layer_reports(const std::vector<detail::LayeredInterface>& layers,
+                                       const detail::BoundaryTriangulation& boundary) {
+  std::vector<LayerReport> out;
+  for (const auto& li : layers)
+    out.push_back({li.name, li.side, static_cast<int>(li.distances.size()), INT32_MAX, 0});
+  std::vector<double> first_sum(layers.size(), 0);
+  std::map<int, int> depth;  // vertex -> layers in its stack
+  for (const detail::LayerStack& s : boundary.stacks) {
+    LayerReport& r = out[s.interface];
+    const int n = static_cast<int>(s.points.size());
+    depth[s.vertex] = n;
+    r.achieved_min = std::min(r.achieved_min, n);
+    r.achieved_max = std::max(r.achieved_max, n);
+    ++r.stacks;
+    if (n == 0) continue;
+    const double d = vec::dot(vec::operator-(s.points[0], s.base), s.normal);
+    r.first_min_um = first_sum[s.interface] == 0 ? d : std::min(r.first_min_um, d);
+    r.first_max_um = std::max(r.first_max_um, d);
+    first_sum[s.interface] += d;
+  }
+  std::map<int, int> interface_of;
+  for (size_t i = 0; i < layers.size(); ++i)
+    for (int p : layers[i].polygons) interface_of.emplace(p, static_cast<int>(i));
+  for (size_t t = 0; t < boundary.triangles.size(); ++t) {
+    const auto it = interface_of.find(boundary.triangle_polygon[t]);
+    if (it == interface_of.end()) continue;
+    LayerReport& r = out[it->second];
+    ++r.triangles;
+    bool full = true;
+    for (int v : boundary.triangles[t]) full &= depth.count(v) && depth[v] == r.requested;
+    r.triangles_stacked += full;
+  }
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (out[i].stacks == 0) out[i].achieved_min = 0;
+    if (out[i].stacks > 0) out[i].first_mean_um = first_sum[i] / out[i].stacks;
+  }
+  return out;
+}
+
 }  // namespace
 
 Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& options,
-                               MeshTimings* timings) {
+                               BoundaryFirstLog* log) {
   device.validate();
-  StageClock clock(timings);
+  StageClock clock(log ? &log->timings : nullptr);
   Mesh mesh;
   mesh.plc = build_plc(device);
   clock.lap("plc");
   const detail::CellTree cells(device, options, root_lines(device, options));
   clock.lap("cells");
+  const std::vector<detail::LayeredInterface> layers =
+      detail::resolve_layers(device, *mesh.plc, options.layers);
   const detail::BoundaryTriangulation boundary =
-      detail::triangulate_boundary(*mesh.plc, cells, options);
+      detail::triangulate_boundary(*mesh.plc, cells, options, layers);
   clock.lap("boundary_triangulation");
-  const detail::ForbiddenRegion forbidden(boundary.points, boundary.triangles);
+  const detail::ForbiddenRegion forbidden(
+      boundary.points, boundary.triangles,
+      detail::layer_keep_out(boundary.points, boundary.triangles, boundary.triangle_polygon,
+                             boundary.stacks, layers));
   const std::vector<Vec3> interior = interior_points(device, cells, boundary, forbidden);
   clock.lap("forbidden_region");
   if (std::getenv("TESSERA_MESH_DEBUG"))
     std::fprintf(stderr,
                  "boundary-first: %zu cells, %zu boundary points, %zu boundary triangles, %ld "
                  "Gabriel splits, %ld polygon points dropped, %ld repair points (%ld triangles "
-                 "left encroached), %zu interior points\n",
+                 "left encroached), %zu layer points inside + %ld on walls, %zu interior points\n",
                  cells.leaves().size(), boundary.points.size(), boundary.triangles.size(),
                  boundary.gabriel_splits, boundary.interior_points_dropped, boundary.repair_points,
-                 boundary.repair_unresolved, interior.size());
+                 boundary.repair_unresolved, boundary.layer_points.size(),
+                 boundary.layer_points_on_boundary, interior.size());
   mesh.points = boundary.points;
+  mesh.points.insert(mesh.points.end(), boundary.layer_points.begin(), boundary.layer_points.end());
   mesh.points.insert(mesh.points.end(), interior.begin(), interior.end());
   const std::vector<Tet> tets = detail::delaunay_tetrahedra(
       mesh.points, tie_weights(device, *mesh.plc, boundary, mesh.points.size()));
@@ -138,6 +190,11 @@ Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& opti
   for (const Region& r : device.regions) mesh.regions.push_back({r.name, r.material});
   assign_contacts(device, mesh);
   clock.lap("labelling");
+  if (log) {
+    log->layers = layer_reports(layers, boundary);
+    log->repair_points = boundary.repair_points;
+    log->repair_unresolved = boundary.repair_unresolved;
+  }
   return mesh;
 }
 

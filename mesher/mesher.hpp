@@ -90,6 +90,22 @@ struct RefinementBox {
   Vec3 max_size{0, 0, 0};
 };
 
+/// Layered mesh along one interface (DESIGN.md, "The mesher", step 4):
+/// each boundary-triangulation vertex of the interface gets points at these
+/// distances along the surface normal into one side, so every interface
+/// triangle stands on a stack of prisms.
+struct LayerOptions {
+  /// The interface, by its two sides: region names or materials.
+  std::array<std::string, 2> between;
+  /// The side the layers grow into: one of `between`.
+  std::string side;
+  std::vector<double> distances;  ///< µm from the interface, increasing, > 0
+};
+
+/// Distances of `count` layers, the first `first` thick, each next one
+/// `ratio` times the one before.
+std::vector<double> geometric_layers(double first, double ratio, int count);
+
 /// The boundary-first mesher (DESIGN.md, "The mesher"): recursive cell
 /// subdivision, boundary triangulation first, forbidden region, Delaunay.
 struct CellOptions {
@@ -108,6 +124,9 @@ struct CellOptions {
   /// where a user wants it, and the same nodes as a tensor mesh when the
   /// cells split no further.
   std::array<std::optional<AxisOptions>, 3> grid;
+  /// Interfaces that get layered mesh; empty: none (the deck's
+  /// `mesh.layers = false` empties it).
+  std::vector<LayerOptions> layers;
 };
 
 enum class MeshType { tensor, boundary_first, file };
@@ -139,9 +158,30 @@ Plc build_plc(const DeviceSpec& device);
 /// Stage timings (s) of one boundary-first run, for the mesh report.
 using MeshTimings = std::map<std::string, double>;
 
+/// Per layered interface, what the mesher achieved.
+struct LayerReport {
+  std::string interface;  ///< "a/b" as the deck named it
+  std::string side;
+  int requested = 0;
+  int achieved_min = 0, achieved_max = 0;  ///< layers in the shallowest and deepest stacks
+  long stacks = 0;                         ///< vertices with a stack
+  long triangles = 0;                      ///< interface triangles
+  long triangles_stacked = 0;              ///< those whose three vertices have every layer
+  /// The first layer's distance from the interface along its normal (µm).
+  double first_min_um = 0, first_mean_um = 0, first_max_um = 0;
+};
+
+/// What one boundary-first run did, for the mesh report.
+struct BoundaryFirstLog {
+  MeshTimings timings;
+  std::vector<LayerReport> layers;
+  long repair_points = 0;      ///< boundary points added by repair
+  long repair_unresolved = 0;  ///< encroached triangles left, too small to refine
+};
+
 /// Meshes the device by the boundary-first method. Throws MeshError.
 Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& options,
-                               MeshTimings* timings = nullptr);
+                               BoundaryFirstLog* log = nullptr);
 
 /// Nodes of every contact: the nodes inside the contact's box that lie on
 /// the boundary of a region the contact may touch (semiconductor for ohmic,
@@ -223,6 +263,8 @@ struct MeshReport {
   std::vector<RegionStats> regions;
   MeshQuality quality;
   std::map<std::string, double> timings_s;
+  std::vector<LayerReport> layers;    ///< boundary-first with layers
+  std::optional<long> repair_points;  ///< boundary-first only
 };
 
 /// Runs every check. `flags` (optional) receives per-tetrahedron results.

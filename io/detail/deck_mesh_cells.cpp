@@ -65,6 +65,87 @@ std::vector<RefinementBox> read_refinements(TableReader& mesh) {
   return out;
 }
 
+/// between = ["a", "b"]: two region names or materials.
+std::optional<std::array<std::string, 2>> read_between(TableReader& reader) {
+  const toml::node* node = reader.require("between");
+  if (node == nullptr) return std::nullopt;
+  const toml::array* a = node->as_array();
+  std::array<std::string, 2> out;
+  bool ok = a && a->size() == 2;
+  for (size_t k = 0; ok && k < 2; ++k) {
+    const auto* s = a->get(k)->as_string();
+    ok = s != nullptr;
+    if (ok) out[k] = s->get();
+  }
+  if (!ok || out[0] == out[1]) {
+    reader.problems().add(*node, reader.describe("between") +
+                                     ": expected two different region names or materials "
+                                     "[\"a\", \"b\"]");
+    return std::nullopt;
+  }
+  return out;
+}
+
+/// distances = [...], or first (with ratio, default 1.5, and count).
+std::optional<std::vector<double>> read_layer_distances(TableReader& reader) {
+  if (const toml::array* list = reader.array("distances")) {
+    std::vector<double> out;
+    for (const toml::node& node : *list)
+      if (auto d = reader.values().number(node, reader.describe("distances"), Bound::positive))
+        out.push_back(*d);
+      else
+        return std::nullopt;
+    for (size_t k = 1; k < out.size(); ++k)
+      if (!(out[k] > out[k - 1])) {
+        reader.problems().add(*reader.find("distances"),
+                              reader.describe("distances") + " must increase");
+        return std::nullopt;
+      }
+    if (!out.empty()) return out;
+  }
+  reader.require_one_of("distances", "first");
+  const std::optional<double> first = reader.number("first", Bound::positive);
+  double ratio = 1.5;
+  reader.number_into("ratio", ratio, Bound::at_least_one);
+  const std::optional<long> count = reader.integer("count", Bound::positive);
+  if (!first) return std::nullopt;
+  if (!count) {
+    reader.problems().add(*reader.find("first"),
+                          reader.describe("first") + " needs 'count' (the number of layers)");
+    return std::nullopt;
+  }
+  return geometric_layers(*first, ratio, static_cast<int>(*count));
+}
+
+/// [[mesh.layer]] tables; `layers = false` keeps them read (checked) but
+/// unused, so one deck runs with and without layers.
+std::vector<LayerOptions> read_layers(TableReader& mesh) {
+  std::vector<LayerOptions> out;
+  for (const toml::table* table : mesh.table_array("layer")) {
+    TableReader reader(mesh.values(), *table, mesh.describe("layer"));
+    const auto between = read_between(reader);
+    const std::optional<std::string> side = reader.string("side");
+    const auto distances = read_layer_distances(reader);
+    reader.report_key_problems();
+    if (!between || !distances) continue;
+    LayerOptions o{*between, side.value_or((*between)[0]), *distances};
+    if (o.side != o.between[0] && o.side != o.between[1]) {
+      reader.problems().add(*reader.find("side"),
+                            reader.describe("side") + ": '" + o.side + "' is not one of 'between'");
+      continue;
+    }
+    out.push_back(std::move(o));
+  }
+  const std::optional<bool> on = mesh.boolean("layers");
+  if (on.value_or(true)) {
+    if (on && out.empty() && mesh.table_array("layer").empty())
+      mesh.problems().add(*mesh.find("layers"),
+                          mesh.describe("layers") + " = true needs at least one [[mesh.layer]]");
+    return out;
+  }
+  return {};
+}
+
 }  // namespace
 
 CellOptions read_cell_options(TableReader& mesh) {
@@ -75,6 +156,7 @@ CellOptions read_cell_options(TableReader& mesh) {
   o.refine = read_refinements(mesh);
   mesh.number_into("doping_step", o.doping_step, Bound::non_negative);
   mesh.number_into("edge_clearance", o.edge_clearance, Bound::non_negative);
+  o.layers = read_layers(mesh);
   return o;
 }
 

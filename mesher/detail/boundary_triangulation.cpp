@@ -10,6 +10,7 @@
 #include "mesher/detail/forbidden_region.hpp"
 #include "mesher/detail/plane_frame.hpp"
 #include "mesher/detail/polygon_cdt.hpp"
+#include "mesher/detail/wall.hpp"
 
 namespace tessera::detail {
 
@@ -93,21 +94,6 @@ std::vector<Crossing> cell_crossings(const Vec3& a, const Vec3& b, const CellTre
   }
   std::sort(out.begin(), out.end(), [](const Crossing& x, const Crossing& y) { return x.t < y.t; });
   return out;
-}
-
-/// The point of segment ab where coordinate `axis` equals `coordinate`,
-/// computed from the endpoints in lexicographic order: every polygon edge
-/// and cell edge that meets the same crossing then gets the same bits, so
-/// the points of an oblique wall in one row share their in-plane position
-/// exactly and any four of them from two rows are exactly coplanar (which
-/// keeps flat tetrahedra off the wall).
-Vec3 crossing_point(Vec3 a, Vec3 b, int axis, double coordinate) {
-  if (b < a) std::swap(a, b);
-  const double s = (coordinate - a[axis]) / (b[axis] - a[axis]);
-  Vec3 p;
-  for (int k = 0; k < 3; ++k) p[k] = a[k] == b[k] ? a[k] : a[k] + s * (b[k] - a[k]);
-  p[axis] = coordinate;
-  return p;
 }
 
 /// The leaves that meet the polygon's bounding box.
@@ -224,26 +210,6 @@ Vec3 corner(const Cell& c, int m) {
   return {m & 1 ? c.hi[0] : c.lo[0], m & 2 ? c.hi[1] : c.lo[1], m & 4 ? c.hi[2] : c.lo[2]};
 }
 
-/// An oblique polygon that is a 2D segment pq extruded along `axis` (the
-/// wall of a prism).
-struct Wall {
-  int axis = -1;
-  Vec3 p{}, q{};
-};
-
-std::optional<Wall> as_wall(const PlcPolygon& polygon, const PlaneFrame& f) {
-  if (f.axis >= 0 || !polygon.holes.empty()) return std::nullopt;
-  for (int a = 0; a < 3; ++a) {
-    std::set<Vec3> ends;
-    for (Vec3 v : polygon.vertices) {
-      v[a] = 0;
-      ends.insert(v);
-    }
-    if (ends.size() == 2) return Wall{a, *ends.begin(), *ends.rbegin()};
-  }
-  return std::nullopt;
-}
-
 /// Where the cell edges not along the wall's axis cross the wall, each
 /// crossing computed from the wall's own segment so that the points of a
 /// row (one grid line across the wall) share their position exactly.
@@ -314,24 +280,191 @@ std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f
   return {found.begin(), found.end()};
 }
 
+/// Whether p is inside the closed loop or within `margin` of it.
+bool near_loop(const Point2& p, const std::vector<Point2>& loop, double margin) {
+  bool inside = false;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Point2 &a = loop[i], &b = loop[(i + 1) % loop.size()];
+    if (distance_to_segment(p, a, b) <= margin) return true;
+    if ((a[1] > p[1]) != (b[1] > p[1])) {
+      const double x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+      if (x > p[0]) inside = !inside;
+    }
+  }
+  return inside;
+}
+
 class Triangulator {
  public:
-  Triangulator(const Plc& plc, const CellTree& cells, const CellOptions& options)
-      : plc_(plc), cells_(cells), options_(options), grid_(grid_coordinates(cells)) {}
+  Triangulator(const Plc& plc, const CellTree& cells, const CellOptions& options,
+               const std::vector<LayeredInterface>& layers)
+      : plc_(plc),
+        cells_(cells),
+        options_(options),
+        layers_(layers),
+        grid_(grid_coordinates(cells)) {}
 
   BoundaryTriangulation run() {
     collect_edges();
     for (size_t p = 0; p < plc_.polygons.size(); ++p)
       work_[p].interior =
           interior_points(plc_.polygons[p], work_[p].frame, cells_, grid_, options_.edge_clearance);
-    make_gabriel();
-    for (int pass = 0; pass < kMaxRepairPasses && repair_round(); ++pass) make_gabriel();
-    return emit();
+    make_conforming();
+    add_layers();
+    emit();
+    finish_stacks();
+    return std::move(result_);
   }
 
  private:
   static constexpr int kMaxRounds = 60;
   static constexpr int kMaxRepairPasses = 40;
+  static constexpr int kMaxLayerRounds = 6;
+
+  void make_conforming() {
+    make_gabriel();
+    for (int pass = 0; pass < kMaxRepairPasses && repair_round(); ++pass) make_gabriel();
+  }
+
+  std::vector<PlaneFrame> frames() const {
+    std::vector<PlaneFrame> out;
+    for (const PolygonWork& w : work_) out.push_back(w.frame);
+    return out;
+  }
+
+  /// Places the stack points that lie on walls and wall edges, then makes
+  /// the triangulation conforming again; repeated while new edge vertices
+  /// (from Gabriel splits or repair) bring new stacks.
+  void add_layers() {
+    if (layers_.empty()) return;
+    for (int round = 0; round < kMaxLayerRounds; ++round) {
+      const Snapshot snap = snapshot();
+      const std::vector<LayerStack> stacks = plan_stacks(
+          plc_, frames(), snap.points,
+          polygons_at_points(snap.points.size(), snap.triangles, snap.polygon), layers_);
+      std::set<int> walls;
+      bool added = false;
+      for (const LayerStack& s : stacks)
+        for (const Vec3& p : s.points) {
+          if (s.constraints.empty()) break;
+          if (placed_.count(p)) continue;
+          if (!place_on_boundary(p, s.constraints, walls)) break;
+          placed_.insert(p);
+          added = true;
+        }
+      if (!added) return;
+      clear_layer_bands(stacks, walls);
+      make_conforming();
+    }
+  }
+
+  /// Adds a stack point to its wall (one constraint) or to the chain of the
+  /// PLC edge it lies on (two or more); false if it is on neither (the stack
+  /// has left the wall).
+  bool place_on_boundary(const Vec3& p, const std::vector<int>& constraints, std::set<int>& walls) {
+    if (constraints.size() == 1) {
+      PolygonWork& w = work_[constraints[0]];
+      const auto loops = loops_in_plane(plc_.polygons[constraints[0]], w.frame);
+      const double tol = 1e-9 * cells_.local_size(p);
+      if (!inside_with_clearance(w.frame.to_plane(p), loops, tol)) return false;
+      w.interior.push_back(p);
+      w.dirty = true;
+      walls.insert(constraints[0]);
+      return true;
+    }
+    for (PlcEdge& e : edges_) {
+      if (!std::all_of(constraints.begin(), constraints.end(), [&](int q) {
+            return std::find(e.polygons.begin(), e.polygons.end(), q) != e.polygons.end();
+          }))
+        continue;
+      const Vec3 &a = registry_.at(e.chain.front()), &b = registry_.at(e.chain.back());
+      const double length2 = norm2(b - a), t = dot(p - a, b - a) / length2;
+      if (!(t > 1e-12 && t < 1 - 1e-12)) continue;
+      if (norm2(a + t * (b - a) - p) > 1e-18 * length2) continue;
+      auto at = e.chain.begin() + 1;
+      while (at + 1 < e.chain.end() && dot(registry_.at(*at) - a, b - a) / length2 < t) ++at;
+      e.chain.insert(at, registry_.add(p));
+      for (int q : e.polygons) work_[q].dirty = true;
+      walls.insert(e.polygons.begin(), e.polygons.end());
+      return true;
+    }
+    return false;
+  }
+
+  /// Drops a wall's own (cell) points inside the band that its stacks
+  /// sweep: the quadrilaterals between neighbouring stacks along each
+  /// chain, widened by a third of the last layer's thickness.
+  void clear_layer_bands(const std::vector<LayerStack>& stacks, const std::set<int>& walls) {
+    std::map<int, const LayerStack*> stack_of;
+    for (const LayerStack& s : stacks)
+      if (!s.constraints.empty() && !s.points.empty()) stack_of[s.vertex] = &s;
+    for (int q : walls) {
+      PolygonWork& w = work_[q];
+      std::vector<std::pair<std::vector<Point2>, double>> bands;
+      for (const auto& loop : w.loops)
+        for (const LoopEdge& le : loop) {
+          const std::vector<int>& chain = edges_[le.edge].chain;
+          for (size_t i = 0; i + 1 < chain.size(); ++i) {
+            const auto a = stack_of.find(chain[i]), b = stack_of.find(chain[i + 1]);
+            if (a == stack_of.end() || b == stack_of.end()) continue;
+            const LayerStack &sa = *a->second, &sb = *b->second;
+            const size_t n = std::min(sa.points.size(), sb.points.size());
+            const double last = norm(sa.points[n - 1] - (n > 1 ? sa.points[n - 2] : sa.base));
+            bands.push_back(
+                {{w.frame.to_plane(sa.base), w.frame.to_plane(sb.base),
+                  w.frame.to_plane(sb.points[n - 1]), w.frame.to_plane(sa.points[n - 1])},
+                 last / 3});
+          }
+        }
+      std::vector<Vec3> kept;
+      for (const Vec3& p : w.interior) {
+        const Point2 x = w.frame.to_plane(p);
+        const bool in_band =
+            !placed_.count(p) && std::any_of(bands.begin(), bands.end(), [&](const auto& b) {
+              return near_loop(x, b.first, b.second);
+            });
+        if (!in_band) kept.push_back(p);
+      }
+      if (kept.size() != w.interior.size()) {
+        result_.interior_points_dropped += static_cast<long>(w.interior.size() - kept.size());
+        w.interior = std::move(kept);
+        w.dirty = true;
+      }
+    }
+  }
+
+  /// The final stacks, each cut at its first point that is not in the
+  /// boundary triangulation (for a wall point) or that lies outside the
+  /// growth side or inside a boundary triangle's diametral sphere (for an
+  /// interior point).
+  void finish_stacks() {
+    if (layers_.empty()) return;
+    std::vector<LayerStack> stacks = plan_stacks(
+        plc_, frames(), result_.points,
+        polygons_at_points(result_.points.size(), result_.triangles, result_.triangle_polygon),
+        layers_);
+    const std::set<Vec3> on_boundary(result_.points.begin(), result_.points.end());
+    const ForbiddenRegion spheres(result_.points, result_.triangles);
+    std::set<Vec3> inside;
+    for (LayerStack& s : stacks) {
+      size_t fit = 0;
+      for (; fit < s.points.size(); ++fit) {
+        const Vec3& p = s.points[fit];
+        const bool ok = s.constraints.empty()
+                            ? !on_boundary.count(p) && layers_[s.interface].in_growth_side(p) &&
+                                  !spheres.contains(p)
+                            : on_boundary.count(p) > 0;
+        if (!ok) break;
+      }
+      s.points.resize(fit);
+      if (s.constraints.empty())
+        inside.insert(s.points.begin(), s.points.end());
+      else
+        result_.layer_points_on_boundary += static_cast<long>(fit);
+    }
+    result_.layer_points.assign(inside.begin(), inside.end());
+    result_.stacks = std::move(stacks);
+  }
   /// Repair stops refining a triangle whose circumradius is below this
   /// fraction of the local cell size; what is left is reported.
   static constexpr double kSmallestRepair = 1.0 / 64;
@@ -536,7 +669,7 @@ class Triangulator {
     return input;
   }
 
-  BoundaryTriangulation emit() {
+  void emit() {
     for (size_t p = 0; p < work_.size(); ++p) {
       PolygonWork& w = work_[p];
       const size_t n_boundary = w.local_to_global.size() - w.interior.size();
@@ -549,13 +682,14 @@ class Triangulator {
       }
     }
     result_.points = registry_.take();
-    return std::move(result_);
   }
 
   const Plc& plc_;
   const CellTree& cells_;
   const CellOptions& options_;
+  const std::vector<LayeredInterface>& layers_;
   const GridCoordinates grid_;
+  std::set<Vec3> placed_;  ///< stack points given to walls and wall edges
   PointRegistry registry_;
   std::map<std::pair<int, int>, int> edge_index_;
   std::vector<PlcEdge> edges_;
@@ -566,8 +700,9 @@ class Triangulator {
 }  // namespace
 
 BoundaryTriangulation triangulate_boundary(const Plc& plc, const CellTree& cells,
-                                           const CellOptions& options) {
-  return Triangulator(plc, cells, options).run();
+                                           const CellOptions& options,
+                                           const std::vector<LayeredInterface>& layers) {
+  return Triangulator(plc, cells, options, layers).run();
 }
 
 }  // namespace tessera::detail

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mesher/detail/cells.hpp"
+#include "mesher/detail/layers.hpp"
 #include "mesher/mesher.hpp"
 
 namespace tessera::detail {
@@ -24,9 +25,21 @@ struct BoundaryTriangulation {
   long interior_points_dropped = 0;   ///< polygon points removed as encroaching
   long repair_points = 0;             ///< points added because another polygon's point encroached
   long repair_unresolved = 0;         ///< encroached triangles left, too small to refine
+  /// Layer stacks of the final triangulation, each cut at its first point
+  /// that did not fit (outside its wall or region, or inside a boundary
+  /// triangle's diametral sphere).
+  std::vector<LayerStack> stacks;
+  std::vector<Vec3> layer_points;  ///< the stacks' points inside regions (not on the boundary)
+  long layer_points_on_boundary = 0;
 };
 
+/// With layers, the stacks of the layered interfaces' edge vertices run
+/// down the neighbouring walls: those points join the walls' (or their
+/// edges') triangulations, the walls' own points within the layered band
+/// are dropped, and Gabriel splitting and repair run again until every
+/// stack point that fits is in place.
 BoundaryTriangulation triangulate_boundary(const Plc& plc, const CellTree& cells,
-                                           const CellOptions& options);
+                                           const CellOptions& options,
+                                           const std::vector<LayeredInterface>& layers = {});
 
 }  // namespace tessera::detail

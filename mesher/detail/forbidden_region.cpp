@@ -14,8 +14,8 @@ long long ForbiddenRegion::key(long long i, long long j, long long k) {
   return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
 }
 
-ForbiddenRegion::ForbiddenRegion(const std::vector<Vec3>& points,
-                                 const std::vector<Tri>& triangles) {
+ForbiddenRegion::ForbiddenRegion(const std::vector<Vec3>& points, const std::vector<Tri>& triangles,
+                                 const std::vector<KeepOut>& keep_out) {
   for (size_t t = 0; t < triangles.size(); ++t) {
     const Tri& tri = triangles[t];
     const Vec3 c = circumcenter(points[tri[0]], points[tri[1]], points[tri[2]]);
@@ -27,6 +27,7 @@ ForbiddenRegion::ForbiddenRegion(const std::vector<Vec3>& points,
         spheres_.push_back({midpoint(a, b), 0.25 * norm2(b - a), -1});
     }
   }
+  for (const KeepOut& k : keep_out) spheres_.push_back({k.center, k.radius2, -1});
   if (spheres_.empty()) return;
   double smallest = 0;
   for (const Sphere& sp : spheres_) {

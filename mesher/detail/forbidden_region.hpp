@@ -15,9 +15,17 @@
 
 namespace tessera::detail {
 
+/// A further sphere (centre, squared radius) that points keep out of, such
+/// as a layer prism's (layers.hpp).
+struct KeepOut {
+  Vec3 center{};
+  double radius2 = 0;
+};
+
 class ForbiddenRegion {
  public:
-  ForbiddenRegion(const std::vector<Vec3>& points, const std::vector<Tri>& triangles);
+  ForbiddenRegion(const std::vector<Vec3>& points, const std::vector<Tri>& triangles,
+                  const std::vector<KeepOut>& keep_out = {});
   /// Whether p lies strictly inside some diametral sphere (relative
   /// tolerance). A point on a sphere, as cospherical grid points are, is
   /// allowed: the tetrahedralization weights boundary points so that such
