@@ -339,9 +339,9 @@ class Triangulator {
     if (layers_.empty()) return;
     for (int round = 0; round < kMaxLayerRounds; ++round) {
       const Snapshot snap = snapshot();
-      const std::vector<LayerStack> stacks = plan_stacks(
-          plc_, frames(), snap.points,
-          polygons_at_points(snap.points.size(), snap.triangles, snap.polygon), layers_);
+      const auto at = polygons_at_points(snap.points.size(), snap.triangles, snap.polygon);
+      std::vector<LayerStack> stacks = plan_stacks(plc_, frames(), snap.points, at, layers_);
+      add_wedge_shells(at, stacks);
       std::set<int> walls;
       bool added = false;
       for (const LayerStack& s : stacks)
@@ -356,6 +356,63 @@ class Triangulator {
       clear_layer_bands(stacks, walls);
       make_conforming();
     }
+  }
+
+  /// Where a stack runs down a wall Q and, across Q, another face R of the
+  /// same region meets Q at an acute angle (the isolation oxide's top
+  /// corner beside a sloped wall), R gets the stack's points mirrored at
+  /// the same distances from the edge: concentric shells, so that the
+  /// wedge's triangles pair a row of Q with a row of R and keep their
+  /// circumcentres inside the wedge.
+  void add_wedge_shells(const std::vector<std::vector<int>>& polygons_at,
+                        std::vector<LayerStack>& stacks) const {
+    std::vector<char> layered(plc_.polygons.size(), 0);
+    for (const LayeredInterface& li : layers_)
+      for (int p : li.polygons) layered[p] = 1;
+    std::vector<LayerStack> shells;
+    for (const LayerStack& s : stacks) {
+      if (s.constraints.size() != 1 || s.points.empty()) continue;
+      const int q = s.constraints[0];
+      const Vec3 along = normalized(cross(s.normal, work_[q].frame.normal));
+      const Vec3 down_q = normalized(s.direction);
+      for (int r : polygons_at[s.vertex]) {
+        if (r == q || layered[r] || touches_growth_side(plc_.polygons[r], layers_[s.interface]))
+          continue;
+        if (!shares_region(plc_.polygons[q], plc_.polygons[r])) continue;
+        const PlaneFrame& f = work_[r].frame;
+        if (std::abs(dot(f.normal, along)) > 1e-9) continue;
+        Vec3 down_r = normalized(cross(f.normal, along));
+        if (dot(down_r, down_q) < 0) down_r = -1.0 * down_r;
+        if (dot(down_r, down_q) < 1e-6) continue;  // 90° or more: no shells needed
+        if (!contains_point(r, s.base + 1e-6 * cells_.local_size(s.base) * down_r)) continue;
+        LayerStack shell{s.vertex, s.interface, s.base, down_r, s.normal, {r}, {}};
+        for (const Vec3& p : s.points) {
+          Vec3 x = s.base + norm(p - s.base) * down_r;
+          if (f.axis >= 0) x[f.axis] = f.origin[f.axis];
+          shell.points.push_back(x);
+        }
+        shells.push_back(std::move(shell));
+      }
+    }
+    stacks.insert(stacks.end(), shells.begin(), shells.end());
+  }
+
+  static bool touches_growth_side(const PlcPolygon& polygon, const LayeredInterface& li) {
+    for (int r : polygon.regions)
+      if (r >= 0 && li.grows_into[r]) return true;
+    return false;
+  }
+
+  static bool shares_region(const PlcPolygon& a, const PlcPolygon& b) {
+    for (int r : a.regions)
+      if (r >= 0 && (b.regions[0] == r || b.regions[1] == r)) return true;
+    return false;
+  }
+
+  bool contains_point(int polygon, const Vec3& p) const {
+    const PolygonWork& w = work_[polygon];
+    return inside_with_clearance(w.frame.to_plane(p), loops_in_plane(plc_.polygons[polygon], w.frame),
+                                 0);
   }
 
   /// Adds a stack point to its wall (one constraint) or to the chain of the
