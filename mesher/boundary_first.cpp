@@ -115,11 +115,11 @@ std::vector<LayerReport> layer_reports(const std::vector<detail::LayeredInterfac
   for (const auto& li : layers)
     out.push_back({li.name, li.side, static_cast<int>(li.distances.size()), INT32_MAX, 0});
   std::vector<double> first_sum(layers.size(), 0);
-  std::map<int, int> depth;  // vertex -> layers in its stack
+  std::map<std::pair<int, int>, int> depth;  // (vertex, interface) -> layers in its stack
   for (const detail::LayerStack& s : boundary.stacks) {
     LayerReport& r = out[s.interface];
     const int n = static_cast<int>(s.points.size());
-    depth[s.vertex] = n;
+    depth[{s.vertex, s.interface}] = n;
     r.achieved_min = std::min(r.achieved_min, n);
     r.achieved_max = std::max(r.achieved_max, n);
     ++r.stacks;
@@ -138,7 +138,10 @@ std::vector<LayerReport> layer_reports(const std::vector<detail::LayeredInterfac
     LayerReport& r = out[it->second];
     ++r.triangles;
     bool full = true;
-    for (int v : boundary.triangles[t]) full &= depth.count(v) && depth[v] == r.requested;
+    for (int v : boundary.triangles[t]) {
+      const auto d = depth.find({v, it->second});
+      full &= d != depth.end() && d->second == r.requested;
+    }
     r.triangles_stacked += full;
   }
   for (size_t i = 0; i < out.size(); ++i) {

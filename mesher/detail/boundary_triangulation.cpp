@@ -452,11 +452,13 @@ class Triangulator {
   /// sweep: the quadrilaterals between neighbouring stacks along each
   /// chain, widened by a third of the last layer's thickness.
   void clear_layer_bands(const std::vector<LayerStack>& stacks, const std::set<int>& walls) {
-    std::map<int, const LayerStack*> stack_of;
-    for (const LayerStack& s : stacks)
-      if (!s.constraints.empty() && !s.points.empty()) stack_of[s.vertex] = &s;
     for (int q : walls) {
       PolygonWork& w = work_[q];
+      std::map<int, const LayerStack*> stack_of;  // the stacks that run in q
+      for (const LayerStack& s : stacks)
+        if (!s.points.empty() &&
+            std::find(s.constraints.begin(), s.constraints.end(), q) != s.constraints.end())
+          stack_of[s.vertex] = &s;
       std::vector<std::pair<std::vector<Point2>, double>> bands;
       for (const auto& loop : w.loops)
         for (const LoopEdge& le : loop) {

@@ -193,34 +193,34 @@ std::vector<LayerStack> plan_stacks(const Plc& plc, const std::vector<PlaneFrame
                                     const std::vector<Vec3>& points,
                                     const std::vector<std::vector<int>>& polygons_at,
                                     const std::vector<LayeredInterface>& interfaces) {
-  std::vector<int> layered(plc.polygons.size(), -1);  // polygon -> interface
-  for (size_t i = interfaces.size(); i-- > 0;)
-    for (int p : interfaces[i].polygons) layered[p] = static_cast<int>(i);
   std::vector<LayerStack> stacks;
-  for (size_t v = 0; v < points.size(); ++v) {
-    int interface = -1;
-    for (int p : polygons_at[v])
-      if (layered[p] >= 0 && (interface < 0 || layered[p] < interface)) interface = layered[p];
-    if (interface < 0) continue;
-    const LayeredInterface& li = interfaces[interface];
-    LayerStack s{static_cast<int>(v), interface, points[v], {}, {}, {}, {}};
-    std::vector<Vec3> normals, planes;
-    for (int p : polygons_at[v]) {
-      const PlcPolygon& polygon = plc.polygons[p];
-      if (layered[p] == interface) {
-        normals.push_back(inward_normal(polygon, frames[p], li));
-      } else if (bounds_growth_side(polygon, li)) {
-        planes.push_back(frames[p].normal);
-        s.constraints.push_back(p);
+  for (size_t i = 0; i < interfaces.size(); ++i) {
+    const LayeredInterface& li = interfaces[i];
+    std::vector<char> layered(plc.polygons.size(), 0);
+    for (int p : li.polygons) layered[p] = 1;
+    for (size_t v = 0; v < points.size(); ++v) {
+      if (!std::any_of(polygons_at[v].begin(), polygons_at[v].end(),
+                       [&](int p) { return layered[p] != 0; }))
+        continue;
+      LayerStack s{static_cast<int>(v), static_cast<int>(i), points[v], {}, {}, {}, {}};
+      std::vector<Vec3> normals, planes;
+      for (int p : polygons_at[v]) {
+        const PlcPolygon& polygon = plc.polygons[p];
+        if (layered[p]) {
+          normals.push_back(inward_normal(polygon, frames[p], li));
+        } else if (bounds_growth_side(polygon, li)) {
+          planes.push_back(frames[p].normal);
+          s.constraints.push_back(p);
+        }
       }
+      const auto m = stack_direction(normals, planes);
+      if (!m) continue;
+      s.direction = *m;
+      s.normal = normals.front();
+      for (double d : li.distances)
+        s.points.push_back(snap_onto(s.base + d * s.direction, s.constraints, plc, frames));
+      stacks.push_back(std::move(s));
     }
-    const auto m = stack_direction(normals, planes);
-    if (!m) continue;
-    s.direction = *m;
-    s.normal = normals.front();
-    for (double d : li.distances)
-      s.points.push_back(snap_onto(s.base + d * s.direction, s.constraints, plc, frames));
-    stacks.push_back(std::move(s));
   }
   return stacks;
 }
@@ -250,6 +250,27 @@ void add_diametral_spheres(const std::array<Vec3, 3>& t, std::vector<KeepOut>& o
   }
 }
 
+/// The spheres of the prisms over one triangle, for one interface.
+void add_prism_spheres(const std::vector<Vec3>& points, const Tri& tri, int interface,
+                       const std::map<std::pair<int, int>, const LayerStack*>& stack_of,
+                       std::vector<KeepOut>& out) {
+  std::array<const LayerStack*, 3> s{};
+  size_t depth = SIZE_MAX;
+  for (int k = 0; k < 3; ++k) {
+    const auto it = stack_of.find({tri[k], interface});
+    s[k] = it == stack_of.end() ? nullptr : it->second;
+    depth = std::min(depth, s[k] ? s[k]->points.size() : 0);
+  }
+  if (depth == 0) return;
+  std::array<Vec3, 3> bottom{points[tri[0]], points[tri[1]], points[tri[2]]};
+  for (size_t layer = 0; layer < depth; ++layer) {
+    const std::array<Vec3, 3> top{s[0]->points[layer], s[1]->points[layer], s[2]->points[layer]};
+    out.push_back(prism_sphere(bottom, top));
+    bottom = top;
+  }
+  add_diametral_spheres(bottom, out);
+}
+
 }  // namespace
 
 std::vector<KeepOut> layer_keep_out(const std::vector<Vec3>& points,
@@ -257,32 +278,19 @@ std::vector<KeepOut> layer_keep_out(const std::vector<Vec3>& points,
                                     const std::vector<int>& triangle_polygon,
                                     const std::vector<LayerStack>& stacks,
                                     const std::vector<LayeredInterface>& interfaces) {
-  std::map<int, int> layered;  // polygon -> interface
+  std::multimap<int, int> layered;  // polygon -> interfaces
   for (size_t i = 0; i < interfaces.size(); ++i)
     for (int p : interfaces[i].polygons) layered.emplace(p, static_cast<int>(i));
-  std::map<int, const LayerStack*> stack_of;
-  for (const LayerStack& s : stacks) stack_of[s.vertex] = &s;
+  std::map<std::pair<int, int>, const LayerStack*> stack_of;  // (vertex, interface)
+  for (const LayerStack& s : stacks) stack_of[{s.vertex, s.interface}] = &s;
   std::vector<KeepOut> out;
   for (size_t t = 0; t < triangles.size(); ++t) {
-    if (!layered.count(triangle_polygon[t])) continue;
-    std::array<const LayerStack*, 3> s{};
-    size_t depth = SIZE_MAX;
-    for (int k = 0; k < 3; ++k) {
-      const auto it = stack_of.find(triangles[t][k]);
-      s[k] = it == stack_of.end() ? nullptr : it->second;
-      depth = std::min(depth, s[k] ? s[k]->points.size() : 0);
-    }
-    if (depth == 0) continue;
-    std::array<Vec3, 3> bottom{points[triangles[t][0]], points[triangles[t][1]],
-                               points[triangles[t][2]]};
-    for (size_t layer = 0; layer < depth; ++layer) {
-      const std::array<Vec3, 3> top{s[0]->points[layer], s[1]->points[layer], s[2]->points[layer]};
-      out.push_back(prism_sphere(bottom, top));
-      bottom = top;
-    }
-    add_diametral_spheres(bottom, out);
+    const auto [first, last] = layered.equal_range(triangle_polygon[t]);
+    for (auto it = first; it != last; ++it)
+      add_prism_spheres(points, triangles[t], it->second, stack_of, out);
   }
   return out;
 }
 
 }  // namespace tessera::detail
+
