@@ -117,6 +117,7 @@ std::vector<LayerReport> layer_reports(const std::vector<detail::LayeredInterfac
   std::vector<double> first_sum(layers.size(), 0);
   std::map<std::pair<int, int>, int> depth;  // (vertex, interface) -> layers in its stack
   for (const detail::LayerStack& s : boundary.stacks) {
+    if (s.interface >= static_cast<int>(out.size())) continue;  // a thin film's
     LayerReport& r = out[s.interface];
     const int n = static_cast<int>(s.points.size());
     depth[{s.vertex, s.interface}] = n;
@@ -164,13 +165,19 @@ Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& opti
   clock.lap("cells");
   const std::vector<detail::LayeredInterface> layers =
       detail::resolve_layers(device, *mesh.plc, options.layers);
+  std::vector<bool> semiconductor;
+  for (size_t r = 0; r < device.regions.size(); ++r)
+    semiconductor.push_back(device.material_of(static_cast<int>(r)).kind ==
+                            MaterialKind::semiconductor);
   const detail::BoundaryTriangulation boundary =
-      detail::triangulate_boundary(*mesh.plc, cells, options, layers);
+      detail::triangulate_boundary(*mesh.plc, cells, options, layers, semiconductor);
   clock.lap("boundary_triangulation");
+  std::vector<detail::LayeredInterface> layered = layers;
+  layered.insert(layered.end(), boundary.films.begin(), boundary.films.end());
   const detail::ForbiddenRegion forbidden(
       boundary.points, boundary.triangles,
       detail::layer_keep_out(boundary.points, boundary.triangles, boundary.triangle_polygon,
-                             boundary.stacks, layers));
+                             boundary.stacks, layered));
   const std::vector<Vec3> interior = interior_points(device, cells, boundary, forbidden);
   clock.lap("forbidden_region");
   if (std::getenv("TESSERA_MESH_DEBUG"))

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Contact nodes: ohmic contacts on a semiconductor boundary, gates on an
-// insulator face toward the outside or a conductor, inside the contact box.
+// insulator face toward the outside or a conductor (and on no semiconductor
+// node), inside the contact box.
 #include <algorithm>
 
 #include "mesher/detail/topology.hpp"
@@ -71,12 +72,11 @@ void assign_contacts(const DeviceSpec& device, Mesh& mesh) {
     const auto& eligible = gate ? gate_face : semi_boundary;
     MeshContact mc{c.name, {}};
     for (size_t v = 0; v < mesh.points.size(); ++v)
-      if (eligible[v] && c.box.contains(mesh.points[v], tol)) {
-        if (gate && semi_node[v])
-          throw MeshError("gate contact '" + c.name +
-                          "' reaches a semiconductor node; keep its box on the insulator");
+      // A gate skips the nodes it shares with a semiconductor: the edge of
+      // an oxide over silicon, which a box around a tilted gate cannot
+      // leave out; the potential there is the silicon's.
+      if (eligible[v] && c.box.contains(mesh.points[v], tol) && !(gate && semi_node[v]))
         mc.nodes.push_back(static_cast<int>(v));
-      }
     if (mc.nodes.empty())
       throw MeshError("contact '" + c.name + "' covers no mesh node on " +
                       (gate ? "an insulator face" : "a semiconductor boundary"));

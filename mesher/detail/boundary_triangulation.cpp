@@ -3,10 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <optional>
 #include <set>
 
+#include "mesher/detail/films.hpp"
 #include "mesher/detail/forbidden_region.hpp"
 #include "mesher/detail/plane_frame.hpp"
 #include "mesher/detail/polygon_cdt.hpp"
@@ -297,18 +300,24 @@ bool near_loop(const Point2& p, const std::vector<Point2>& loop, double margin) 
 class Triangulator {
  public:
   Triangulator(const Plc& plc, const CellTree& cells, const CellOptions& options,
-               const std::vector<LayeredInterface>& layers)
+               const std::vector<LayeredInterface>& layers, std::vector<bool> semiconductor)
       : plc_(plc),
         cells_(cells),
         options_(options),
         layers_(layers),
+        semiconductor_(std::move(semiconductor)),
         grid_(grid_coordinates(cells)) {}
 
   BoundaryTriangulation run() {
     collect_edges();
+    extrude_thin_films();
+    split_edges();
+    repair_budget_ =
+        std::max<long>(kMinRepairBudget, 2 * static_cast<long>(registry_.points().size()));
     for (size_t p = 0; p < plc_.polygons.size(); ++p)
-      work_[p].interior =
-          interior_points(plc_.polygons[p], work_[p].frame, cells_, grid_, options_.edge_clearance);
+      if (!follower_[p])
+        work_[p].interior = interior_points(plc_.polygons[p], work_[p].frame, cells_, grid_,
+                                            options_.edge_clearance);
     make_conforming();
     add_layers();
     emit();
@@ -320,10 +329,55 @@ class Triangulator {
   static constexpr int kMaxRounds = 60;
   static constexpr int kMaxRepairPasses = 40;
   static constexpr int kMaxLayerRounds = 6;
+  static constexpr long kMinRepairBudget = 2000;
+  /// A film thinner than this fraction of the smallest maximum cell size
+  /// is extruded from one face to the other.
+  static constexpr double kThinFilm = 0.5;
+
+  /// Thin oblique films become one-layer interfaces after the user's
+  /// layers; their followers and strips take no cell points, and the
+  /// follower's edges no cell splits (films.hpp).
+  void extrude_thin_films() {
+    all_layers_ = layers_;
+    far_face_.assign(layers_.size(), -1);
+    follower_.assign(plc_.polygons.size(), 0);
+    follower_edge_.assign(edges_.size(), 0);
+    const double max_thickness =
+        kThinFilm * std::min({options_.max_size[0], options_.max_size[1], options_.max_size[2]});
+    for (const ThinFilm& film : find_thin_films(plc_, frames(), semiconductor_, max_thickness)) {
+      all_layers_.push_back(film_layer(film, semiconductor_.size()));
+      far_face_.push_back(film.follower);
+      follower_[film.follower] = 1;
+      for (int strip : film.strips) follower_[strip] = 1;
+      for (size_t e = 0; e < edges_.size(); ++e) {
+        const auto& on = edges_[e].polygons;
+        const bool of_follower = std::count(on.begin(), on.end(), film.follower) > 0;
+        const bool of_leader = std::count(on.begin(), on.end(), film.leader) > 0;
+        const bool of_strip = std::any_of(film.strips.begin(), film.strips.end(), [&](int q) {
+          return std::count(on.begin(), on.end(), q) > 0;
+        });
+        if (of_follower || (of_strip && !of_leader)) follower_edge_[e] = 1;
+      }
+    }
+    result_.films.assign(all_layers_.begin() + static_cast<long>(layers_.size()),
+                         all_layers_.end());
+  }
+
+  void split_edges() {
+    for (size_t e = 0; e < edges_.size(); ++e)
+      if (!follower_edge_[e])
+        edges_[e].chain = split_edge(edges_[e].chain.front(), edges_[e].chain.back(), cells_, grid_,
+                                     options_.edge_clearance, registry_);
+  }
 
   void make_conforming() {
     make_gabriel();
-    for (int pass = 0; pass < kMaxRepairPasses && repair_round(); ++pass) make_gabriel();
+    // Repair that cascades (a feature it cannot resolve) stops at a budget
+    // of points instead of running on; verification then names the places.
+    for (int pass = 0;
+         pass < kMaxRepairPasses && result_.repair_points < repair_budget_ && repair_round();
+         ++pass)
+      make_gabriel();
   }
 
   std::vector<PlaneFrame> frames() const {
@@ -336,22 +390,31 @@ class Triangulator {
   /// the triangulation conforming again; repeated while new edge vertices
   /// (from Gabriel splits or repair) bring new stacks.
   void add_layers() {
-    if (layers_.empty()) return;
+    if (all_layers_.empty()) return;
     for (int round = 0; round < kMaxLayerRounds; ++round) {
       const Snapshot snap = snapshot();
       const auto at = polygons_at_points(snap.points.size(), snap.triangles, snap.polygon);
-      std::vector<LayerStack> stacks = plan_stacks(plc_, frames(), snap.points, at, layers_);
+      std::vector<LayerStack> stacks = plan_stacks(plc_, frames(), snap.points, at, all_layers_);
       add_wedge_shells(at, stacks);
       std::set<int> walls;
       bool added = false;
-      for (const LayerStack& s : stacks)
+      for (const LayerStack& s : stacks) {
+        std::vector<int> targets = s.constraints;
+        if (far_face_[s.interface] >= 0) targets.push_back(far_face_[s.interface]);
+        if (targets.empty()) continue;  // a stack inside its region: placed after
         for (const Vec3& p : s.points) {
-          if (s.constraints.empty()) break;
           if (placed_.count(p)) continue;
-          if (!place_on_boundary(p, s.constraints, walls)) break;
-          placed_.insert(p);
+          const auto at = place_on_boundary(p, targets, walls);
+          if (!at) break;
+          placed_.emplace(p, *at);
+          placed_at_.insert(*at);
           added = true;
         }
+      }
+      films_placed_ = true;
+      if (std::getenv("TESSERA_MESH_DEBUG"))
+        std::fprintf(stderr, "layers round %d: %zu stacks, %zu placed, %ld repair points so far\n",
+                     round, stacks.size(), placed_.size(), result_.repair_points);
       if (!added) return;
       clear_layer_bands(stacks, walls);
       make_conforming();
@@ -372,6 +435,7 @@ class Triangulator {
     std::vector<LayerStack> shells;
     for (const LayerStack& s : stacks) {
       if (s.constraints.size() != 1 || s.points.empty()) continue;
+      if (s.interface >= static_cast<int>(layers_.size())) continue;  // a film's
       const int q = s.constraints[0];
       const Vec3 along = normalized(cross(s.normal, work_[q].frame.normal));
       const Vec3 down_q = normalized(s.direction);
@@ -411,41 +475,80 @@ class Triangulator {
 
   bool contains_point(int polygon, const Vec3& p) const {
     const PolygonWork& w = work_[polygon];
-    return inside_with_clearance(w.frame.to_plane(p), loops_in_plane(plc_.polygons[polygon], w.frame),
-                                 0);
+    return inside_with_clearance(w.frame.to_plane(p),
+                                 loops_in_plane(plc_.polygons[polygon], w.frame), 0);
   }
 
-  /// Adds a stack point to its wall (one constraint) or to the chain of the
-  /// PLC edge it lies on (two or more); false if it is on neither (the stack
-  /// has left the wall).
-  bool place_on_boundary(const Vec3& p, const std::vector<int>& constraints, std::set<int>& walls) {
-    if (constraints.size() == 1) {
-      PolygonWork& w = work_[constraints[0]];
-      const auto loops = loops_in_plane(plc_.polygons[constraints[0]], w.frame);
-      const double tol = 1e-9 * cells_.local_size(p);
-      if (!inside_with_clearance(w.frame.to_plane(p), loops, tol)) return false;
-      w.interior.push_back(p);
+  /// Adds a stack point to the target polygon whose plane it lies in
+  /// (strictly inside it), or to the chain of a target's edge it lies on,
+  /// snapped exactly onto that plane or edge; false if it is on neither
+  /// (the stack has left its walls).
+  std::optional<Vec3> place_on_boundary(const Vec3& p, const std::vector<int>& targets,
+                                        std::set<int>& walls) {
+    const double tol = 1e-9 * cells_.local_size(p);
+    for (int q : targets) {
+      PolygonWork& w = work_[q];
+      if (std::abs(w.frame.height(p)) > tol) continue;
+      const auto loops = loops_in_plane(plc_.polygons[q], w.frame);
+      if (!inside_with_clearance(w.frame.to_plane(p), loops, tol)) continue;
+      const Vec3 x = snap_onto_polygon(p, q);
+      w.interior.push_back(x);
       w.dirty = true;
-      walls.insert(constraints[0]);
-      return true;
+      walls.insert(q);
+      return x;
     }
     for (PlcEdge& e : edges_) {
-      if (!std::all_of(constraints.begin(), constraints.end(), [&](int q) {
+      if (!std::any_of(targets.begin(), targets.end(), [&](int q) {
             return std::find(e.polygons.begin(), e.polygons.end(), q) != e.polygons.end();
           }))
         continue;
       const Vec3 &a = registry_.at(e.chain.front()), &b = registry_.at(e.chain.back());
+      // A stack that ends on a vertex (a film's corner lands on the
+      // follower's): nothing to add.
+      for (const Vec3* end : {&a, &b})
+        if (norm2(*end - p) <= tol * tol) return *end;
       const double length2 = norm2(b - a), t = dot(p - a, b - a) / length2;
       if (!(t > 1e-12 && t < 1 - 1e-12)) continue;
-      if (norm2(a + t * (b - a) - p) > 1e-18 * length2) continue;
-      auto at = e.chain.begin() + 1;
-      while (at + 1 < e.chain.end() && dot(registry_.at(*at) - a, b - a) / length2 < t) ++at;
-      e.chain.insert(at, registry_.add(p));
-      for (int q : e.polygons) work_[q].dirty = true;
+      if (norm2(a + t * (b - a) - p) > tol * tol) continue;
+      const Vec3 x = snap_onto_segment(p, a, b);
+      const int index = registry_.add(x);
+      if (std::find(e.chain.begin(), e.chain.end(), index) == e.chain.end()) {
+        auto at = e.chain.begin() + 1;
+        while (at + 1 < e.chain.end() && dot(registry_.at(*at) - a, b - a) / length2 < t) ++at;
+        e.chain.insert(at, index);
+        for (int q : e.polygons) work_[q].dirty = true;
+      }
       walls.insert(e.polygons.begin(), e.polygons.end());
-      return true;
+      return x;
     }
-    return false;
+    return std::nullopt;
+  }
+
+  /// p exactly on the polygon's plane: an axis-aligned plane's coordinate,
+  /// a wall's point from its own segment (rows stay exact).
+  Vec3 snap_onto_polygon(Vec3 p, int polygon) const {
+    const PlaneFrame& f = work_[polygon].frame;
+    if (f.axis >= 0) {
+      p[f.axis] = f.origin[f.axis];
+      return p;
+    }
+    const auto wall = as_wall(plc_.polygons[polygon], f);
+    if (!wall) return p;
+    const int a = wall->axis, m1 = (a + 1) % 3, m2 = (a + 2) % 3;
+    const int key =
+        std::abs(wall->q[m1] - wall->p[m1]) >= std::abs(wall->q[m2] - wall->p[m2]) ? m1 : m2;
+    Vec3 from = wall->p, to = wall->q;
+    from[a] = to[a] = p[a];
+    return crossing_point(from, to, key, p[key]);
+  }
+
+  /// p exactly on segment ab: the coordinates the segment keeps fixed,
+  /// and the rest from the segment along its longest axis.
+  static Vec3 snap_onto_segment(Vec3 p, const Vec3& a, const Vec3& b) {
+    int key = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::abs(b[k] - a[k]) > std::abs(b[key] - a[key])) key = k;
+    return crossing_point(a, b, key, p[key]);
   }
 
   /// Drops a wall's own (cell) points inside the band that its stacks
@@ -479,7 +582,7 @@ class Triangulator {
       for (const Vec3& p : w.interior) {
         const Point2 x = w.frame.to_plane(p);
         const bool in_band =
-            !placed_.count(p) && std::any_of(bands.begin(), bands.end(), [&](const auto& b) {
+            !placed_at_.count(p) && std::any_of(bands.begin(), bands.end(), [&](const auto& b) {
               return near_loop(x, b.first, b.second);
             });
         if (!in_band) kept.push_back(p);
@@ -497,29 +600,28 @@ class Triangulator {
   /// growth side or inside a boundary triangle's diametral sphere (for an
   /// interior point).
   void finish_stacks() {
-    if (layers_.empty()) return;
+    if (all_layers_.empty()) return;
     std::vector<LayerStack> stacks = plan_stacks(
         plc_, frames(), result_.points,
         polygons_at_points(result_.points.size(), result_.triangles, result_.triangle_polygon),
-        layers_);
+        all_layers_);
     const std::set<Vec3> on_boundary(result_.points.begin(), result_.points.end());
     const ForbiddenRegion spheres(result_.points, result_.triangles);
     std::set<Vec3> inside;
     for (LayerStack& s : stacks) {
+      const bool free = s.constraints.empty() && far_face_[s.interface] < 0;
       size_t fit = 0;
       for (; fit < s.points.size(); ++fit) {
-        const Vec3& p = s.points[fit];
-        const bool ok = s.constraints.empty()
-                            ? !on_boundary.count(p) && layers_[s.interface].in_growth_side(p) &&
-                                  !spheres.contains(p)
-                            : on_boundary.count(p) > 0;
-        if (!ok) break;
+        Vec3& p = s.points[fit];
+        if (const auto it = placed_.find(p); it != placed_.end()) p = it->second;
+        if (on_boundary.count(p)) {
+          ++result_.layer_points_on_boundary;
+          continue;
+        }
+        if (!free || !all_layers_[s.interface].in_growth_side(p) || spheres.contains(p)) break;
+        inside.insert(p);
       }
       s.points.resize(fit);
-      if (s.constraints.empty())
-        inside.insert(s.points.begin(), s.points.end());
-      else
-        result_.layer_points_on_boundary += static_cast<long>(fit);
     }
     result_.layer_points.assign(inside.begin(), inside.end());
     result_.stacks = std::move(stacks);
@@ -586,6 +688,7 @@ class Triangulator {
         ++unresolved;
         continue;
       }
+      if (follower_[snap.polygon[t]] && !films_placed_) continue;  // waits for its leader
       PolygonWork& w = work_[snap.polygon[t]];
       if (const auto segment = encroached_segment(w, c)) {
         splits[segment->first].insert(segment->second);
@@ -661,9 +764,6 @@ class Triangulator {
         work_.back().loops.push_back(std::move(edges));
       }
     }
-    for (PlcEdge& e : edges_)
-      e.chain = split_edge(e.chain.front(), e.chain.back(), cells_, grid_, options_.edge_clearance,
-                           registry_);
   }
 
   /// Triangulates every dirty polygon and applies the fixes it asks for.
@@ -747,8 +847,16 @@ class Triangulator {
   const CellTree& cells_;
   const CellOptions& options_;
   const std::vector<LayeredInterface>& layers_;
+  const std::vector<bool> semiconductor_;  ///< per region
   const GridCoordinates grid_;
-  std::set<Vec3> placed_;  ///< stack points given to walls and wall edges
+  std::map<Vec3, Vec3> placed_;  ///< stack points given to walls and edges: where they went
+  std::set<Vec3> placed_at_;     ///< the places
+  std::vector<LayeredInterface> all_layers_;  ///< the user's, then thin films'
+  std::vector<int> far_face_;                 ///< per layer: a film's follower, else -1
+  std::vector<char> follower_;                ///< per polygon: a film's follower or strip
+  std::vector<char> follower_edge_;           ///< per edge: not split by cells (a film's)
+  bool films_placed_ = false;
+  long repair_budget_ = kMinRepairBudget;  ///< repair points allowed in all
   PointRegistry registry_;
   std::map<std::pair<int, int>, int> edge_index_;
   std::vector<PlcEdge> edges_;
@@ -760,8 +868,9 @@ class Triangulator {
 
 BoundaryTriangulation triangulate_boundary(const Plc& plc, const CellTree& cells,
                                            const CellOptions& options,
-                                           const std::vector<LayeredInterface>& layers) {
-  return Triangulator(plc, cells, options, layers).run();
+                                           const std::vector<LayeredInterface>& layers,
+                                           const std::vector<bool>& semiconductor_region) {
+  return Triangulator(plc, cells, options, layers, semiconductor_region).run();
 }
 
 }  // namespace tessera::detail

@@ -31,15 +31,20 @@ struct BoundaryTriangulation {
   std::vector<LayerStack> stacks;
   std::vector<Vec3> layer_points;  ///< the stacks' points inside regions (not on the boundary)
   long layer_points_on_boundary = 0;
+  /// Thin oblique films, extruded as one-layer interfaces numbered after
+  /// the user's (films.hpp); their stacks are in `stacks` too.
+  std::vector<LayeredInterface> films;
 };
 
-/// With layers, the stacks of the layered interfaces' edge vertices run
+/// Thin oblique films are extruded from one face to the other
+/// (films.hpp). With layers, the stacks of the layered interfaces' edge vertices run
 /// down the neighbouring walls: those points join the walls' (or their
 /// edges') triangulations, the walls' own points within the layered band
 /// are dropped, and Gabriel splitting and repair run again until every
 /// stack point that fits is in place.
 BoundaryTriangulation triangulate_boundary(const Plc& plc, const CellTree& cells,
                                            const CellOptions& options,
-                                           const std::vector<LayeredInterface>& layers = {});
+                                           const std::vector<LayeredInterface>& layers,
+                                           const std::vector<bool>& semiconductor_region);
 
 }  // namespace tessera::detail

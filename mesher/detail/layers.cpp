@@ -293,4 +293,3 @@ std::vector<KeepOut> layer_keep_out(const std::vector<Vec3>& points,
 }
 
 }  // namespace tessera::detail
-
