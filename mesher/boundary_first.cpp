@@ -55,11 +55,31 @@ std::vector<Vec3> interior_points(const DeviceSpec& device, const detail::CellTr
   return out;
 }
 
+/// Whether all four vertices lie on one plane of the PLC (`planes_at`:
+/// per boundary point, the planes of its polygons): a tetrahedron that is
+/// flat in exact arithmetic, which rounding can leave in a dent of the
+/// convex hull along an oblique outer face (its points are on the plane
+/// only to the last bit).
+bool on_one_plane(const Tet& t, const std::vector<std::vector<int>>& polygons_at) {
+  if (static_cast<size_t>(*std::max_element(t.begin(), t.end())) >= polygons_at.size())
+    return false;  // a vertex off the boundary
+  for (int p : polygons_at[t[0]]) {
+    bool all = true;
+    for (int k = 1; k < 4 && all; ++k)
+      all = std::binary_search(polygons_at[t[k]].begin(), polygons_at[t[k]].end(), p);
+    if (all) return true;
+  }
+  return false;
+}
+
 /// Each tetrahedron takes the region at its centroid; those outside the
-/// device (its convex hull may be larger) are dropped.
-void label_tetrahedra(const DeviceSpec& device, const std::vector<Tet>& tets, Mesh& mesh) {
+/// device (its convex hull may be larger) and those flat on a polygon are
+/// dropped.
+void label_tetrahedra(const DeviceSpec& device, const std::vector<Tet>& tets,
+                      const std::vector<std::vector<int>>& polygons_at, Mesh& mesh) {
   using namespace vec;
   for (Tet t : tets) {
+    if (on_one_plane(t, polygons_at)) continue;
     const Vec3 &a = mesh.points[t[0]], &b = mesh.points[t[1]], &c = mesh.points[t[2]],
                &d = mesh.points[t[3]];
     const int region = device.region_at(0.25 * (a + b + c + d));
@@ -195,7 +215,11 @@ Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& opti
   const std::vector<Tet> tets = detail::delaunay_tetrahedra(
       mesh.points, tie_weights(device, *mesh.plc, boundary, mesh.points.size()));
   clock.lap("delaunay");
-  label_tetrahedra(device, tets, mesh);
+  std::vector<int> triangle_plane;
+  for (int p : boundary.triangle_polygon) triangle_plane.push_back(boundary.polygon_plane[p]);
+  label_tetrahedra(
+      device, tets,
+      detail::polygons_at_points(boundary.points.size(), boundary.triangles, triangle_plane), mesh);
   detail::drop_unused_nodes(mesh);
   for (const Region& r : device.regions) mesh.regions.push_back({r.name, r.material});
   assign_contacts(device, mesh);

@@ -135,8 +135,10 @@ double snap_to_grid(double x, const std::vector<double>& grid, double tol) {
 
 /// Splits of edge ab at cell-face crossings, keeping apart by a fraction
 /// of the local cell size so that no subsegment is a sliver of a cell.
+/// An edge on a wall line takes its points from the line (wall.hpp).
 std::vector<int> split_edge(int ia, int ib, const CellTree& cells, const GridCoordinates& grid,
-                            double clearance, PointRegistry& registry) {
+                            double clearance, PointRegistry& registry, WallLines& lines) {
+  const int line = lines.of_edge(registry.at(ia), registry.at(ib));
   const Vec3 a = registry.at(ia), b = registry.at(ib);
   const double length = norm(b - a);
   std::vector<Crossing> crossings = cell_crossings(a, b, cells);
@@ -150,7 +152,8 @@ std::vector<int> split_edge(int ia, int ib, const CellTree& cells, const GridCoo
     if (i + 1 < crossings.size() && crossings[i + 1].t - c.t < 1e-12) continue;
     // Where it also meets a grid plane (a cell corner or edge), exactly on
     // it, as the wall's own points are (wall_points).
-    Vec3 p = crossing_point(a, b, c.axis, c.coordinate);
+    Vec3 p = line >= 0 ? lines.point(line, c.axis, c.coordinate, a[lines.wall(line).axis])
+                       : crossing_point(a, b, c.axis, c.coordinate);
     for (int k = 0; k < 3; ++k)
       if (k != c.axis && a[k] != b[k])
         p[k] = snap_to_grid(p[k], grid[k], 1e-12 * (1 + std::abs(p[k])));
@@ -217,8 +220,8 @@ Vec3 corner(const Cell& c, int m) {
 /// crossing computed from the wall's own segment so that the points of a
 /// row (one grid line across the wall) share their position exactly.
 std::vector<Vec3> wall_points(const PlcPolygon& polygon, const PlaneFrame& f, const Wall& w,
-                              const CellTree& cells, const GridCoordinates& grid,
-                              double clearance) {
+                              const CellTree& cells, const GridCoordinates& grid, double clearance,
+                              WallLines& lines, int line) {
   const auto loops = loops_in_plane(polygon, f);
   std::set<Vec3> found;
   for (int leaf : leaves_under(polygon, cells)) {
@@ -232,7 +235,7 @@ std::vector<Vec3> wall_points(const PlcPolygon& polygon, const PlaneFrame& f, co
           Vec3 a = w.p, b = w.q;
           a[w.axis] = b[w.axis] = along_axis;
           if (fixed < std::min(a[m], b[m]) || fixed > std::max(a[m], b[m])) continue;
-          Vec3 x = crossing_point(a, b, m, fixed);
+          Vec3 x = lines.point(line, m, fixed, along_axis);
           const double tol = 1e-12 * (1 + std::abs(x[k]));
           if (x[k] < c.lo[k] - tol || x[k] > c.hi[k] + tol) continue;
           // On a grid plane (a corner of this cell or, mid-edge, of a smaller
@@ -249,9 +252,9 @@ std::vector<Vec3> wall_points(const PlcPolygon& polygon, const PlaneFrame& f, co
 /// polygon lying in a cell face), away from its edges.
 std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f,
                                   const CellTree& cells, const GridCoordinates& grid,
-                                  double clearance) {
-  if (const auto wall = as_wall(polygon, f))
-    return wall_points(polygon, f, *wall, cells, grid, clearance);
+                                  double clearance, WallLines& lines, int line) {
+  if (const auto wall = as_wall(polygon, f); wall && line >= 0)
+    return wall_points(polygon, f, *wall, cells, grid, clearance, lines, line);
   const auto loops = loops_in_plane(polygon, f);
   std::set<Vec3> found;
   for (int leaf : leaves_under(polygon, cells)) {
@@ -310,6 +313,7 @@ class Triangulator {
 
   BoundaryTriangulation run() {
     collect_edges();
+    lines_.emplace(plc_, frames());
     extrude_thin_films();
     split_edges();
     repair_budget_ =
@@ -317,7 +321,8 @@ class Triangulator {
     for (size_t p = 0; p < plc_.polygons.size(); ++p)
       if (!follower_[p])
         work_[p].interior = interior_points(plc_.polygons[p], work_[p].frame, cells_, grid_,
-                                            options_.edge_clearance);
+                                            options_.edge_clearance, *lines_,
+                                            lines_->of_polygon(static_cast<int>(p)));
     make_conforming();
     add_layers();
     emit();
@@ -367,7 +372,7 @@ class Triangulator {
     for (size_t e = 0; e < edges_.size(); ++e)
       if (!follower_edge_[e])
         edges_[e].chain = split_edge(edges_[e].chain.front(), edges_[e].chain.back(), cells_, grid_,
-                                     options_.edge_clearance, registry_);
+                                     options_.edge_clearance, registry_, *lines_);
   }
 
   void make_conforming() {
@@ -526,20 +531,19 @@ class Triangulator {
 
   /// p exactly on the polygon's plane: an axis-aligned plane's coordinate,
   /// a wall's point from its own segment (rows stay exact).
-  Vec3 snap_onto_polygon(Vec3 p, int polygon) const {
+  Vec3 snap_onto_polygon(Vec3 p, int polygon) {
     const PlaneFrame& f = work_[polygon].frame;
     if (f.axis >= 0) {
       p[f.axis] = f.origin[f.axis];
       return p;
     }
-    const auto wall = as_wall(plc_.polygons[polygon], f);
-    if (!wall) return p;
-    const int a = wall->axis, m1 = (a + 1) % 3, m2 = (a + 2) % 3;
+    const int line = lines_->of_polygon(polygon);
+    if (line < 0) return p;
+    const Wall& wall = lines_->wall(line);
+    const int a = wall.axis, m1 = (a + 1) % 3, m2 = (a + 2) % 3;
     const int key =
-        std::abs(wall->q[m1] - wall->p[m1]) >= std::abs(wall->q[m2] - wall->p[m2]) ? m1 : m2;
-    Vec3 from = wall->p, to = wall->q;
-    from[a] = to[a] = p[a];
-    return crossing_point(from, to, key, p[key]);
+        std::abs(wall.q[m1] - wall.p[m1]) >= std::abs(wall.q[m2] - wall.p[m2]) ? m1 : m2;
+    return lines_->point(line, key, p[key], p[a]);
   }
 
   /// p exactly on segment ab: the coordinates the segment keeps fixed,
@@ -841,6 +845,10 @@ class Triangulator {
       }
     }
     result_.points = registry_.take();
+    for (size_t p = 0; p < work_.size(); ++p) {
+      const int line = lines_->of_polygon(static_cast<int>(p));
+      result_.polygon_plane.push_back(line >= 0 ? line : static_cast<int>(work_.size() + p));
+    }
   }
 
   const Plc& plc_;
@@ -856,6 +864,7 @@ class Triangulator {
   std::vector<char> follower_;                ///< per polygon: a film's follower or strip
   std::vector<char> follower_edge_;           ///< per edge: not split by cells (a film's)
   bool films_placed_ = false;
+  std::optional<WallLines> lines_;  ///< once the polygons' frames exist
   long repair_budget_ = kMinRepairBudget;  ///< repair points allowed in all
   PointRegistry registry_;
   std::map<std::pair<int, int>, int> edge_index_;

@@ -21,6 +21,8 @@ struct BoundaryTriangulation {
   std::vector<Vec3> points;  ///< every boundary point, once
   std::vector<Tri> triangles;
   std::vector<int> triangle_polygon;  ///< the PLC polygon of each triangle
+  /// Per PLC polygon, its plane: polygons on one wall line share one.
+  std::vector<int> polygon_plane;
   long gabriel_splits = 0;            ///< midpoints added to encroached subsegments
   long interior_points_dropped = 0;   ///< polygon points removed as encroaching
   long repair_points = 0;             ///< points added because another polygon's point encroached
