@@ -25,7 +25,10 @@ using namespace vec;
 /// vertex, an edge split) gets one index.
 class PointRegistry {
  public:
-  int add(const Vec3& p) {
+  /// Points are rounded to multiples of `quantum` (vec::coordinate_quantum).
+  explicit PointRegistry(double quantum) : quantum_(quantum) {}
+  int add(const Vec3& point) {
+    const Vec3 p = quantized(point, quantum_);
     const auto [it, added] = index_.emplace(p, static_cast<int>(points_.size()));
     if (added) points_.push_back(p);
     return it->second;
@@ -35,6 +38,7 @@ class PointRegistry {
   std::vector<Vec3> take() { return std::move(points_); }
 
  private:
+  double quantum_;
   std::map<Vec3, int> index_;
   std::vector<Vec3> points_;
 };
@@ -309,20 +313,22 @@ class Triangulator {
         options_(options),
         layers_(layers),
         semiconductor_(std::move(semiconductor)),
-        grid_(grid_coordinates(cells)) {}
+        grid_(grid_coordinates(cells)),
+        registry_(cells.quantum()) {}
 
   BoundaryTriangulation run() {
     collect_edges();
-    lines_.emplace(plc_, frames());
+    lines_.emplace(plc_, frames(), cells_.quantum());
     extrude_thin_films();
     split_edges();
     repair_budget_ =
         std::max<long>(kMinRepairBudget, 2 * static_cast<long>(registry_.points().size()));
     for (size_t p = 0; p < plc_.polygons.size(); ++p)
       if (!follower_[p])
-        work_[p].interior = interior_points(plc_.polygons[p], work_[p].frame, cells_, grid_,
-                                            options_.edge_clearance, *lines_,
-                                            lines_->of_polygon(static_cast<int>(p)));
+        for (const Vec3& x : interior_points(plc_.polygons[p], work_[p].frame, cells_, grid_,
+                                             options_.edge_clearance, *lines_,
+                                             lines_->of_polygon(static_cast<int>(p))))
+          work_[p].interior.push_back(quantized(x, cells_.quantum()));
     make_conforming();
     add_layers();
     emit();
@@ -399,7 +405,8 @@ class Triangulator {
     for (int round = 0; round < kMaxLayerRounds; ++round) {
       const Snapshot snap = snapshot();
       const auto at = polygons_at_points(snap.points.size(), snap.triangles, snap.polygon);
-      std::vector<LayerStack> stacks = plan_stacks(plc_, frames(), snap.points, at, all_layers_);
+      std::vector<LayerStack> stacks =
+          plan_stacks(plc_, frames(), snap.points, at, all_layers_, cells_.quantum());
       add_wedge_shells(at, stacks);
       std::set<int> walls;
       bool added = false;
@@ -456,8 +463,8 @@ class Triangulator {
         if (!contains_point(r, s.base + 1e-6 * cells_.local_size(s.base) * down_r)) continue;
         LayerStack shell{s.vertex, s.interface, s.base, down_r, s.normal, {r}, {}};
         for (const Vec3& p : s.points) {
-          Vec3 x = s.base + norm(p - s.base) * down_r;
-          if (f.axis >= 0) x[f.axis] = f.origin[f.axis];
+          Vec3 x = s.base + quantized(norm(p - s.base) * down_r, cells_.quantum());
+          if (f.axis >= 0) x[f.axis] = s.base[f.axis];
           shell.points.push_back(x);
         }
         shells.push_back(std::move(shell));
@@ -529,30 +536,20 @@ class Triangulator {
     return std::nullopt;
   }
 
-  /// p exactly on the polygon's plane: an axis-aligned plane's coordinate,
-  /// a wall's point from its own segment (rows stay exact).
-  Vec3 snap_onto_polygon(Vec3 p, int polygon) {
+  /// p exactly on an axis-aligned polygon's plane (its quantized
+  /// coordinate); on an oblique one p stays where the stack put it, an
+  /// exact translate of its base.
+  Vec3 snap_onto_polygon(Vec3 p, int polygon) const {
     const PlaneFrame& f = work_[polygon].frame;
-    if (f.axis >= 0) {
-      p[f.axis] = f.origin[f.axis];
-      return p;
-    }
-    const int line = lines_->of_polygon(polygon);
-    if (line < 0) return p;
-    const Wall& wall = lines_->wall(line);
-    const int a = wall.axis, m1 = (a + 1) % 3, m2 = (a + 2) % 3;
-    const int key =
-        std::abs(wall.q[m1] - wall.p[m1]) >= std::abs(wall.q[m2] - wall.p[m2]) ? m1 : m2;
-    return lines_->point(line, key, p[key], p[a]);
+    if (f.axis >= 0) p[f.axis] = quantized(f.origin[f.axis], cells_.quantum());
+    return p;
   }
 
-  /// p exactly on segment ab: the coordinates the segment keeps fixed,
-  /// and the rest from the segment along its longest axis.
+  /// p exactly on the coordinates that segment ab keeps fixed.
   static Vec3 snap_onto_segment(Vec3 p, const Vec3& a, const Vec3& b) {
-    int key = 0;
-    for (int k = 1; k < 3; ++k)
-      if (std::abs(b[k] - a[k]) > std::abs(b[key] - a[key])) key = k;
-    return crossing_point(a, b, key, p[key]);
+    for (int k = 0; k < 3; ++k)
+      if (a[k] == b[k]) p[k] = a[k];
+    return p;
   }
 
   /// Drops a wall's own (cell) points inside the band that its stacks
@@ -608,7 +605,7 @@ class Triangulator {
     std::vector<LayerStack> stacks = plan_stacks(
         plc_, frames(), result_.points,
         polygons_at_points(result_.points.size(), result_.triangles, result_.triangle_polygon),
-        all_layers_);
+        all_layers_, cells_.quantum());
     const std::set<Vec3> on_boundary(result_.points.begin(), result_.points.end());
     const ForbiddenRegion spheres(result_.points, result_.triangles);
     std::set<Vec3> inside;
@@ -864,7 +861,7 @@ class Triangulator {
   std::vector<char> follower_;                ///< per polygon: a film's follower or strip
   std::vector<char> follower_edge_;           ///< per edge: not split by cells (a film's)
   bool films_placed_ = false;
-  std::optional<WallLines> lines_;  ///< once the polygons' frames exist
+  std::optional<WallLines> lines_;         ///< once the polygons' frames exist
   long repair_budget_ = kMinRepairBudget;  ///< repair points allowed in all
   PointRegistry registry_;
   std::map<std::pair<int, int>, int> edge_index_;

@@ -23,10 +23,10 @@ struct BoundaryTriangulation {
   std::vector<int> triangle_polygon;  ///< the PLC polygon of each triangle
   /// Per PLC polygon, its plane: polygons on one wall line share one.
   std::vector<int> polygon_plane;
-  long gabriel_splits = 0;            ///< midpoints added to encroached subsegments
-  long interior_points_dropped = 0;   ///< polygon points removed as encroaching
-  long repair_points = 0;             ///< points added because another polygon's point encroached
-  long repair_unresolved = 0;         ///< encroached triangles left, too small to refine
+  long gabriel_splits = 0;           ///< midpoints added to encroached subsegments
+  long interior_points_dropped = 0;  ///< polygon points removed as encroaching
+  long repair_points = 0;            ///< points added because another polygon's point encroached
+  long repair_unresolved = 0;        ///< encroached triangles left, too small to refine
   /// Layer stacks of the final triangulation, each cut at its first point
   /// that did not fit (outside its wall or region, or inside a boundary
   /// triangle's diametral sphere).

@@ -2,6 +2,7 @@
 #include "mesher/detail/cells.hpp"
 
 #include "mesher/detail/labelled_grid.hpp"
+#include "mesher/detail/vec.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -77,9 +78,12 @@ std::array<std::vector<double>, 3> structure_lines(const DeviceSpec& device) {
 
 CellTree::CellTree(const DeviceSpec& device, const CellOptions& options,
                    std::array<std::vector<double>, 3> root_lines)
-    : root_lines_(std::move(root_lines)) {
-  for (auto& l : root_lines_)
+    : quantum_(vec::coordinate_quantum(device.bounds())), root_lines_(std::move(root_lines)) {
+  for (auto& l : root_lines_) {
+    for (double& x : l) x = vec::quantized(x, quantum_);
+    l.erase(std::unique(l.begin(), l.end()), l.end());
     if (l.size() < 2) throw MeshError("the structure has no extent along an axis");
+  }
   for (size_t r = 0; r < device.regions.size(); ++r) {
     const Material& mat = device.material_of(static_cast<int>(r));
     region_ni_.push_back(
@@ -131,7 +135,7 @@ void CellTree::split(int index, const DeviceSpec& device, const CellOptions& opt
     bool too_long = w > h[a] * (1 + 1e-9);
     // min_size bounds the doping criterion only: at a junction the
     // quantity jumps across any cell, however small.
-    if (!too_long && options.doping_step > 0 && w / 2 >= options.min_size[a]) {
+    if (!too_long && options.doping_step > 0 && w / 2 >= options.min_size[a] * (1 - 1e-9)) {
       // The largest change of q between neighbouring samples along a, both
       // in a semiconductor.
       const int stride = a == 0 ? 1 : a == 1 ? 3 : 9;
@@ -165,7 +169,7 @@ void CellTree::divide(int index, const std::array<bool, 3>& cut) {
       child.cell.lo[a] = cell.lo[a];
       child.cell.hi[a] = cell.hi[a];
       if (!cut[a]) continue;
-      const double mid = 0.5 * (cell.lo[a] + cell.hi[a]);
+      const double mid = vec::quantized(0.5 * (cell.lo[a] + cell.hi[a]), quantum_);
       if (c >> bit & 1)
         child.cell.lo[a] = mid;
       else

@@ -33,6 +33,8 @@ class CellTree {
   std::vector<Vec3> apexes() const;
   /// Smallest leaf extent over all axes near p (the local cell size).
   double local_size(const Vec3& p) const;
+  /// Every cell plane is a multiple of this (vec::coordinate_quantum).
+  double quantum() const { return quantum_; }
 
  private:
   struct Node {
@@ -54,6 +56,7 @@ class CellTree {
   void collect(int node, const Vec3& lo, const Vec3& hi, std::vector<int>& out) const;
   void collect_nodes(const Vec3& lo, const Vec3& hi, std::vector<int>& out) const;
 
+  double quantum_ = 0;
   std::array<std::vector<double>, 3> root_lines_;
   /// Per region: n_i for a semiconductor, 0 otherwise (looked up once, not
   /// per sample).

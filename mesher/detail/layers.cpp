@@ -7,7 +7,6 @@
 #include <optional>
 
 #include "mesher/detail/vec.hpp"
-#include "mesher/detail/wall.hpp"
 
 namespace tessera {
 
@@ -120,28 +119,14 @@ bool bounds_growth_side(const PlcPolygon& polygon, const LayeredInterface& i) {
   return false;
 }
 
-/// Puts p exactly on the constraint planes: an axis-aligned plane fixes a
-/// coordinate; an extruded wall then fixes the rest from its own segment,
-/// keyed on a coordinate that is the same along the stack's row.
-Vec3 snap_onto(Vec3 p, const std::vector<int>& constraints, const Plc& plc,
-               const std::vector<PlaneFrame>& frames) {
-  std::array<bool, 3> fixed{false, false, false};
+/// A stack point: base plus the offset rounded to the coordinate quantum,
+/// so that the sum is exact and every column is an exact translate; on an
+/// axis-aligned constraint plane the coordinate is the base's.
+Vec3 stack_point(const Vec3& base, const Vec3& offset, const std::vector<int>& constraints,
+                 const std::vector<PlaneFrame>& frames, double quantum) {
+  Vec3 p = base + quantized(offset, quantum);
   for (int q : constraints)
-    if (frames[q].axis >= 0) {
-      p[frames[q].axis] = frames[q].origin[frames[q].axis];
-      fixed[frames[q].axis] = true;
-    }
-  for (int q : constraints) {
-    if (frames[q].axis >= 0) continue;
-    const auto wall = as_wall(plc.polygons[q], frames[q]);
-    if (!wall) continue;
-    const int a = wall->axis, m1 = (a + 1) % 3, m2 = (a + 2) % 3;
-    int key = std::abs(wall->q[m1] - wall->p[m1]) >= std::abs(wall->q[m2] - wall->p[m2]) ? m1 : m2;
-    if (fixed[m1] != fixed[m2]) key = fixed[m1] ? m1 : m2;
-    Vec3 from = wall->p, to = wall->q;
-    from[a] = to[a] = p[a];
-    p = crossing_point(from, to, key, p[key]);
-  }
+    if (frames[q].axis >= 0) p[frames[q].axis] = base[frames[q].axis];
   return p;
 }
 
@@ -192,7 +177,8 @@ std::vector<std::vector<int>> polygons_at_points(size_t n_points, const std::vec
 std::vector<LayerStack> plan_stacks(const Plc& plc, const std::vector<PlaneFrame>& frames,
                                     const std::vector<Vec3>& points,
                                     const std::vector<std::vector<int>>& polygons_at,
-                                    const std::vector<LayeredInterface>& interfaces) {
+                                    const std::vector<LayeredInterface>& interfaces,
+                                    double quantum) {
   std::vector<LayerStack> stacks;
   for (size_t i = 0; i < interfaces.size(); ++i) {
     const LayeredInterface& li = interfaces[i];
@@ -218,7 +204,7 @@ std::vector<LayerStack> plan_stacks(const Plc& plc, const std::vector<PlaneFrame
       s.direction = *m;
       s.normal = normals.front();
       for (double d : li.distances)
-        s.points.push_back(snap_onto(s.base + d * s.direction, s.constraints, plc, frames));
+        s.points.push_back(stack_point(s.base, d * s.direction, s.constraints, frames, quantum));
       stacks.push_back(std::move(s));
     }
   }

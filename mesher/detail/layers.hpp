@@ -64,11 +64,14 @@ std::vector<std::vector<int>> polygons_at_points(size_t n_points, const std::vec
 
 /// Stacks for every vertex of the layered polygons' triangles. A vertex
 /// whose faces leave no direction (more than three independent planes, or
-/// planes that the normals contradict) gets no stack.
+/// planes that the normals contradict) gets no stack. Offsets are rounded
+/// to `quantum` (vec::coordinate_quantum), so with the base on that lattice
+/// too every stack point is an exact translate of its base.
 std::vector<LayerStack> plan_stacks(const Plc& plc, const std::vector<PlaneFrame>& frames,
                                     const std::vector<Vec3>& points,
                                     const std::vector<std::vector<int>>& polygons_at,
-                                    const std::vector<LayeredInterface>& interfaces);
+                                    const std::vector<LayeredInterface>& interfaces,
+                                    double quantum);
 
 /// The prisms' spheres and the last layer's diametral spheres over every
 /// layered triangle whose three vertices have stacks (as deep as the

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mesher/detail/wall.hpp"
 
+#include "mesher/detail/vec.hpp"
+
 #include <algorithm>
 #include <set>
 #include <utility>
@@ -48,8 +50,8 @@ std::optional<Wall> as_wall(const PlcPolygon& polygon, const PlaneFrame& f) {
   return std::nullopt;
 }
 
-WallLines::WallLines(const Plc& plc, const std::vector<PlaneFrame>& frames)
-    : of_polygon_(plc.polygons.size(), -1) {
+WallLines::WallLines(const Plc& plc, const std::vector<PlaneFrame>& frames, double quantum)
+    : quantum_(quantum), of_polygon_(plc.polygons.size(), -1) {
   for (size_t p = 0; p < plc.polygons.size(); ++p) {
     const auto w = as_wall(plc.polygons[p], frames[p]);
     if (!w) continue;
@@ -71,7 +73,9 @@ WallLines::WallLines(const Plc& plc, const std::vector<PlaneFrame>& frames)
     Line& line = lines_[of_polygon_[p]];
     for (const Vec3& v : plc.polygons[p].vertices)
       for (int k = 0; k < 3; ++k)
-        if (k != line.wall.axis) line.known.emplace(std::make_pair(k, v[k]), across(v, line.wall.axis));
+        if (k != line.wall.axis)
+          line.known.emplace(std::make_pair(k, vec::quantized(v[k], quantum_)),
+                             vec::quantized(across(v, line.wall.axis), quantum_));
   }
 }
 
@@ -92,7 +96,9 @@ Vec3 WallLines::point(int line, int key, double value, double along) {
   Line& l = lines_[line];
   auto it = l.known.find({key, value});
   if (it == l.known.end())
-    it = l.known.emplace(std::make_pair(key, value), crossing_point(l.wall.p, l.wall.q, key, value))
+    it = l.known
+             .emplace(std::make_pair(key, value),
+                      vec::quantized(crossing_point(l.wall.p, l.wall.q, key, value), quantum_))
              .first;
   Vec3 x = it->second;
   x[l.wall.axis] = along;

@@ -43,7 +43,8 @@ std::optional<Wall> as_wall(const PlcPolygon& polygon, const PlaneFrame& f);
 /// PLC's own vertices on a line seed what it remembers.
 class WallLines {
  public:
-  WallLines(const Plc& plc, const std::vector<PlaneFrame>& frames);
+  /// Points are rounded to multiples of `quantum`.
+  WallLines(const Plc& plc, const std::vector<PlaneFrame>& frames, double quantum);
   /// The line of a wall polygon, or -1.
   int of_polygon(int polygon) const { return of_polygon_[polygon]; }
   /// The line that edge ab lies on (across the line's axis), or -1.
@@ -59,6 +60,7 @@ class WallLines {
     std::map<std::pair<int, double>, Vec3> known;
   };
   bool on_line(const Line& line, Vec3 x) const;
+  double quantum_;
   std::vector<Line> lines_;
   std::vector<int> of_polygon_;
 };
