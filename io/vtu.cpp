@@ -122,6 +122,9 @@ void write_vtu(const std::filesystem::path& path, const Mesh& mesh, const NodeFi
                const MeshFlags* flags) {
   vtkNew<vtkUnstructuredGrid> grid = grid_of(mesh);
   add_array<vtkIntArray>(grid->GetCellData(), "region", mesh.tet_region);
+  // With layers: each node's layer (1 nearest the interface, 0 elsewhere).
+  if (!mesh.node_layer.empty())
+    add_array<vtkIntArray>(grid->GetPointData(), "layer", mesh.node_layer);
   if (flags != nullptr) add_flags(grid->GetCellData(), *flags, mesh.tets.size());
   add_fields(grid->GetPointData(), fields, mesh.points.size());
   add_region_names(grid, mesh);

@@ -127,6 +127,22 @@ std::array<std::vector<double>, 3> root_lines(const DeviceSpec& device,
   return lines;
 }
 
+/// Per point, the layer of the user's stacks it is in (films' stacks are
+/// not layers); empty without layers.
+std::vector<int> node_layers(const std::vector<Vec3>& points,
+                             const detail::BoundaryTriangulation& boundary, size_t n_layered) {
+  if (n_layered == 0) return {};
+  std::map<Vec3, int> layer;
+  for (const detail::LayerStack& s : boundary.stacks)
+    if (s.interface < static_cast<int>(n_layered))
+      for (size_t k = 0; k < s.points.size(); ++k)
+        layer.emplace(s.points[k], static_cast<int>(k) + 1);
+  std::vector<int> out(points.size(), 0);
+  for (size_t v = 0; v < points.size(); ++v)
+    if (const auto it = layer.find(points[v]); it != layer.end()) out[v] = it->second;
+  return out;
+}
+
 /// Per interface: layers requested and achieved, and the first layer's
 /// distance along the normal, measured on the points placed.
 std::vector<LayerReport> layer_reports(const std::vector<detail::LayeredInterface>& layers,
@@ -248,6 +264,7 @@ Mesh build_boundary_first_mesh(const DeviceSpec& spec, const CellOptions& cell_o
   mesh.points = boundary.points;
   mesh.points.insert(mesh.points.end(), boundary.layer_points.begin(), boundary.layer_points.end());
   mesh.points.insert(mesh.points.end(), interior.begin(), interior.end());
+  mesh.node_layer = node_layers(mesh.points, boundary, layers.size());
   const std::vector<Tet> tets = detail::delaunay_tetrahedra(
       mesh.points, tie_weights(device, *mesh.plc, boundary, mesh.points.size()));
   clock.lap("delaunay");

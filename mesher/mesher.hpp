@@ -58,6 +58,9 @@ struct Mesh {
   std::vector<MeshRegion> regions;
   std::vector<MeshContact> contacts;
   std::optional<Plc> plc;  ///< absent for a foreign (imported) mesh
+  /// Boundary-first with layers: per node, its layer (1 nearest the
+  /// interface), 0 for every other node; empty without layers.
+  std::vector<int> node_layer;
 };
 
 // ---- tensor-product mesher --------------------------------------------

@@ -72,6 +72,12 @@ void drop_unused_nodes(Mesh& mesh) {
   for (Tet& t : mesh.tets)
     for (int& v : t) v = remap[v];
   mesh.points = std::move(kept);
+  if (!mesh.node_layer.empty()) {
+    std::vector<int> layer(mesh.points.size(), 0);
+    for (size_t v = 0; v < remap.size(); ++v)
+      if (remap[v] >= 0) layer[remap[v]] = mesh.node_layer[v];
+    mesh.node_layer = std::move(layer);
+  }
 }
 
 }  // namespace tessera::detail

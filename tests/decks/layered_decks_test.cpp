@@ -151,6 +151,17 @@ void expect_prism_stacks(const Mesh& mesh, const std::vector<double>& d, const s
   // One node per layer over every interface node: each stands on a stack.
   for (size_t k = 0; k <= d.size(); ++k)
     EXPECT_EQ(f.nodes_per_layer[k], f.interface_nodes) << what << " layer " << k;
+  // The mesh's own layer index (the VTU's "layer") says the same.
+  ASSERT_EQ(mesh.node_layer.size(), mesh.points.size()) << what;
+  std::vector<long> labelled(d.size() + 1, 0);
+  for (size_t v = 0; v < mesh.points.size(); ++v) {
+    const int k = mesh.node_layer[v];
+    if (k <= 0) continue;
+    ++labelled[k];
+    EXPECT_NEAR(bottom - mesh.points[v][2], d[k - 1], 0.05 * d[k - 1]) << what << " node " << v;
+  }
+  for (size_t k = 1; k <= d.size(); ++k)
+    EXPECT_EQ(labelled[k], f.interface_nodes) << what << " layer " << k;
 }
 
 Mesh mesh_deck(const std::string& name, const std::vector<std::string>& overrides,
