@@ -113,12 +113,6 @@ Vec3 inward_normal(const PlcPolygon& polygon, const PlaneFrame& f, const Layered
   return r1 >= 0 && i.grows_into[r1] ? f.normal : -1.0 * f.normal;
 }
 
-bool bounds_growth_side(const PlcPolygon& polygon, const LayeredInterface& i) {
-  for (int r : polygon.regions)
-    if (r >= 0 && i.grows_into[r]) return true;
-  return false;
-}
-
 /// A stack point: base plus the offset rounded to the coordinate quantum,
 /// so that the sum is exact and every column is an exact translate; on an
 /// axis-aligned constraint plane the coordinate is the base's.
@@ -131,6 +125,12 @@ Vec3 stack_point(const Vec3& base, const Vec3& offset, const std::vector<int>& c
 }
 
 }  // namespace
+
+bool bounds_growth_side(const PlcPolygon& polygon, const LayeredInterface& li) {
+  for (int r : polygon.regions)
+    if (r >= 0 && li.grows_into[r]) return true;
+  return false;
+}
 
 std::vector<LayeredInterface> resolve_layers(const DeviceSpec& device, const Plc& plc,
                                              const std::vector<LayerOptions>& layers) {

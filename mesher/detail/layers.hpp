@@ -47,6 +47,9 @@ struct LayeredInterface {
 std::vector<LayeredInterface> resolve_layers(const DeviceSpec& device, const Plc& plc,
                                              const std::vector<LayerOptions>& layers);
 
+/// Whether a region of the growth side lies on either side of the polygon.
+bool bounds_growth_side(const PlcPolygon& polygon, const LayeredInterface& li);
+
 /// A vertex's stack, before it is checked against the boundary.
 struct LayerStack {
   int vertex = -1;     ///< boundary point index
