@@ -155,10 +155,10 @@ class Triangulator {
         if (targets.empty()) continue;  // a stack inside its region: placed after
         for (const Vec3& p : s.points) {
           if (placed_.count(p)) continue;
-          const auto at = place_on_boundary(p, targets, walls);
-          if (!at) break;
-          placed_.emplace(p, *at);
-          placed_at_.insert(*at);
+          const auto where = place_on_boundary(p, targets, walls);
+          if (!where) break;
+          placed_.emplace(p, *where);
+          placed_at_.insert(*where);
           added = true;
         }
       }
@@ -226,8 +226,8 @@ class Triangulator {
 
   /// Adds a stack point to the target polygon whose plane it lies in
   /// (strictly inside it), or to the chain of a target's edge it lies on,
-  /// snapped exactly onto that plane or edge; false if it is on neither
-  /// (the stack has left its walls).
+  /// snapped exactly onto that plane or edge; where it went, or nothing if
+  /// it is on neither (the stack has left its walls).
   std::optional<Vec3> place_on_boundary(const Vec3& p, const std::vector<int>& targets,
                                         std::set<int>& walls) {
     const double tol = 1e-9 * cells_.local_size(p);
