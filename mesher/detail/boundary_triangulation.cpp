@@ -422,7 +422,7 @@ class Triangulator {
         ++unresolved;
         continue;
       }
-      if (follower_[snap.polygon[t]] && !films_placed_) continue;  // waits for its leader
+      if (follower_[snap.polygon[t]]) continue;  // follows its leader
       PolygonWork& w = work_[snap.polygon[t]];
       if (const auto segment = encroached_segment(w, c)) {
         splits[segment->first].insert(segment->second);
@@ -517,7 +517,7 @@ class Triangulator {
       for (const Encroachment& e : w.cdt.encroachments) {
         if (e.point >= n_boundary)
           drop.insert(e.point - n_boundary);
-        else
+        else if (!follower_edge_[segment_edge[e.segment].first])  // a film's follows its leader
           splits[segment_edge[e.segment].first].insert(segment_edge[e.segment].second);
       }
       if (!drop.empty()) {
