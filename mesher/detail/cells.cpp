@@ -67,7 +67,18 @@ std::array<std::vector<double>, 3> structure_lines(const DeviceSpec& device) {
   for (const Region& r : device.regions) {
     if (!r.prism) continue;
     const int u = r.prism->axis == 0 ? 1 : 0, v = r.prism->axis == 2 ? 1 : 2;
-    for (const auto& p : r.prism->polygon) {
+    const auto& poly = r.prism->polygon;
+    for (size_t i = 0; i < poly.size(); ++i) {
+      // A vertex between two oblique edges (a corner of a turned device)
+      // lies on no axis-aligned face: lines through it would only cut the
+      // oblique faces next to it into slivers (a row a fraction of a nm from
+      // the corner).
+      const auto &p = poly[i], &prev = poly[(i + poly.size() - 1) % poly.size()],
+                 &next = poly[(i + 1) % poly.size()];
+      auto axis_aligned = [&](const std::array<double, 2>& q) {
+        return q[0] == p[0] || q[1] == p[1];
+      };
+      if (!axis_aligned(prev) && !axis_aligned(next)) continue;
       lines[u].push_back(p[0]);
       lines[v].push_back(p[1]);
     }

@@ -188,6 +188,30 @@ TEST(LayeredDecks, SlopedIsolationNmosHasItsPrismStacksWithAndWithoutLayersAllSi
   expect_all_six_zero(mesh_deck("nmos_sloped.toml", {}), "sloped, layers off");
 }
 
+// The planar nMOS turned in the length–depth plane (decks/nmos_oblique.toml):
+// an oblique silicon surface under an oblique 1–5 nm oxide film, extruded
+// from the interface to its top face. Without layers the mesh is well
+// fitted at the deck's 10° and at 45°; with layers, at 45° (at 10° four
+// faces in the isolation beside the channel edge are not yet: printed).
+TEST(LayeredDecks, ObliqueSurfaceNmosThinFilmsAllSixZero) {
+  for (const char* tilt : {"10", "45"})
+    for (const char* tox : {"0.001", "0.002", "0.005"}) {
+      const std::string what = std::string("tilt ") + tilt + ", tox " + tox;
+      expect_all_six_zero(
+          mesh_deck("nmos_oblique.toml",
+                    {"mesh.layers=false", std::string("tilt=") + tilt, std::string("tox=") + tox}),
+          what);
+    }
+  BoundaryFirstLog log;
+  const Mesh on = mesh_deck("nmos_oblique.toml", {"tilt=45"}, &log);
+  expect_all_six_zero(on, "tilt 45, layers on");
+  ASSERT_EQ(log.layers.size(), 1u);
+  EXPECT_NEAR(log.layers[0].first_min_um, 0.001, 0.05 * 0.001);
+  EXPECT_NEAR(log.layers[0].first_max_um, 0.001, 0.05 * 0.001);
+  const MeshQuality q = verify_mesh(mesh_deck("nmos_oblique.toml", {}));
+  std::printf("tilt 10, layers on: %ld violations\n", q.violations());
+}
+
 // The tensor mesh with the layered deck's lines and the layer planes as z
 // lines: the same nodes in the silicon, so the two must agree closely.
 TEST(LayeredDecks, PlanarNmosIdVgWithLayersMatchesTheTensorMeshWithinOnePercent) {
