@@ -188,14 +188,18 @@ std::vector<LayerReport> layer_reports(const std::vector<detail::LayeredInterfac
   return out;
 }
 
-/// The device with its shapes on the coordinate lattice (vec::coordinate_
-/// quantum, a shift below 1e-15 of the extent): every face then lies exactly
-/// in its cell planes, and boundary points, layer offsets and their sums
-/// are all exact.
-DeviceSpec on_lattice(DeviceSpec device) {
-  const double q = vec::coordinate_quantum(device.bounds());
+// The coordinate lattice (vec::coordinate_quantum, a shift below 1e-15 of
+// the extent): with the shapes, refinement boxes and PLC on it, every face
+// lies exactly in its cell planes, and boundary points, layer offsets and
+// their sums are all exact.
+
+Box on_lattice(const Box& b, double q) {
+  return {vec::quantized(b.lo, q), vec::quantized(b.hi, q)};
+}
+
+DeviceSpec on_lattice(DeviceSpec device, double q) {
   for (Region& r : device.regions) {
-    r.box = {vec::quantized(r.box.lo, q), vec::quantized(r.box.hi, q)};
+    r.box = on_lattice(r.box, q);
     if (!r.prism) continue;
     for (auto& v : r.prism->polygon) v = {vec::quantized(v[0], q), vec::quantized(v[1], q)};
     r.prism->from = vec::quantized(r.prism->from, q);
@@ -204,13 +208,19 @@ DeviceSpec on_lattice(DeviceSpec device) {
   return device;
 }
 
-/// The refinement boxes on the same lattice, so that a cell next to one
-/// does not overlap it by a rounding.
-CellOptions on_lattice(CellOptions options, const DeviceSpec& device) {
-  const double q = vec::coordinate_quantum(device.bounds());
-  for (RefinementBox& r : options.refine)
-    r.box = {vec::quantized(r.box.lo, q), vec::quantized(r.box.hi, q)};
+/// So that a cell next to a refinement box does not overlap it by a rounding.
+CellOptions on_lattice(CellOptions options, double q) {
+  for (RefinementBox& r : options.refine) r.box = on_lattice(r.box, q);
   return options;
+}
+
+/// The PLC's own vertices (overlaps cut by priority make new ones).
+void put_on_lattice(Plc& plc, double q) {
+  for (PlcPolygon& p : plc.polygons) {
+    for (Vec3& v : p.vertices) v = vec::quantized(v, q);
+    for (auto& hole : p.holes)
+      for (Vec3& v : hole) v = vec::quantized(v, q);
+  }
 }
 
 }  // namespace
@@ -218,20 +228,13 @@ CellOptions on_lattice(CellOptions options, const DeviceSpec& device) {
 Mesh build_boundary_first_mesh(const DeviceSpec& spec, const CellOptions& cell_options,
                                BoundaryFirstLog* log) {
   spec.validate();
-  const DeviceSpec device = on_lattice(spec);
-  const CellOptions options = on_lattice(cell_options, spec);
+  const double quantum = vec::coordinate_quantum(spec.bounds());
+  const DeviceSpec device = on_lattice(spec, quantum);
+  const CellOptions options = on_lattice(cell_options, quantum);
   StageClock clock(log ? &log->timings : nullptr);
   Mesh mesh;
   mesh.plc = build_plc(device);
-  // On the coordinate lattice that every boundary point and cell plane is
-  // on (vec::coordinate_quantum), so that a face lies exactly in its cell
-  // planes.
-  const double quantum = vec::coordinate_quantum(device.bounds());
-  for (PlcPolygon& p : mesh.plc->polygons) {
-    for (Vec3& v : p.vertices) v = vec::quantized(v, quantum);
-    for (auto& hole : p.holes)
-      for (Vec3& v : hole) v = vec::quantized(v, quantum);
-  }
+  put_on_lattice(*mesh.plc, quantum);
   clock.lap("plc");
   const detail::CellTree cells(device, options, root_lines(device, options));
   clock.lap("cells");

@@ -121,7 +121,8 @@ std::optional<std::vector<double>> read_layer_distances(TableReader& reader) {
 /// unused, so one deck runs with and without layers.
 std::vector<LayerOptions> read_layers(TableReader& mesh) {
   std::vector<LayerOptions> out;
-  for (const toml::table* table : mesh.table_array("layer")) {
+  const std::vector<const toml::table*> tables = mesh.table_array("layer");
+  for (const toml::table* table : tables) {
     TableReader reader(mesh.values(), *table, mesh.describe("layer"));
     const auto between = read_between(reader);
     const std::optional<std::string> side = reader.string("side");
@@ -138,7 +139,7 @@ std::vector<LayerOptions> read_layers(TableReader& mesh) {
   }
   const std::optional<bool> on = mesh.boolean("layers");
   if (on.value_or(true)) {
-    if (on && out.empty() && mesh.table_array("layer").empty())
+    if (on && tables.empty())
       mesh.problems().add(*mesh.find("layers"),
                           mesh.describe("layers") + " = true needs at least one [[mesh.layer]]");
     return out;

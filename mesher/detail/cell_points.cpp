@@ -177,18 +177,41 @@ std::vector<std::vector<Point2>> loops_in_plane(const PlcPolygon& polygon, const
   return loops;
 }
 
+namespace {
+
+/// One scan of a loop: the even-odd parity of p, and whether p lies within
+/// `margin` of an edge (the scan stops there; parity is then unused).
+struct LoopScan {
+  bool inside = false;
+  bool near = false;
+};
+
+LoopScan scan_loop(const Point2& p, const std::vector<Point2>& loop, double margin) {
+  LoopScan s;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Point2 &a = loop[i], &b = loop[(i + 1) % loop.size()];
+    if (distance_to_segment(p, a, b) <= margin) {
+      s.near = true;
+      return s;
+    }
+    if ((a[1] > p[1]) != (b[1] > p[1])) {
+      const double x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+      if (x > p[0]) s.inside = !s.inside;
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
 bool inside_with_clearance(const Point2& p, const std::vector<std::vector<Point2>>& loops,
                            double clearance) {
   bool inside = false;
-  for (const auto& loop : loops)
-    for (size_t i = 0; i < loop.size(); ++i) {
-      const Point2 &a = loop[i], &b = loop[(i + 1) % loop.size()];
-      if (distance_to_segment(p, a, b) <= clearance) return false;
-      if ((a[1] > p[1]) != (b[1] > p[1])) {
-        const double x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
-        if (x > p[0]) inside = !inside;
-      }
-    }
+  for (const auto& loop : loops) {
+    const LoopScan s = scan_loop(p, loop, clearance);
+    if (s.near) return false;
+    inside ^= s.inside;
+  }
   return inside;
 }
 
@@ -229,16 +252,12 @@ std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f
 }
 
 bool near_loop(const Point2& p, const std::vector<Point2>& loop, double margin) {
-  bool inside = false;
-  for (size_t i = 0; i < loop.size(); ++i) {
-    const Point2 &a = loop[i], &b = loop[(i + 1) % loop.size()];
-    if (distance_to_segment(p, a, b) <= margin) return true;
-    if ((a[1] > p[1]) != (b[1] > p[1])) {
-      const double x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
-      if (x > p[0]) inside = !inside;
-    }
-  }
-  return inside;
+  const LoopScan s = scan_loop(p, loop, margin);
+  return s.near || s.inside;
+}
+
+bool inside_loop(const Point2& p, const std::vector<Point2>& loop) {
+  return scan_loop(p, loop, -1).inside;
 }
 
 }  // namespace tessera::detail

@@ -60,6 +60,9 @@ bool inside_with_clearance(const Point2& p, const std::vector<std::vector<Point2
 /// Whether p is inside the closed loop or within `margin` of it.
 bool near_loop(const Point2& p, const std::vector<Point2>& loop, double margin);
 
+/// The even-odd test of p against one loop.
+bool inside_loop(const Point2& p, const std::vector<Point2>& loop);
+
 /// Points where cell edges cross the polygon (cell corners on it, for a
 /// polygon lying in a cell face), away from its edges; on a wall (`line`
 /// its WallLines line, else -1), one row per grid line across it.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mesher/detail/films.hpp"
 
+#include "mesher/detail/cell_points.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -32,20 +34,6 @@ Vec3 centroid(const PlcPolygon& p) {
   Vec3 c{0, 0, 0};
   for (const Vec3& v : p.vertices) c = c + v;
   return (1.0 / static_cast<double>(p.vertices.size())) * c;
-}
-
-/// Even-odd test of the outer loop in the polygon's plane.
-bool over(const PlcPolygon& p, const PlaneFrame& f, const Vec3& x) {
-  const auto q = f.to_plane(x);
-  bool inside = false;
-  for (size_t i = 0; i < p.vertices.size(); ++i) {
-    const auto a = f.to_plane(p.vertices[i]),
-               b = f.to_plane(p.vertices[(i + 1) % p.vertices.size()]);
-    if ((a[1] > q[1]) != (b[1] > q[1]) &&
-        a[0] + (q[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]) > q[0])
-      inside = !inside;
-  }
-  return inside;
 }
 
 /// Whether `a` rather than `b` leads: its other side is a semiconductor,
@@ -83,7 +71,9 @@ std::vector<ThinFilm> find_thin_films(const Plc& plc, const std::vector<PlaneFra
         const PlcPolygon &L = plc.polygons[lead], &F = plc.polygons[follow];
         // The follower's centre, dropped onto the leader, must lie over it.
         const Vec3 c = centroid(F);
-        if (!over(L, frames[lead], c - frames[lead].height(c) * frames[lead].normal)) continue;
+        const Vec3 dropped = c - frames[lead].height(c) * frames[lead].normal;
+        if (!inside_loop(frames[lead].to_plane(dropped), loops_in_plane(L, frames[lead]).front()))
+          continue;
         ThinFilm film{lead, follow, region, t, {}};
         for (size_t s = 0; s < plc.polygons.size(); ++s) {
           const PlcPolygon& ps = plc.polygons[s];

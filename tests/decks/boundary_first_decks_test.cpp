@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/io.hpp"
+#include "tests/common/drain_currents.hpp"
 #include "tests/common/run_tessera.hpp"
 
 namespace tessera {
@@ -62,13 +63,8 @@ TEST(BoundaryFirstDecks, PlanarNmosIdVgMatchesTheTensorMeshWithinTwoPercent) {
                                    " --set mesh.max_size=1");
   ASSERT_EQ(b.status, 0) << b.output;
   expect_all_six_zero(bf);
-  const CurveTable x = read_curve_csv(tensor / "idvg.csv"), y = read_curve_csv(bf / "idvg.csv");
-  ASSERT_EQ(x.rows.size(), y.rows.size());
-  ASSERT_GE(x.rows.size(), 14u);  // Vg 0..1.5 by 0.25 at two drain biases
-  const size_t drain = 5;         // V(source), V(drain), V(gate), V(body), I(source), I(drain)
-  for (size_t k = 0; k < x.rows.size(); ++k)
-    EXPECT_NEAR(y.rows[k][drain] / x.rows[k][drain], 1.0, 0.02)
-        << "Vg " << x.rows[k][2] << " Vd " << x.rows[k][1];
+  // Vg 0..1.5 by 0.25 at two drain biases
+  test::expect_same_drain_currents(tensor, bf, 0.02, 14);
 }
 
 TEST(BoundaryFirstDecks, SlopedIsolationNmosMeshPassesAllSixChecks) {

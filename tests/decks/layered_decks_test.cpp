@@ -16,6 +16,8 @@
 #include "io/io.hpp"
 #include "mesher/detail/topology.hpp"
 #include "mesher/detail/vec.hpp"
+#include "tests/common/drain_currents.hpp"
+#include "tests/common/mesh_checks.hpp"
 #include "tests/common/run_tessera.hpp"
 
 namespace tessera {
@@ -32,16 +34,6 @@ int region_index(const Mesh& mesh, const std::string& name) {
   for (size_t r = 0; r < mesh.regions.size(); ++r)
     if (mesh.regions[r].name == name) return static_cast<int>(r);
   return -1;
-}
-
-void expect_all_six_zero(const Mesh& mesh, const std::string& what) {
-  const MeshQuality q = verify_mesh(mesh);
-  EXPECT_EQ(q.missing_boundary_faces.value_or(-1), 0) << what;
-  EXPECT_EQ(q.non_delaunay_faces, 0) << what;
-  EXPECT_EQ(q.circumcenters_outside_region, 0) << what;
-  EXPECT_EQ(q.face_circumcenters_outside_region, 0) << what;
-  EXPECT_EQ(q.negative_couplings, 0) << what;
-  EXPECT_EQ(q.isolated_boundary_nodes.value_or(-1), 0) << what;
 }
 
 /// What the mesh shows of the layers in region `grow` along its planar
@@ -173,19 +165,19 @@ Mesh mesh_deck(const std::string& name, const std::vector<std::string>& override
 TEST(LayeredDecks, PlanarNmosHasItsPrismStacksWithAndWithoutLayersAllSixZero) {
   BoundaryFirstLog log;
   const Mesh on = mesh_deck("nmos_layers.toml", {}, &log);
-  expect_all_six_zero(on, "layers on");
+  test::expect_all_six_zero(on, "layers on");
   expect_prism_stacks(on, {0.001, 0.0026, 0.00516, 0.009256, 0.0158096}, "planar");
   ASSERT_EQ(log.layers.size(), 1u);
   EXPECT_EQ(log.layers[0].achieved_min, 5);
   EXPECT_EQ(log.layers[0].triangles_stacked, log.layers[0].triangles);
-  expect_all_six_zero(mesh_deck("nmos_layers.toml", {"mesh.layers=false"}), "layers off");
+  test::expect_all_six_zero(mesh_deck("nmos_layers.toml", {"mesh.layers=false"}), "layers off");
 }
 
 TEST(LayeredDecks, SlopedIsolationNmosHasItsPrismStacksWithAndWithoutLayersAllSixZero) {
   const Mesh on = mesh_deck("nmos_sloped.toml", {"mesh.layers=true"});
-  expect_all_six_zero(on, "sloped, layers on");
+  test::expect_all_six_zero(on, "sloped, layers on");
   expect_prism_stacks(on, geometric_layers(0.001, 1.5, 5), "sloped", /*sheared_walls=*/true);
-  expect_all_six_zero(mesh_deck("nmos_sloped.toml", {}), "sloped, layers off");
+  test::expect_all_six_zero(mesh_deck("nmos_sloped.toml", {}), "sloped, layers off");
 }
 
 // The planar nMOS turned in the length–depth plane (decks/nmos_oblique.toml):
@@ -197,14 +189,14 @@ TEST(LayeredDecks, ObliqueSurfaceNmosThinFilmsAllSixZero) {
   for (const char* tilt : {"10", "45"})
     for (const char* tox : {"0.001", "0.002", "0.005"}) {
       const std::string what = std::string("tilt ") + tilt + ", tox " + tox;
-      expect_all_six_zero(
+      test::expect_all_six_zero(
           mesh_deck("nmos_oblique.toml",
                     {"mesh.layers=false", std::string("tilt=") + tilt, std::string("tox=") + tox}),
           what);
     }
   BoundaryFirstLog log;
   const Mesh on = mesh_deck("nmos_oblique.toml", {"tilt=45"}, &log);
-  expect_all_six_zero(on, "tilt 45, layers on");
+  test::expect_all_six_zero(on, "tilt 45, layers on");
   ASSERT_EQ(log.layers.size(), 1u);
   EXPECT_NEAR(log.layers[0].first_min_um, 0.001, 0.05 * 0.001);
   EXPECT_NEAR(log.layers[0].first_max_um, 0.001, 0.05 * 0.001);
@@ -226,14 +218,7 @@ TEST(LayeredDecks, PlanarNmosIdVgWithLayersMatchesTheTensorMeshWithinOnePercent)
       "\"D - 0.0026\",\"D - 0.00516\",\"D - 0.009256\",\"D - 0.0158096\",\"D - 0.0258096\","
       "\"D - 0.04\",\"D - 0.06\",\"D - 0.1\"]'");
   ASSERT_EQ(t.status, 0) << t.output;
-  const CurveTable x = read_curve_csv(tensor / "idvg.csv"),
-                   y = read_curve_csv(layered / "idvg.csv");
-  ASSERT_EQ(x.rows.size(), y.rows.size());
-  ASSERT_GE(x.rows.size(), 14u);
-  const size_t drain = 5;  // V(source), V(drain), V(gate), V(body), I(source), I(drain)
-  for (size_t k = 0; k < x.rows.size(); ++k)
-    EXPECT_NEAR(y.rows[k][drain] / x.rows[k][drain], 1.0, 0.01)
-        << "Vg " << x.rows[k][2] << " Vd " << x.rows[k][1];
+  test::expect_same_drain_currents(tensor, layered, 0.01, 14);
 }
 
 }  // namespace

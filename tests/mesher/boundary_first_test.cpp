@@ -13,6 +13,7 @@
 
 #include "mesher/mesher.hpp"
 #include "tests/common/devices.hpp"
+#include "tests/common/mesh_checks.hpp"
 #include "tests/common/prisms.hpp"
 
 namespace tessera {
@@ -22,21 +23,6 @@ DeviceSpec with_materials(DeviceSpec d) {
   d.materials["Si"] = material_defaults("Si");
   d.materials["SiO2"] = material_defaults("SiO2");
   return d;
-}
-
-void expect_all_six_zero(const Mesh& mesh, const std::string& what) {
-  MeshFlags flags;
-  const MeshQuality q = verify_mesh(mesh, &flags);
-  if (q.violations() > 0)
-    for (const ViolationSite& v : make_mesh_report(mesh, q, &flags).violation_sites)
-      std::printf("  %s: %s in %s at (%.4f, %.4f, %.4f)\n", what.c_str(), v.check.c_str(),
-                  v.region.c_str(), v.centroid[0], v.centroid[1], v.centroid[2]);
-  EXPECT_EQ(q.missing_boundary_faces.value_or(-1), 0) << what;
-  EXPECT_EQ(q.non_delaunay_faces, 0) << what;
-  EXPECT_EQ(q.circumcenters_outside_region, 0) << what;
-  EXPECT_EQ(q.face_circumcenters_outside_region, 0) << what;
-  EXPECT_EQ(q.negative_couplings, 0) << what;
-  EXPECT_EQ(q.isolated_boundary_nodes.value_or(-1), 0) << what;
 }
 
 double region_volume(const Mesh& mesh, int region) {
@@ -65,7 +51,7 @@ TEST(BoundaryFirst, BoxBarIsWellFitted) {
   CellOptions o;
   o.max_size = {0.1, 0.25, 0.25};
   const Mesh mesh = build_boundary_first_mesh(d, o);
-  expect_all_six_zero(mesh, "bar");
+  test::expect_all_six_zero(mesh, "bar");
   EXPECT_NEAR(region_volume(mesh, 0), 0.5, 1e-12);
 }
 
@@ -79,7 +65,7 @@ TEST(BoundaryFirst, ThinOxideFilmOnSiliconIsWellFitted) {
   o.max_size = {0.1, 0.1, 0.1};
   o.refine.push_back({test::box({0.1, 0, 0.15}, {0.3, 0.3, 0.2}), {0.01, 0.02, 0.01}});
   const Mesh mesh = build_boundary_first_mesh(d, o);
-  expect_all_six_zero(mesh, "film");
+  test::expect_all_six_zero(mesh, "film");
   EXPECT_NEAR(region_volume(mesh, 1), 0.4 * 0.3 * 0.005, 1e-12);
 }
 
@@ -145,7 +131,7 @@ TEST(BoundaryFirst, SixtyRandomBoxStructuresAreWellFitted) {
     RandomStructure s = random_structure(seed, /*sloped=*/false);
     const Mesh mesh = build_boundary_first_mesh(s.device, s.options);
     const std::string what = "seed " + std::to_string(seed);
-    expect_all_six_zero(mesh, what);
+    test::expect_all_six_zero(mesh, what);
     for (int r = 0; r < 3; ++r)
       EXPECT_NEAR(region_volume(mesh, r), s.expected_volume[r], 1e-9) << what << " region " << r;
     total_nodes += static_cast<long>(mesh.points.size());
@@ -160,7 +146,7 @@ TEST(BoundaryFirst, FiftyRandomSlopedStructuresAreWellFitted) {
     RandomStructure s = random_structure(seed, /*sloped=*/true);
     const Mesh mesh = build_boundary_first_mesh(s.device, s.options);
     const std::string what = "sloped seed " + std::to_string(seed);
-    expect_all_six_zero(mesh, what);
+    test::expect_all_six_zero(mesh, what);
     for (int r = 0; r < 3; ++r)
       EXPECT_NEAR(region_volume(mesh, r), s.expected_volume[r], 1e-9) << what << " region " << r;
   }

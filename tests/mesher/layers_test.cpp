@@ -13,26 +13,11 @@
 
 #include "mesher/mesher.hpp"
 #include "tests/common/devices.hpp"
+#include "tests/common/mesh_checks.hpp"
 #include "tests/common/prisms.hpp"
 
 namespace tessera {
 namespace {
-
-DeviceSpec with_materials(DeviceSpec d) {
-  d.materials["Si"] = material_defaults("Si");
-  d.materials["SiO2"] = material_defaults("SiO2");
-  return d;
-}
-
-void expect_all_six_zero(const Mesh& mesh, const std::string& what) {
-  const MeshQuality q = verify_mesh(mesh);
-  EXPECT_EQ(q.missing_boundary_faces.value_or(-1), 0) << what;
-  EXPECT_EQ(q.non_delaunay_faces, 0) << what;
-  EXPECT_EQ(q.circumcenters_outside_region, 0) << what;
-  EXPECT_EQ(q.face_circumcenters_outside_region, 0) << what;
-  EXPECT_EQ(q.negative_couplings, 0) << what;
-  EXPECT_EQ(q.isolated_boundary_nodes.value_or(-1), 0) << what;
-}
 
 CellOptions layered(std::vector<double> distances) {
   CellOptions o;
@@ -43,7 +28,7 @@ CellOptions layered(std::vector<double> distances) {
 }
 
 /// Each layered node lies at its layer's distance (5%) from the nearest of
-/// the given layered planes (axis, coordinate), measured inside `inside`.
+/// the given layered planes (axis, coordinate).
 void expect_layer_distances(const Mesh& mesh, const std::vector<std::pair<int, double>>& planes,
                             const std::vector<double>& d, const std::string& what) {
   ASSERT_EQ(mesh.node_layer.size(), mesh.points.size()) << what;
@@ -66,54 +51,54 @@ void print_stacks(const LayerReport& r, const std::string& what) {
               r.requested);
 }
 
-TEST(Layers, FinWithLayersOnTopAndSidesIsWellFitted) {
-  // One silicon region: a base (z < 0.1) with a fin (y in [0.2, 0.3], up to
-  // z = 0.3) along x, in oxide: 10 nm over the fin, filling beside it.
-  DeviceSpec d = with_materials({});
-  d.regions.push_back(test::box_region("oxide", "SiO2", 0, {0, 0.5}, {0.1, 0.31}, {0, 0.4}));
-  d.regions.push_back(test::prism_region(
-      "silicon", "Si", 0,
-      {{0, 0}, {0.5, 0}, {0.5, 0.1}, {0.3, 0.1}, {0.3, 0.3}, {0.2, 0.3}, {0.2, 0.1}, {0, 0.1}}, 0,
-      0.4, /*priority=*/1));
-  CellOptions o = layered({0.001, 0.0025, 0.00475});
+/// Meshes `d` with layers 1, 2.5 and 4.75 nm into Si along every Si/SiO2
+/// face; all six checks zero, every layered node at its distance from the
+/// nearest of `planes` (the layered faces), the stacks' counts printed.
+void expect_layered_by_material(const DeviceSpec& d,
+                                const std::vector<std::pair<int, double>>& planes,
+                                const std::string& what) {
+  const std::vector<double> distances{0.001, 0.0025, 0.00475};
+  CellOptions o = layered(distances);
   o.layers[0].between = {"Si", "SiO2"};
   o.layers[0].side = "Si";
   BoundaryFirstLog log;
   const Mesh mesh = build_boundary_first_mesh(d, o, &log);
-  expect_all_six_zero(mesh, "fin");
+  test::expect_all_six_zero(mesh, what);
   ASSERT_EQ(log.layers.size(), 1u);
-  print_stacks(log.layers[0], "fin");
+  print_stacks(log.layers[0], what);
   EXPECT_EQ(log.layers[0].achieved_max, 3);
+  expect_layer_distances(mesh, planes, distances, what);
+}
+
+TEST(Layers, FinWithLayersOnTopAndSidesIsWellFitted) {
+  // One silicon region: a base (z < 0.1) with a fin (y in [0.2, 0.3], up to
+  // z = 0.3) along x, in oxide: 10 nm over the fin, filling beside it.
+  const DeviceSpec d = test::device_of(
+      {test::box_region("oxide", "SiO2", 0, {0, 0.5}, {0.1, 0.31}, {0, 0.4}),
+       test::prism_region(
+           "silicon", "Si", 0,
+           {{0, 0}, {0.5, 0}, {0.5, 0.1}, {0.3, 0.1}, {0.3, 0.3}, {0.2, 0.3}, {0.2, 0.1}, {0, 0.1}},
+           0, 0.4, /*priority=*/1)});
   // Top z = 0.3, sides y = 0.2 and 0.3; the base's top z = 0.1 beside the fin.
-  expect_layer_distances(mesh, {{2, 0.3}, {1, 0.2}, {1, 0.3}, {2, 0.1}}, {0.001, 0.0025, 0.00475},
-                         "fin");
+  expect_layered_by_material(d, {{2, 0.3}, {1, 0.2}, {1, 0.3}, {2, 0.1}}, "fin");
 }
 
 TEST(Layers, ConcaveStepUnderOxideIsWellFitted) {
   // One silicon region with a step along y (z = 0.3 for x < 0.2, z = 0.2
   // beyond) under an oxide that fills the step: the edge x = 0.2, z = 0.2
   // is concave for the silicon, and the layers of its two faces fan out.
-  DeviceSpec d = with_materials({});
-  d.regions.push_back(test::box_region("oxide", "SiO2", 1, {0, 0.4}, {0.2, 0.35}, {0, 0.3}));
-  d.regions.push_back(test::prism_region(
-      "silicon", "Si", 1, {{0, 0}, {0.4, 0}, {0.4, 0.2}, {0.2, 0.2}, {0.2, 0.3}, {0, 0.3}}, 0, 0.3,
-      /*priority=*/1));
-  CellOptions o = layered({0.001, 0.0025, 0.00475});
-  o.layers[0].between = {"Si", "SiO2"};
-  o.layers[0].side = "Si";
-  BoundaryFirstLog log;
-  const Mesh mesh = build_boundary_first_mesh(d, o, &log);
-  expect_all_six_zero(mesh, "step");
-  ASSERT_EQ(log.layers.size(), 1u);
-  print_stacks(log.layers[0], "step");
-  EXPECT_EQ(log.layers[0].achieved_max, 3);
-  expect_layer_distances(mesh, {{2, 0.3}, {0, 0.2}, {2, 0.2}}, {0.001, 0.0025, 0.00475}, "step");
+  const DeviceSpec d = test::device_of(
+      {test::box_region("oxide", "SiO2", 1, {0, 0.4}, {0.2, 0.35}, {0, 0.3}),
+       test::prism_region("silicon", "Si", 1,
+                          {{0, 0}, {0.4, 0}, {0.4, 0.2}, {0.2, 0.2}, {0.2, 0.3}, {0, 0.3}}, 0, 0.3,
+                          /*priority=*/1)});
+  expect_layered_by_material(d, {{2, 0.3}, {0, 0.2}, {2, 0.2}}, "step");
 }
 
 TEST(Layers, UnknownSideOrInterfaceIsAnError) {
-  DeviceSpec d = with_materials({});
-  d.regions.push_back({"silicon", "Si", test::box({0, 0, 0}, {0.2, 0.2, 0.2})});
-  d.regions.push_back({"oxide", "SiO2", test::box({0, 0, 0.2}, {0.2, 0.2, 0.21})});
+  const DeviceSpec d =
+      test::device_of({{"silicon", "Si", test::box({0, 0, 0}, {0.2, 0.2, 0.2})},
+                       {"oxide", "SiO2", test::box({0, 0, 0.2}, {0.2, 0.2, 0.21})}});
   CellOptions o = layered({0.001});
   o.layers[0].between = {"silicon", "nitride"};
   EXPECT_THROW(build_boundary_first_mesh(d, o), MeshError);
