@@ -43,10 +43,18 @@ MeshedDevice mesh_device(const Deck& deck) {
     out.mesh = read_deck_mesh(deck.device, deck.mesh);
   else
     out.mesh = build_tensor_mesh(deck.device, deck.mesh);
-  const double t_mesh = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  const MeshQuality quality = verify_mesh(out.mesh, &out.flags);
-  const double t_verify = seconds_since(t0);
+  double t_mesh = seconds_since(t0), t_verify = 0;
+  MeshQuality quality;
+  if (log.quality) {  // the boundary-first mesher verified its own mesh
+    quality = *log.quality;
+    out.flags = std::move(log.flags);
+    t_verify = log.timings["self_check"];
+    t_mesh -= t_verify;
+  } else {
+    t0 = std::chrono::steady_clock::now();
+    quality = verify_mesh(out.mesh, &out.flags);
+    t_verify = seconds_since(t0);
+  }
   out.report = make_mesh_report(out.mesh, quality, &out.flags);
   out.report.timings_s = log.timings;
   if (deck.mesh.type == MeshType::boundary_first) {

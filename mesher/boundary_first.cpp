@@ -9,10 +9,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "mesher/detail/boundary_triangulation.hpp"
 #include "mesher/detail/cells.hpp"
+#include "mesher/detail/centre_repair.hpp"
 #include "mesher/detail/delaunay_3.hpp"
 #include "mesher/detail/forbidden_region.hpp"
 #include "mesher/detail/layers.hpp"
@@ -30,7 +32,8 @@ class StageClock {
   explicit StageClock(MeshTimings* timings) : timings_(timings) {}
   void lap(const std::string& stage) {
     const auto now = std::chrono::steady_clock::now();
-    if (timings_) (*timings_)[stage] = std::chrono::duration<double>(now - last_).count();
+    // Stages that run once per repair round add up.
+    if (timings_) (*timings_)[stage] += std::chrono::duration<double>(now - last_).count();
     last_ = now;
   }
 
@@ -223,29 +226,25 @@ void put_on_lattice(Plc& plc, double q) {
   }
 }
 
-}  // namespace
-
-Mesh build_boundary_first_mesh(const DeviceSpec& spec, const CellOptions& cell_options,
-                               BoundaryFirstLog* log) {
-  spec.validate();
-  const double quantum = vec::coordinate_quantum(spec.bounds());
-  const DeviceSpec device = on_lattice(spec, quantum);
-  const CellOptions options = on_lattice(cell_options, quantum);
-  StageClock clock(log ? &log->timings : nullptr);
+/// What the stages after the cells make of one boundary triangulation.
+struct Attempt {
   Mesh mesh;
-  mesh.plc = build_plc(device);
-  put_on_lattice(*mesh.plc, quantum);
-  clock.lap("plc");
-  const detail::CellTree cells(device, options, root_lines(device, options));
-  clock.lap("cells");
-  const std::vector<detail::LayeredInterface> layers =
-      detail::resolve_layers(device, *mesh.plc, options.layers);
-  std::vector<bool> semiconductor;
-  for (size_t r = 0; r < device.regions.size(); ++r)
-    semiconductor.push_back(device.material_of(static_cast<int>(r)).kind ==
-                            MaterialKind::semiconductor);
-  const detail::BoundaryTriangulation boundary =
-      detail::triangulate_boundary(*mesh.plc, cells, options, layers, semiconductor);
+  detail::BoundaryTriangulation boundary;
+  MeshQuality quality;
+  MeshFlags flags;
+  long violations() const { return quality.violations(); }
+};
+
+/// Boundary triangulation (with the points verification asked for), the
+/// forbidden region, interior points, Delaunay and labelling.
+Attempt mesh_from_boundary(const DeviceSpec& device, const Plc& plc, const detail::CellTree& cells,
+                           const CellOptions& options,
+                           const std::vector<detail::LayeredInterface>& layers,
+                           const std::vector<bool>& semiconductor,
+                           const std::vector<detail::PolygonPoint>& requested, StageClock& clock) {
+  Attempt a;
+  const detail::BoundaryTriangulation& boundary = a.boundary =
+      detail::triangulate_boundary(plc, cells, options, layers, semiconductor, requested);
   clock.lap("boundary_triangulation");
   std::vector<detail::LayeredInterface> layered = layers;
   layered.insert(layered.end(), boundary.films.begin(), boundary.films.end());
@@ -264,12 +263,14 @@ Mesh build_boundary_first_mesh(const DeviceSpec& spec, const CellOptions& cell_o
                  boundary.gabriel_splits, boundary.interior_points_dropped, boundary.repair_points,
                  boundary.repair_unresolved, boundary.layer_points.size(),
                  boundary.layer_points_on_boundary, interior.size());
+  Mesh& mesh = a.mesh;
+  mesh.plc = plc;
   mesh.points = boundary.points;
   mesh.points.insert(mesh.points.end(), boundary.layer_points.begin(), boundary.layer_points.end());
   mesh.points.insert(mesh.points.end(), interior.begin(), interior.end());
   mesh.node_layer = node_layers(mesh.points, boundary, layers.size());
   const std::vector<Tet> tets = detail::delaunay_tetrahedra(
-      mesh.points, tie_weights(device, *mesh.plc, boundary, mesh.points.size()));
+      mesh.points, tie_weights(device, plc, boundary, mesh.points.size()));
   clock.lap("delaunay");
   std::vector<int> triangle_plane;
   for (int p : boundary.triangle_polygon) triangle_plane.push_back(boundary.polygon_plane[p]);
@@ -280,12 +281,59 @@ Mesh build_boundary_first_mesh(const DeviceSpec& spec, const CellOptions& cell_o
   for (const Region& r : device.regions) mesh.regions.push_back({r.name, r.material});
   assign_contacts(device, mesh);
   clock.lap("labelling");
-  if (log) {
-    log->layers = layer_reports(layers, boundary);
-    log->repair_points = boundary.repair_points;
-    log->repair_unresolved = boundary.repair_unresolved;
+  a.quality = verify_mesh(mesh, &a.flags);
+  clock.lap("self_check");
+  return a;
+}
+
+/// Rounds of verification-driven repair (centre_repair.hpp) at most; the
+/// attempt with the fewest violations is kept, so a round never makes the
+/// mesh worse.
+constexpr int kCentreRepairRounds = 6;
+
+}  // namespace
+
+Mesh build_boundary_first_mesh(const DeviceSpec& spec, const CellOptions& cell_options,
+                               BoundaryFirstLog* log) {
+  spec.validate();
+  const double quantum = vec::coordinate_quantum(spec.bounds());
+  const DeviceSpec device = on_lattice(spec, quantum);
+  const CellOptions options = on_lattice(cell_options, quantum);
+  StageClock clock(log ? &log->timings : nullptr);
+  Plc plc = build_plc(device);
+  put_on_lattice(plc, quantum);
+  clock.lap("plc");
+  const detail::CellTree cells(device, options, root_lines(device, options));
+  clock.lap("cells");
+  const std::vector<detail::LayeredInterface> layers =
+      detail::resolve_layers(device, plc, options.layers);
+  std::vector<bool> semiconductor;
+  for (size_t r = 0; r < device.regions.size(); ++r)
+    semiconductor.push_back(device.material_of(static_cast<int>(r)).kind ==
+                            MaterialKind::semiconductor);
+  std::vector<detail::PolygonPoint> requested;
+  std::optional<Attempt> best;
+  for (int round = 0; round < kCentreRepairRounds; ++round) {
+    Attempt a =
+        mesh_from_boundary(device, plc, cells, options, layers, semiconductor, requested, clock);
+    const std::vector<detail::PolygonPoint> more =
+        a.violations() > 0 ? detail::centre_repair_points(a.mesh, a.boundary)
+                         : std::vector<detail::PolygonPoint>{};
+    if (std::getenv("TESSERA_MESH_DEBUG"))
+      std::fprintf(stderr, "centre repair round %d: %ld violations, %zu points asked for\n", round,
+                   a.violations(), more.size());
+    if (!best || a.violations() < best->violations()) best = std::move(a);
+    if (more.empty()) break;
+    requested.insert(requested.end(), more.begin(), more.end());
   }
-  return mesh;
+  if (log) {
+    log->layers = layer_reports(layers, best->boundary);
+    log->repair_points = best->boundary.repair_points;
+    log->repair_unresolved = best->boundary.repair_unresolved;
+    log->quality = best->quality;
+    log->flags = std::move(best->flags);
+  }
+  return std::move(best->mesh);
 }
 
 }  // namespace tessera

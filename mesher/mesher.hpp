@@ -150,6 +150,32 @@ std::vector<double> axis_lines(double lo, double hi, const std::vector<double>& 
 /// diagonal; regions, contacts and the PLC labelled. Throws MeshError.
 Mesh build_tensor_mesh(const DeviceSpec& device, const MesherOptions& options);
 
+// ---- quality: what verify_mesh (below) measures -------------------------
+
+/// The six guarantees of DESIGN.md plus shape statistics. A check that needs
+/// the PLC is std::nullopt ("n/a") for a foreign mesh.
+struct MeshQuality {
+  std::optional<long> missing_boundary_faces;
+  long non_delaunay_faces = 0;
+  long circumcenters_outside_region = 0;
+  long face_circumcenters_outside_region = 0;
+  long negative_couplings = 0;
+  std::optional<long> isolated_boundary_nodes;
+  double min_dihedral_deg = 0;
+  double max_radius_edge_ratio = 0;
+  long violations() const;
+};
+
+/// Per-tetrahedron flags, for the VTU a user opens in ParaView.
+struct MeshFlags {
+  std::vector<unsigned char> non_delaunay;
+  std::vector<unsigned char> circumcenter_outside;
+  std::vector<unsigned char> face_circumcenter_outside;
+  std::vector<unsigned char> negative_coupling;
+  std::vector<double> radius_edge_ratio;
+  std::vector<double> min_dihedral_deg;
+};
+
 // ---- boundary-first mesher ---------------------------------------------
 
 /// The PLC of the device's regions (boxes and prisms, overlaps resolved by
@@ -180,6 +206,10 @@ struct BoundaryFirstLog {
   std::vector<LayerReport> layers;
   long repair_points = 0;      ///< boundary points added by repair
   long repair_unresolved = 0;  ///< encroached triangles left, too small to refine
+  /// The mesher verifies what it makes (its repair acts on what
+  /// verification finds): the returned mesh's verify_mesh, with flags.
+  std::optional<MeshQuality> quality;
+  MeshFlags flags;
 };
 
 /// Meshes the device by the boundary-first method. Throws MeshError.
@@ -216,30 +246,6 @@ double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 VoronoiPieces voronoi_pieces(const std::array<Vec3, 4>& v);
 
 // ---- verification --------------------------------------------------------
-
-/// The six guarantees of DESIGN.md plus shape statistics. A check that needs
-/// the PLC is std::nullopt ("n/a") for a foreign mesh.
-struct MeshQuality {
-  std::optional<long> missing_boundary_faces;
-  long non_delaunay_faces = 0;
-  long circumcenters_outside_region = 0;
-  long face_circumcenters_outside_region = 0;
-  long negative_couplings = 0;
-  std::optional<long> isolated_boundary_nodes;
-  double min_dihedral_deg = 0;
-  double max_radius_edge_ratio = 0;
-  long violations() const;
-};
-
-/// Per-tetrahedron flags, for the VTU a user opens in ParaView.
-struct MeshFlags {
-  std::vector<unsigned char> non_delaunay;
-  std::vector<unsigned char> circumcenter_outside;
-  std::vector<unsigned char> face_circumcenter_outside;
-  std::vector<unsigned char> negative_coupling;
-  std::vector<double> radius_edge_ratio;
-  std::vector<double> min_dihedral_deg;
-};
 
 struct RegionStats {
   std::string name;

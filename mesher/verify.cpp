@@ -103,6 +103,23 @@ long count_circumcenters_outside(const Mesh& mesh, MeshFlags* flags) {
   return count;
 }
 
+std::vector<CentreOutside> centres_outside(const Mesh& mesh) {
+  const PointLocator locator(mesh);
+  std::vector<CentreOutside> out;
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    const auto p = tet_points(mesh, mesh.tets[t]);
+    const int tet = static_cast<int>(t);
+    if (const Vec3 c = circumcenter(p[0], p[1], p[2], p[3]); !in_own_region(mesh, locator, tet, c))
+      out.push_back({tet, 0.25 * (p[0] + p[1] + p[2] + p[3]), c});
+    for (const auto& f : kTetFaces) {
+      const Vec3 c = circumcenter(p[f[0]], p[f[1]], p[f[2]]);
+      if (!in_own_region(mesh, locator, tet, c))
+        out.push_back({tet, (1.0 / 3) * (p[f[0]] + p[f[1]] + p[f[2]]), c});
+    }
+  }
+  return out;
+}
+
 long count_face_circumcenters_outside(const Mesh& mesh, MeshFlags* flags) {
   const PointLocator locator(mesh);
   long count = 0;

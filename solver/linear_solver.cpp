@@ -106,7 +106,7 @@ struct LinearSolver::Impl {
     PC pc;
     check(KSPGetPC(ksp, &pc), "KSPGetPC");
     check(PCSetType(pc, PCLU), "PCSetType");
-    check(PCFactorSetMatSolverType(pc, MATSOLVERUMFPACK), "PCFactorSetMatSolverType");
+    check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), "PCFactorSetMatSolverType");
     // The deck's petsc_options and PETSC_OPTIONS override the defaults.
     check(KSPSetFromOptions(ksp), "KSPSetFromOptions");
   }

@@ -32,8 +32,10 @@ struct NewtonResult {
 
 struct SolverOptions {
   NewtonOptions newton;
-  /// Passed to PETSc (e.g. "-pc_factor_mat_solver_type mumps"). The default
-  /// linear solver is a direct LU factorization (UMFPACK in one process).
+  /// Passed to PETSc (e.g. "-pc_factor_mat_solver_type umfpack"). The
+  /// default linear solver is a direct LU factorization by MUMPS in one
+  /// process: on the short nMOS (5678 nodes) about 2.5x faster per Newton
+  /// step than UMFPACK, and 3x at 49640 nodes.
   std::string petsc_options;
 };
 

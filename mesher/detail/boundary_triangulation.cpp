@@ -46,8 +46,10 @@ struct PolygonWork {
 class Triangulator {
  public:
   Triangulator(const Plc& plc, const CellTree& cells, const CellOptions& options,
-               const std::vector<LayeredInterface>& layers, std::vector<bool> semiconductor)
+               const std::vector<LayeredInterface>& layers, std::vector<bool> semiconductor,
+               const std::vector<PolygonPoint>& requested)
       : plc_(plc),
+        requested_(requested),
         cells_(cells),
         options_(options),
         layers_(layers),
@@ -68,6 +70,7 @@ class Triangulator {
                                              options_.edge_clearance, *lines_,
                                              lines_->of_polygon(static_cast<int>(p))))
           work_[p].interior.push_back(quantized(x, cells_.quantum()));
+    add_requested();
     make_conforming();
     add_layers();
     emit();
@@ -438,6 +441,24 @@ class Triangulator {
     return changed;
   }
 
+  /// The points verification asked for, placed as repair places a
+  /// triangle's circumcentre.
+  void add_requested() {
+    std::map<int, std::set<int>> splits;
+    for (const PolygonPoint& r : requested_) {
+      if (follower_[r.polygon]) continue;
+      PolygonWork& w = work_[r.polygon];
+      if (const auto segment = encroached_segment(w, r.point)) {
+        splits[segment->first].insert(segment->second);
+      } else {
+        w.interior.push_back(quantized(r.point, cells_.quantum()));
+        w.dirty = true;
+        ++result_.repair_points;
+      }
+    }
+    apply_splits(splits, result_.repair_points);
+  }
+
   /// A subsegment of the polygon (edge, chain position) whose diametral
   /// circle holds p, if any.
   std::optional<std::pair<int, int>> encroached_segment(const PolygonWork& w, const Vec3& p) const {
@@ -582,6 +603,7 @@ class Triangulator {
   }
 
   const Plc& plc_;
+  const std::vector<PolygonPoint>& requested_;
   const CellTree& cells_;
   const CellOptions& options_;
   const std::vector<LayeredInterface>& layers_;
@@ -608,8 +630,9 @@ class Triangulator {
 BoundaryTriangulation triangulate_boundary(const Plc& plc, const CellTree& cells,
                                            const CellOptions& options,
                                            const std::vector<LayeredInterface>& layers,
-                                           const std::vector<bool>& semiconductor_region) {
-  return Triangulator(plc, cells, options, layers, semiconductor_region).run();
+                                           const std::vector<bool>& semiconductor_region,
+                                           const std::vector<PolygonPoint>& requested) {
+  return Triangulator(plc, cells, options, layers, semiconductor_region, requested).run();
 }
 
 }  // namespace tessera::detail

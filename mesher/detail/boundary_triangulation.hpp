@@ -38,6 +38,14 @@ struct BoundaryTriangulation {
   std::vector<LayeredInterface> films;
 };
 
+/// A point the mesh's own verification asks for (boundary_first.cpp): it
+/// joins its polygon's triangulation, or splits the polygon's subsegment
+/// whose diametral circle holds it. A film's follower takes none.
+struct PolygonPoint {
+  int polygon = -1;
+  Vec3 point{};
+};
+
 /// Thin oblique films are extruded from one face to the other
 /// (films.hpp). With layers, the stacks of the layered interfaces' edge vertices run
 /// down the neighbouring walls: those points join the walls' (or their
@@ -47,6 +55,7 @@ struct BoundaryTriangulation {
 BoundaryTriangulation triangulate_boundary(const Plc& plc, const CellTree& cells,
                                            const CellOptions& options,
                                            const std::vector<LayeredInterface>& layers,
-                                           const std::vector<bool>& semiconductor_region);
+                                           const std::vector<bool>& semiconductor_region,
+                                           const std::vector<PolygonPoint>& requested = {});
 
 }  // namespace tessera::detail

@@ -33,6 +33,15 @@ RegionCouplings region_couplings(const Mesh& mesh);
 long count_non_delaunay(const Mesh& mesh, const FaceTable& faces, MeshFlags* flags);
 long count_circumcenters_outside(const Mesh& mesh, MeshFlags* flags);
 long count_face_circumcenters_outside(const Mesh& mesh, MeshFlags* flags);
+/// A tetrahedron's circumcentre, or one of its faces', outside the
+/// tetrahedron's region: from the tetrahedron's or face's centroid to it.
+struct CentreOutside {
+  int tet = -1;
+  Vec3 from{};
+  Vec3 centre{};
+};
+std::vector<CentreOutside> centres_outside(const Mesh& mesh);
+
 long count_negative_couplings(const Mesh& mesh, const RegionCouplings& c, MeshFlags* flags);
 void shape_statistics(const Mesh& mesh, MeshQuality& q, MeshFlags* flags);
 

@@ -204,6 +204,21 @@ TEST(LayeredDecks, ObliqueSurfaceNmosThinFilmsAllSixZero) {
   std::printf("tilt 10, layers on: %ld violations\n", q.violations());
 }
 
+// At 30° an obtuse triangle of the isolation's drain end face, beside the
+// finer wall along the channel edge, has a wall point in the sphere of its
+// long edge: without repair 12 faces there have their circumcentre beyond
+// the end face. The mesher's own verification finds them and refines the
+// end-face triangles they lie across (centre_repair.hpp).
+TEST(LayeredDecks, ObliqueSurfaceAt30DegreesIsRepairedFromVerification) {
+  BoundaryFirstLog log;
+  const Mesh mesh =
+      mesh_deck("nmos_oblique.toml", {"mesh.layers=false", "tilt=30", "tox=0.001"}, &log);
+  test::expect_all_six_zero(mesh, "tilt 30, tox 0.001");
+  EXPECT_GT(log.repair_points, 0);
+  ASSERT_TRUE(log.quality.has_value());
+  EXPECT_EQ(log.quality->violations(), verify_mesh(mesh).violations());
+}
+
 // The tensor mesh with the layered deck's lines and the layer planes as z
 // lines: the same nodes in the silicon, so the two must agree closely.
 TEST(LayeredDecks, PlanarNmosIdVgWithLayersMatchesTheTensorMeshWithinOnePercent) {
