@@ -11,23 +11,79 @@ MobilityEvaluator::MobilityEvaluator(const DeviceModel& model)
                !model.gradient_start.empty()),
       high_field_(model.options.high_field == HighFieldMobility::canali),
       N_(model.mesh.n_nodes),
-      S_(static_cast<int>(model.semi_nodes.size())) {}
+      S_(static_cast<int>(model.semi_nodes.size())),
+      transverse_(model.options.surface_field == SurfaceField::transverse) {}
 
 void MobilityEvaluator::prepare(const std::vector<double>& x) {
   if (!surface_) return;
   e_normal_.assign(S_, 0.0);
   e_sign_.assign(S_, 0.0);
+  gradient_.assign(transverse_ ? S_ : 0, Vec3{0, 0, 0});
   for (int s = 0; s < S_; ++s) {
-    const Vec3& n = m_.surface_normal[s];
     const double psi_i = x[m_.semi_nodes[s]];
-    double g = 0;
-    for (int k = m_.gradient_start[s]; k < m_.gradient_start[s + 1]; ++k) {
-      const Vec3& c = m_.gradient_coeff[k];
-      g += (c[0] * n[0] + c[1] * n[1] + c[2] * n[2]) * (x[m_.gradient_node[k]] - psi_i);
+    Vec3 g{0, 0, 0};
+    for (int k = m_.gradient_start[s]; k < m_.gradient_start[s + 1]; ++k)
+      for (int a = 0; a < 3; ++a)
+        g[a] += m_.gradient_coeff[k][a] * (x[m_.gradient_node[k]] - psi_i);
+    if (transverse_) {
+      gradient_[s] = g;
+      continue;
     }
-    e_normal_[s] = std::abs(g);
-    e_sign_[s] = g >= 0 ? 1.0 : -1.0;
+    const Vec3& n = m_.surface_normal[s];
+    const double gn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+    e_normal_[s] = std::abs(gn);
+    e_sign_[s] = gn >= 0 ? 1.0 : -1.0;
   }
+}
+
+double MobilityEvaluator::surface_field(const DeviceModel::Edge& e,
+                                        std::vector<Sensitivity>& dE) const {
+  if (transverse_) return transverse_field(e, dE);
+  const int sa = m_.semi_index[e.a], sb = m_.semi_index[e.b];
+  // dE/dψ through each end node's gradient stencil (E = mean of the two).
+  for (int s : {sa, sb}) {
+    const Vec3& n = m_.surface_normal[s];
+    const double w = 0.5 * e_sign_[s];
+    double self = 0;
+    for (int k = m_.gradient_start[s]; k < m_.gradient_start[s + 1]; ++k) {
+      const Vec3& cf = m_.gradient_coeff[k];
+      const double dn = cf[0] * n[0] + cf[1] * n[1] + cf[2] * n[2];
+      dE.push_back({m_.gradient_node[k], w * dn});
+      self -= w * dn;
+    }
+    dE.push_back({m_.semi_nodes[s], self});
+  }
+  return 0.5 * (e_normal_[sa] + e_normal_[sb]);
+}
+
+/// |G - (G·t)t| with G the mean of the end nodes' gradients and t the
+/// edge's direction.
+double MobilityEvaluator::transverse_field(const DeviceModel::Edge& e,
+                                           std::vector<Sensitivity>& dE) const {
+  const int sa = m_.semi_index[e.a], sb = m_.semi_index[e.b];
+  const Vec3 &pa = m_.mesh.points[e.a], &pb = m_.mesh.points[e.b];
+  Vec3 t{pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]}, g{}, across{};
+  const double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+  for (int a = 0; a < 3; ++a) {
+    t[a] /= len;
+    g[a] = 0.5 * (gradient_[sa][a] + gradient_[sb][a]);
+  }
+  const double along = g[0] * t[0] + g[1] * t[1] + g[2] * t[2];
+  for (int a = 0; a < 3; ++a) across[a] = g[a] - along * t[a];
+  const double E = std::sqrt(across[0] * across[0] + across[1] * across[1] + across[2] * across[2]);
+  if (E == 0) return 0;
+  // dE/dG = across / E (the projection is symmetric); G is linear in ψ.
+  for (int s : {sa, sb}) {
+    double self = 0;
+    for (int k = m_.gradient_start[s]; k < m_.gradient_start[s + 1]; ++k) {
+      const Vec3& cf = m_.gradient_coeff[k];
+      const double d = 0.5 * (cf[0] * across[0] + cf[1] * across[1] + cf[2] * across[2]) / E;
+      dE.push_back({m_.gradient_node[k], d});
+      self -= d;
+    }
+    dE.push_back({m_.semi_nodes[s], self});
+  }
+  return E;
 }
 
 void MobilityEvaluator::edge(const std::vector<double>& x, size_t index, bool electrons,
@@ -42,8 +98,8 @@ void MobilityEvaluator::edge(const std::vector<double>& x, size_t index, bool el
 void MobilityEvaluator::add_surface(const DeviceModel::Edge& e, bool electrons,
                                     CarrierMobility& out) const {
   const LombardiParams& L = electrons ? e.material->electrons.lombardi : e.material->holes.lombardi;
-  const int sa = m_.semi_index[e.a], sb = m_.semi_index[e.b];
-  const double E = 0.5 * (e_normal_[sa] + e_normal_[sb]);
+  std::vector<Sensitivity> dE;
+  const double E = surface_field(e, dE);
   // 1/mu_ac = E / (B + c E^(2/3)), 1/mu_sr = E^2 / delta: both smooth at E = 0.
   const double c = L.C * std::pow(std::max(e.total_doping, 1.0), L.lambda) / m_.temperature;
   const double e23 = std::cbrt(E * E);
@@ -54,19 +110,7 @@ void MobilityEvaluator::add_surface(const DeviceModel::Edge& e, bool electrons,
   const double mu = 1.0 / inv;
   const double dmu_dE = -mu * mu * (dinv_ac + dinv_sr);
   out.mu = mu;
-  // dE/dψ through each end node's gradient stencil (E = mean of the two).
-  for (int s : {sa, sb}) {
-    const Vec3& n = m_.surface_normal[s];
-    const double w = 0.5 * e_sign_[s] * dmu_dE;
-    double self = 0;
-    for (int k = m_.gradient_start[s]; k < m_.gradient_start[s + 1]; ++k) {
-      const Vec3& cf = m_.gradient_coeff[k];
-      const double dn = cf[0] * n[0] + cf[1] * n[1] + cf[2] * n[2];
-      out.d.push_back({m_.gradient_node[k], w * dn});
-      self -= w * dn;
-    }
-    out.d.push_back({m_.semi_nodes[s], self});
-  }
+  for (const Sensitivity& d : dE) out.d.push_back({d.unknown, dmu_dE * d.d});
 }
 
 void MobilityEvaluator::add_high_field(const std::vector<double>& x, const DeviceModel::Edge& e,

@@ -20,6 +20,12 @@ namespace tessera {
 enum class MobilityModel { constant, masetti, caughey_thomas };
 
 enum class SurfaceMobility { none, lombardi };
+/// Which field degrades surface mobility: the field's component across the
+/// edge (transverse to the current), or along the normal of the nearest
+/// semiconductor/insulator interface. At a channel's edge against trench
+/// oxide the nodes lie on the sidewall, whose normal misses the gate's
+/// field; the transverse component does not (docs/deck.md).
+enum class SurfaceField { interface_normal, transverse };
 enum class HighFieldMobility { none, canali };
 /// What drives velocity saturation: the field along the edge (the current
 /// direction in a box method) or the quasi-Fermi-potential gradient.
@@ -31,6 +37,7 @@ enum class DrivingForce { field, quasi_fermi };
 struct PhysicsOptions {
   MobilityModel mobility = MobilityModel::masetti;
   SurfaceMobility surface_mobility = SurfaceMobility::none;
+  SurfaceField surface_field = SurfaceField::transverse;
   HighFieldMobility high_field = HighFieldMobility::none;
   DrivingForce driving_force = DrivingForce::field;
   bool srh = true;

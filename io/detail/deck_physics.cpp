@@ -18,6 +18,8 @@ const Words<MobilityModel> kMobilityModels{{"constant", MobilityModel::constant}
                                            {"caughey_thomas", MobilityModel::caughey_thomas}};
 const Words<SurfaceMobility> kSurfaceMobilities{{"none", SurfaceMobility::none},
                                                 {"lombardi", SurfaceMobility::lombardi}};
+const Words<SurfaceField> kSurfaceFields{{"interface_normal", SurfaceField::interface_normal},
+                                         {"transverse", SurfaceField::transverse}};
 const Words<HighFieldMobility> kHighFieldModels{{"none", HighFieldMobility::none},
                                                 {"canali", HighFieldMobility::canali}};
 const Words<DrivingForce> kDrivingForces{{"field", DrivingForce::field},
@@ -72,6 +74,7 @@ PhysicsOptions read_physics(TableReader& root) {
   TableReader physics(root.values(), *table, root.child_name("physics"));
   choice_into(physics, "mobility", kMobilityModels, options.mobility);
   choice_into(physics, "surface_mobility", kSurfaceMobilities, options.surface_mobility);
+  choice_into(physics, "surface_field", kSurfaceFields, options.surface_field);
   choice_into(physics, "high_field", kHighFieldModels, options.high_field);
   choice_into(physics, "driving_force", kDrivingForces, options.driving_force);
   read_recombination(physics, options);

@@ -31,6 +31,10 @@ class MobilityEvaluator {
 
  private:
   void add_surface(const DeviceModel::Edge& e, bool electrons, CarrierMobility& out) const;
+  /// E⊥ of an edge (V/cm), and dE⊥/dψ through the end nodes' stencils
+  /// (unscaled sensitivities, to be multiplied by dμ/dE⊥).
+  double surface_field(const DeviceModel::Edge& e, std::vector<Sensitivity>& dE) const;
+  double transverse_field(const DeviceModel::Edge& e, std::vector<Sensitivity>& dE) const;
   void add_high_field(const std::vector<double>& x, const DeviceModel::Edge& e, bool electrons,
                       CarrierMobility& out) const;
   int n_of(int slot) const { return N_ + slot; }
@@ -41,6 +45,8 @@ class MobilityEvaluator {
   int N_, S_;
   std::vector<double> e_normal_;  ///< |E·n̂| per slot, V/cm
   std::vector<double> e_sign_;    ///< sign of E·n̂ per slot
+  bool transverse_ = false;
+  std::vector<Vec3> gradient_;  ///< ∇ψ per slot, V/cm (transverse field only)
 };
 
 }  // namespace tessera::detail

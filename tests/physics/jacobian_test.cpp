@@ -73,25 +73,27 @@ TEST(Jacobian, DriftDiffusionMatchesFiniteDifferences) {
 }
 
 // Every state-dependent model at once on a MOS structure: Lombardi surface
-// mobility, Canali saturation (both driving forces), Auger, doping-
+// mobility (both surface fields), Canali saturation (both driving forces), Auger, doping-
 // dependent SRH, band-gap narrowing, a gate and a fixed oxide charge.
 TEST(Jacobian, MosWithAllModelsMatchesFiniteDifferences) {
-  for (DrivingForce force : {DrivingForce::field, DrivingForce::quasi_fermi}) {
-    const DeviceSpec device = test::small_nmos();
-    const Mesh mesh = build_tensor_mesh(device, test::uniform_options(0.125, 0.25, 0.1));
-    const BoxMesh box = build_box_mesh(mesh);
-    PhysicsOptions options;
-    options.surface_mobility = SurfaceMobility::lombardi;
-    options.high_field = HighFieldMobility::canali;
-    options.driving_force = force;
-    options.auger = true;
-    options.srh_doping_dependent = true;
-    options.bandgap_narrowing = true;
-    DeviceModel model(device, box, options);
-    model.contact_voltage = {0.0, 0.5, -0.2, 1.0};
-    ASSERT_FALSE(model.gradient_start.empty());
-    expect_jacobian_matches(*make_drift_diffusion(model), test_state(model));
-  }
+  for (SurfaceField field : {SurfaceField::interface_normal, SurfaceField::transverse})
+    for (DrivingForce force : {DrivingForce::field, DrivingForce::quasi_fermi}) {
+      const DeviceSpec device = test::small_nmos();
+      const Mesh mesh = build_tensor_mesh(device, test::uniform_options(0.125, 0.25, 0.1));
+      const BoxMesh box = build_box_mesh(mesh);
+      PhysicsOptions options;
+      options.surface_mobility = SurfaceMobility::lombardi;
+      options.surface_field = field;
+      options.high_field = HighFieldMobility::canali;
+      options.driving_force = force;
+      options.auger = true;
+      options.srh_doping_dependent = true;
+      options.bandgap_narrowing = true;
+      DeviceModel model(device, box, options);
+      model.contact_voltage = {0.0, 0.5, -0.2, 1.0};
+      ASSERT_FALSE(model.gradient_start.empty());
+      expect_jacobian_matches(*make_drift_diffusion(model), test_state(model));
+    }
 }
 
 TEST(Jacobian, EquilibriumPoissonMatchesFiniteDifferences) {
