@@ -90,50 +90,56 @@ bool in_own_region(const Mesh& mesh, const PointLocator& locator, int t, const V
 
 }  // namespace
 
-long count_circumcenters_outside(const Mesh& mesh, MeshFlags* flags) {
+namespace {
+
+/// Calls found(t, from, centre) for each circumcentre of tetrahedron t (its
+/// own when `own`, its faces' when `faces`) that lies outside t's region;
+/// `from` is the tetrahedron's or the face's centroid.
+template <class Found>
+void walk_centres_outside(const Mesh& mesh, bool own, bool faces, Found found) {
   const PointLocator locator(mesh);
-  long count = 0;
   for (size_t t = 0; t < mesh.tets.size(); ++t) {
     const auto p = tet_points(mesh, mesh.tets[t]);
-    if (!in_own_region(mesh, locator, static_cast<int>(t), circumcenter(p[0], p[1], p[2], p[3]))) {
-      ++count;
-      if (flags) flags->circumcenter_outside[t] = 1;
+    const int tet = static_cast<int>(t);
+    if (own) {
+      const Vec3 c = circumcenter(p[0], p[1], p[2], p[3]);
+      if (!in_own_region(mesh, locator, tet, c)) found(tet, 0.25 * (p[0] + p[1] + p[2] + p[3]), c);
+    }
+    if (!faces) continue;
+    for (const auto& f : kTetFaces) {
+      const Vec3 c = circumcenter(p[f[0]], p[f[1]], p[f[2]]);
+      if (!in_own_region(mesh, locator, tet, c))
+        found(tet, (1.0 / 3) * (p[f[0]] + p[f[1]] + p[f[2]]), c);
     }
   }
+}
+
+}  // namespace
+
+long count_circumcenters_outside(const Mesh& mesh, MeshFlags* flags) {
+  long count = 0;
+  walk_centres_outside(mesh, true, false, [&](int t, const Vec3&, const Vec3&) {
+    ++count;
+    if (flags) flags->circumcenter_outside[t] = 1;
+  });
+  return count;
+}
+
+long count_face_circumcenters_outside(const Mesh& mesh, MeshFlags* flags) {
+  long count = 0;
+  walk_centres_outside(mesh, false, true, [&](int t, const Vec3&, const Vec3&) {
+    ++count;
+    if (flags) flags->face_circumcenter_outside[t] = 1;
+  });
   return count;
 }
 
 std::vector<CentreOutside> centres_outside(const Mesh& mesh) {
-  const PointLocator locator(mesh);
   std::vector<CentreOutside> out;
-  for (size_t t = 0; t < mesh.tets.size(); ++t) {
-    const auto p = tet_points(mesh, mesh.tets[t]);
-    const int tet = static_cast<int>(t);
-    if (const Vec3 c = circumcenter(p[0], p[1], p[2], p[3]); !in_own_region(mesh, locator, tet, c))
-      out.push_back({tet, 0.25 * (p[0] + p[1] + p[2] + p[3]), c});
-    for (const auto& f : kTetFaces) {
-      const Vec3 c = circumcenter(p[f[0]], p[f[1]], p[f[2]]);
-      if (!in_own_region(mesh, locator, tet, c))
-        out.push_back({tet, (1.0 / 3) * (p[f[0]] + p[f[1]] + p[f[2]]), c});
-    }
-  }
+  walk_centres_outside(mesh, true, true, [&](int t, const Vec3& from, const Vec3& centre) {
+    out.push_back({t, from, centre});
+  });
   return out;
-}
-
-long count_face_circumcenters_outside(const Mesh& mesh, MeshFlags* flags) {
-  const PointLocator locator(mesh);
-  long count = 0;
-  for (size_t t = 0; t < mesh.tets.size(); ++t) {
-    const auto p = tet_points(mesh, mesh.tets[t]);
-    for (const auto& f : kTetFaces) {
-      const Vec3 c = circumcenter(p[f[0]], p[f[1]], p[f[2]]);
-      if (!in_own_region(mesh, locator, static_cast<int>(t), c)) {
-        ++count;
-        if (flags) flags->face_circumcenter_outside[t] = 1;
-      }
-    }
-  }
-  return count;
 }
 
 long count_negative_couplings(const Mesh& mesh, const RegionCouplings& c, MeshFlags* flags) {

@@ -40,18 +40,11 @@ double MobilityEvaluator::surface_field(const DeviceModel::Edge& e,
                                         std::vector<Sensitivity>& dE) const {
   if (transverse_) return transverse_field(e, dE);
   const int sa = m_.semi_index[e.a], sb = m_.semi_index[e.b];
-  // dE/dψ through each end node's gradient stencil (E = mean of the two).
+  // E = mean of the two nodes' |∇ψ·n̂|.
   for (int s : {sa, sb}) {
     const Vec3& n = m_.surface_normal[s];
     const double w = 0.5 * e_sign_[s];
-    double self = 0;
-    for (int k = m_.gradient_start[s]; k < m_.gradient_start[s + 1]; ++k) {
-      const Vec3& cf = m_.gradient_coeff[k];
-      const double dn = cf[0] * n[0] + cf[1] * n[1] + cf[2] * n[2];
-      dE.push_back({m_.gradient_node[k], w * dn});
-      self -= w * dn;
-    }
-    dE.push_back({m_.semi_nodes[s], self});
+    add_stencil(s, {w * n[0], w * n[1], w * n[2]}, dE);
   }
   return 0.5 * (e_normal_[sa] + e_normal_[sb]);
 }
@@ -73,17 +66,20 @@ double MobilityEvaluator::transverse_field(const DeviceModel::Edge& e,
   const double E = std::sqrt(across[0] * across[0] + across[1] * across[1] + across[2] * across[2]);
   if (E == 0) return 0;
   // dE/dG = across / E (the projection is symmetric); G is linear in ψ.
-  for (int s : {sa, sb}) {
-    double self = 0;
-    for (int k = m_.gradient_start[s]; k < m_.gradient_start[s + 1]; ++k) {
-      const Vec3& cf = m_.gradient_coeff[k];
-      const double d = 0.5 * (cf[0] * across[0] + cf[1] * across[1] + cf[2] * across[2]) / E;
-      dE.push_back({m_.gradient_node[k], d});
-      self -= d;
-    }
-    dE.push_back({m_.semi_nodes[s], self});
-  }
+  const Vec3 w{0.5 * across[0] / E, 0.5 * across[1] / E, 0.5 * across[2] / E};
+  for (int s : {sa, sb}) add_stencil(s, w, dE);
   return E;
+}
+
+void MobilityEvaluator::add_stencil(int s, const Vec3& w, std::vector<Sensitivity>& dE) const {
+  double self = 0;
+  for (int k = m_.gradient_start[s]; k < m_.gradient_start[s + 1]; ++k) {
+    const Vec3& cf = m_.gradient_coeff[k];
+    const double d = cf[0] * w[0] + cf[1] * w[1] + cf[2] * w[2];
+    dE.push_back({m_.gradient_node[k], d});
+    self -= d;
+  }
+  dE.push_back({m_.semi_nodes[s], self});
 }
 
 void MobilityEvaluator::edge(const std::vector<double>& x, size_t index, bool electrons,

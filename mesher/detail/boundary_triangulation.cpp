@@ -426,14 +426,7 @@ class Triangulator {
         continue;
       }
       if (follower_[snap.polygon[t]]) continue;  // follows its leader
-      PolygonWork& w = work_[snap.polygon[t]];
-      if (const auto segment = encroached_segment(w, c)) {
-        splits[segment->first].insert(segment->second);
-      } else {
-        w.interior.push_back(c);
-        w.dirty = true;
-        ++result_.repair_points;
-      }
+      place_repair_point(work_[snap.polygon[t]], c, splits);
       changed = true;
     }
     result_.repair_unresolved = unresolved;
@@ -445,18 +438,23 @@ class Triangulator {
   /// triangle's circumcentre.
   void add_requested() {
     std::map<int, std::set<int>> splits;
-    for (const PolygonPoint& r : requested_) {
-      if (follower_[r.polygon]) continue;
-      PolygonWork& w = work_[r.polygon];
-      if (const auto segment = encroached_segment(w, r.point)) {
-        splits[segment->first].insert(segment->second);
-      } else {
-        w.interior.push_back(quantized(r.point, cells_.quantum()));
-        w.dirty = true;
-        ++result_.repair_points;
-      }
-    }
+    for (const PolygonPoint& r : requested_)
+      if (!follower_[r.polygon])
+        place_repair_point(work_[r.polygon], quantized(r.point, cells_.quantum()), splits);
     apply_splits(splits, result_.repair_points);
+  }
+
+  /// A repair point joins its polygon, or, where it lies in a subsegment's
+  /// diametral circle, that subsegment is marked for splitting instead
+  /// (Ruppert's rule).
+  void place_repair_point(PolygonWork& w, const Vec3& p, std::map<int, std::set<int>>& splits) {
+    if (const auto segment = encroached_segment(w, p)) {
+      splits[segment->first].insert(segment->second);
+      return;
+    }
+    w.interior.push_back(p);
+    w.dirty = true;
+    ++result_.repair_points;
   }
 
   /// A subsegment of the polygon (edge, chain position) whose diametral

@@ -35,6 +35,8 @@ class MobilityEvaluator {
   /// (unscaled sensitivities, to be multiplied by dμ/dE⊥).
   double surface_field(const DeviceModel::Edge& e, std::vector<Sensitivity>& dE) const;
   double transverse_field(const DeviceModel::Edge& e, std::vector<Sensitivity>& dE) const;
+  /// Adds d(w·∇ψ)/dψ at slot s's gradient stencil to dE.
+  void add_stencil(int s, const Vec3& w, std::vector<Sensitivity>& dE) const;
   void add_high_field(const std::vector<double>& x, const DeviceModel::Edge& e, bool electrons,
                       CarrierMobility& out) const;
   int n_of(int slot) const { return N_ + slot; }
