@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <set>
 
 namespace tessera::detail {
@@ -84,6 +86,40 @@ Vec3 corner(const Cell& c, int m) {
   return {m & 1 ? c.hi[0] : c.lo[0], m & 2 ? c.hi[1] : c.lo[1], m & 4 ? c.hi[2] : c.lo[2]};
 }
 
+/// Two rows of a wall closer than this fraction of the wall's smallest
+/// cell side are one row (wall_points).
+constexpr double kRowSnap = 0.1;
+
+double smallest_side(const CellTree& cells, const std::vector<int>& leaves) {
+  double side = std::numeric_limits<double>::max();
+  for (int leaf : leaves) side = std::min(side, cells.leaves()[leaf].smallest_side());
+  return side;
+}
+
+/// The wall's points with its rows (positions along pq) thinned so that
+/// none is nearer than `gap` to the one before: where a cell corner lies
+/// just off the wall, the grid lines through it cross the wall in two rows
+/// a hair apart, and every triangle between them would be a sliver.
+std::vector<Vec3> without_close_rows(const std::set<Vec3>& points, const Wall& w, double gap) {
+  Vec3 along = w.q - w.p;
+  along[w.axis] = 0;
+  along = vec::normalized(along);
+  std::map<double, std::vector<Vec3>> rows;
+  for (const Vec3& x : points) {
+    Vec3 d = x - w.p;
+    d[w.axis] = 0;
+    rows[vec::dot(d, along)].push_back(x);
+  }
+  std::vector<Vec3> kept;
+  double last = -std::numeric_limits<double>::max();
+  for (const auto& [s, row] : rows) {
+    if (s - last < gap) continue;
+    kept.insert(kept.end(), row.begin(), row.end());
+    last = s;
+  }
+  return kept;
+}
+
 /// Where the cell edges not along the wall's axis cross the wall, each
 /// crossing computed from the wall's own segment so that the points of a
 /// row (one grid line across the wall) share their position exactly.
@@ -91,8 +127,9 @@ std::vector<Vec3> wall_points(const PlcPolygon& polygon, const PlaneFrame& f, co
                               const CellTree& cells, const GridCoordinates& grid, double clearance,
                               WallLines& lines, int line) {
   const auto loops = loops_in_plane(polygon, f);
+  const std::vector<int> leaves = leaves_under(polygon, cells);
   std::set<Vec3> found;
-  for (int leaf : leaves_under(polygon, cells)) {
+  for (int leaf : leaves) {
     const Cell& c = cells.leaves()[leaf];
     const double size = c.smallest_side();
     for (int k = 0; k < 3; ++k) {
@@ -113,7 +150,7 @@ std::vector<Vec3> wall_points(const PlcPolygon& polygon, const PlaneFrame& f, co
         }
     }
   }
-  return {found.begin(), found.end()};
+  return without_close_rows(found, w, smallest_side(cells, leaves) * kRowSnap);
 }
 
 }  // namespace

@@ -17,12 +17,12 @@ namespace fs = std::filesystem;
 const std::map<std::string, std::string> kCiOverrides{
     {"pn_diode", "--set sweep.forward.step=0.1"},
     {"mos_cap", "--set sweep.cv.step=0.5"},
-    {"nmos_idvg", "--set sweep.idvg.step=0.5"},
+    {"nmos_idvg", "--set sweep.idvg.step=0.5 --set mc=0.5"},
     {"nmos_sloped", "--set sweep.idvg.step=0.75"},
     {"pn_diode_bf", "--set sweep.forward.step=0.35"},
-    {"nmos_idvd", "--set sweep.idvd.step=0.75"},
+    {"nmos_idvd", "--set sweep.idvd.step=0.75 --set mc=0.5"},
     {"nmos_long", "--set sweep.idvg.step=1.1 --set h_x=1.0 --set sweep.idvg.outer.values=[0,-1]"},
-    {"nmos_layers", "--set sweep.idvg.step=0.75"},
+    {"nmos_layers", "--set sweep.idvg.step=0.75 --set mc=0.5"},
     {"nmos_oblique", "--set sweep.idvg.step=1.5 --set sweep.idvg.outer.values=[0.05]"},
 };
 

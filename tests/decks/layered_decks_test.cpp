@@ -183,10 +183,11 @@ TEST(LayeredDecks, SlopedIsolationNmosHasItsPrismStacksWithAndWithoutLayersAllSi
 // The planar nMOS turned in the length–depth plane (decks/nmos_oblique.toml):
 // an oblique silicon surface under an oblique 1–5 nm oxide film, extruded
 // from the interface to its top face. Without layers the mesh is well
-// fitted at the deck's 10° and at 45°; with layers, at 45° (at 10° four
-// faces in the isolation beside the channel edge are not yet: printed).
+// fitted at every tilt from 10° to 60°; with layers, at 45° and at 30° for
+// 2 and 5 nm (at 10° and 60° faces in the isolation beside the channel
+// edge are not yet: printed).
 TEST(LayeredDecks, ObliqueSurfaceNmosThinFilmsAllSixZero) {
-  for (const char* tilt : {"10", "45"})
+  for (const char* tilt : {"10", "30", "45", "60"})
     for (const char* tox : {"0.001", "0.002", "0.005"}) {
       const std::string what = std::string("tilt ") + tilt + ", tox " + tox;
       test::expect_all_six_zero(
@@ -200,8 +201,15 @@ TEST(LayeredDecks, ObliqueSurfaceNmosThinFilmsAllSixZero) {
   ASSERT_EQ(log.layers.size(), 1u);
   EXPECT_NEAR(log.layers[0].first_min_um, 0.001, 0.05 * 0.001);
   EXPECT_NEAR(log.layers[0].first_max_um, 0.001, 0.05 * 0.001);
-  const MeshQuality q = verify_mesh(mesh_deck("nmos_oblique.toml", {}));
-  std::printf("tilt 10, layers on: %ld violations\n", q.violations());
+  for (const char* tox : {"0.002", "0.005"})
+    test::expect_all_six_zero(
+        mesh_deck("nmos_oblique.toml", {"tilt=30", std::string("tox=") + tox}),
+        std::string("tilt 30, layers on, tox ") + tox);
+  for (const char* tilt : {"10", "60"}) {
+    const MeshQuality q =
+        verify_mesh(mesh_deck("nmos_oblique.toml", {std::string("tilt=") + tilt}));
+    std::printf("tilt %s, layers on: %ld violations\n", tilt, q.violations());
+  }
 }
 
 // At 30° an obtuse triangle of the isolation's drain end face, beside the
@@ -223,7 +231,9 @@ TEST(LayeredDecks, ObliqueSurfaceAt30DegreesIsRepairedFromVerification) {
 // lines: the same nodes in the silicon, so the two must agree closely.
 TEST(LayeredDecks, PlanarNmosIdVgWithLayersMatchesTheTensorMeshWithinOnePercent) {
   const fs::path layered = test::fresh_dir("nmos_layers"), tensor = test::fresh_dir("nmos_lines");
-  const std::string common = " --set sweep.0.step=0.25 --set output.fields=false";
+  // mc = 0.5: the CI size (the deck's own mc = 1, 14880 nodes, is the
+  // mesh-convergence study's coarser mesh).
+  const std::string common = " --set sweep.0.step=0.25 --set output.fields=false --set mc=0.5";
   const auto l =
       test::run_tessera("run " + deck("nmos_layers.toml") + " -o " + layered.string() + common);
   ASSERT_EQ(l.status, 0) << l.output;

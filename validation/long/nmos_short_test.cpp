@@ -2,8 +2,9 @@
 // The short 3D nMOS (decks/nmos_idvg.toml, decks/nmos_idvd.toml): every
 // point of the Id–Vg and Id–Vd families converges, the terminal currents
 // sum to zero within 1e-6 of the largest (or the rounding floor of the
-// contact fluxes), and halving every mesh spacing in the channel (mc = 1
-// -> 2) changes the drain current by less than 2% at every point.
+// contact fluxes), and halving the mesh spacing in the channel in each
+// direction (length, width, depth: mcx, mcy or mcz = 2 against mc = 1)
+// changes the drain current by less than 2% at every point.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,9 +23,12 @@ struct Family {
   double seconds = 0;
 };
 
-Family run_family(const std::string& deck, double mc) {
-  validation::Prepared run(validation::deck(
-      deck, {"mc=" + std::to_string(mc), "sweep.0.step=0.25", "output.fields=false"}));
+/// `refined` is "" for the deck's own mesh or "mcx", "mcy", "mcz" to
+/// halve that direction's spacing in the channel.
+Family run_family(const std::string& deck, const std::string& refined) {
+  std::vector<std::string> sets{"mc=1", "sweep.0.step=0.25", "output.fields=false"};
+  if (!refined.empty()) sets.push_back(refined + "=2");
+  validation::Prepared run(validation::deck(deck, sets));
   Family f;
   f.nodes = run.box.n_nodes;
   if (!run.converged) return f;
@@ -48,16 +52,15 @@ Family run_family(const std::string& deck, double mc) {
   return f;
 }
 
-void check_family(const std::string& deck) {
-  validation::petsc();
-  const Family coarse = run_family(deck, 1.0), fine = run_family(deck, 2.0);
-  ASSERT_TRUE(coarse.completed && fine.completed) << deck;
+void compare(const std::string& deck, const std::string& refined, const Family& coarse,
+             const Family& fine) {
+  ASSERT_TRUE(fine.completed) << deck << " " << refined;
   ASSERT_EQ(coarse.points.size(), fine.points.size());
   const int drain = 1;  // contacts in deck order: source, drain, gate, body
   double worst = 0;
   long newton = 0;
-  std::printf("%s: %ld nodes (mc = 1) vs %ld nodes (mc = 2)\n", deck.c_str(), coarse.nodes,
-              fine.nodes);
+  std::printf("%s, %s = 2: %ld nodes (mc = 1) vs %ld nodes\n", deck.c_str(), refined.c_str(),
+              coarse.nodes, fine.nodes);
   for (size_t k = 0; k < fine.points.size(); ++k) {
     const BiasPoint &a = coarse.points[k], &b = fine.points[k];
     const double change = b.currents[drain] / a.currents[drain] - 1;
@@ -69,13 +72,22 @@ void check_family(const std::string& deck) {
     // (1e-19 A): no ratio to compare.
     if (b.voltages[1] == 0) continue;
     worst = std::max(worst, std::abs(change));
-    EXPECT_LT(std::abs(change), 0.02) << "Vg " << b.voltages[2] << " Vd " << b.voltages[1];
+    EXPECT_LT(std::abs(change), 0.02)
+        << refined << " Vg " << b.voltages[2] << " Vd " << b.voltages[1];
   }
-  std::printf("  worst change %.2f%%; fine mesh: %zu points, %.2f Newton/point, %.2f s/point\n",
+  std::printf("  worst change %.2f%%; refined mesh: %zu points, %.2f Newton/point, %.2f s/point\n",
               100 * worst, fine.points.size(), double(newton) / fine.points.size(),
               fine.seconds / fine.points.size());
-  EXPECT_LE(coarse.worst_imbalance, 1.0);
   EXPECT_LE(fine.worst_imbalance, 1.0);
+}
+
+void check_family(const std::string& deck) {
+  validation::petsc();
+  const Family coarse = run_family(deck, "");
+  ASSERT_TRUE(coarse.completed) << deck;
+  EXPECT_LE(coarse.worst_imbalance, 1.0);
+  for (const char* refined : {"mcx", "mcy", "mcz"})
+    compare(deck, refined, coarse, run_family(deck, refined));
 }
 
 TEST(ShortNmos, IdVgConvergesConservesAndIsMeshConverged) {
