@@ -54,7 +54,7 @@ void expect_all_six_zero(const fs::path& dir) {
 // which split no further (no doping criterion, sizes above the lines').
 TEST(BoundaryFirstDecks, PlanarNmosIdVgMatchesTheTensorMeshWithinTwoPercent) {
   const fs::path bf = test::fresh_dir("nmos_bf"), tensor = test::fresh_dir("nmos_tensor");
-  // mc = 0.5: the CI size (the deck's own mc = 1, 14880 nodes, is the
+  // mc = 0.5: the CI size (the deck's own mc = 1, 28800 nodes, is the
   // mesh-convergence study's coarser mesh).
   const std::string common = " --set sweep.0.step=0.25 --set output.fields=false --set mc=0.5";
   const auto t =

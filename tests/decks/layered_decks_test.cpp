@@ -231,7 +231,7 @@ TEST(LayeredDecks, ObliqueSurfaceAt30DegreesIsRepairedFromVerification) {
 // lines: the same nodes in the silicon, so the two must agree closely.
 TEST(LayeredDecks, PlanarNmosIdVgWithLayersMatchesTheTensorMeshWithinOnePercent) {
   const fs::path layered = test::fresh_dir("nmos_layers"), tensor = test::fresh_dir("nmos_lines");
-  // mc = 0.5: the CI size (the deck's own mc = 1, 14880 nodes, is the
+  // mc = 0.5: the CI size (the deck's own mc = 1, 28800 nodes, is the
   // mesh-convergence study's coarser mesh).
   const std::string common = " --set sweep.0.step=0.25 --set output.fields=false --set mc=0.5";
   const auto l =
