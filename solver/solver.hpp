@@ -20,6 +20,10 @@ struct NewtonOptions {
   /// current_relative * max|I| + the system's rounding floor.
   double current_relative = 1e-7;
   bool verbose = false;
+  /// A solve still iterating after this many seconds prints one line per
+  /// iteration from then on (iteration, update, largest current), so a long
+  /// run never sits silent while a hard bias step fails; 0: never.
+  double progress_after_seconds = 30;
 };
 
 struct NewtonResult {

@@ -369,9 +369,13 @@ class Triangulator {
 
   void make_gabriel() {
     for (int round = 0;; ++round) {
-      if (round > kMaxRounds)
+      if (round > kMaxRounds) {
+        char where[96];
+        std::snprintf(where, sizeof where, " (the last split near (%.6g, %.6g, %.6g) um)",
+                      last_split_[0], last_split_[1], last_split_[2]);
         throw MeshError("the boundary triangulation did not become Gabriel after " +
-                        std::to_string(kMaxRounds) + " rounds of edge splits");
+                        std::to_string(kMaxRounds) + " rounds of edge splits" + where);
+      }
       if (!refine_round()) break;
     }
   }
@@ -472,8 +476,9 @@ class Triangulator {
     return std::nullopt;
   }
 
-  /// Splits the given subsegments (edge -> chain positions) at their
-  /// midpoints, in every polygon that shares them.
+  /// Splits the given subsegments (edge -> chain positions), in every
+  /// polygon that shares them: at their midpoints, or on concentric shells
+  /// where they touch an acute corner (split_point).
   void apply_splits(const std::map<int, std::set<int>>& splits, long& counter) {
     for (const auto& [edge, positions] : splits) {
       std::vector<int>& chain = edges_[edge].chain;
@@ -481,8 +486,8 @@ class Triangulator {
       for (size_t i = 0; i + 1 < chain.size(); ++i) {
         refined.push_back(chain[i]);
         if (positions.count(static_cast<int>(i))) {
-          refined.push_back(
-              registry_.add(midpoint(registry_.at(chain[i]), registry_.at(chain[i + 1]))));
+          last_split_ = split_point(edge, chain, i);
+          refined.push_back(registry_.add(last_split_));
           ++counter;
         }
       }
@@ -490,6 +495,44 @@ class Triangulator {
       chain = std::move(refined);
       for (int p : edges_[edge].polygons) work_[p].dirty = true;
     }
+  }
+
+  /// Where subsegment i of an edge's chain is split. Midpoint splitting
+  /// of two segments that meet at an angle below 60 degrees never ends:
+  /// each split leaves the neighbour's subsegment encroached. A subsegment
+  /// that starts at such a corner is split at a power-of-two distance from
+  /// the corner instead (Ruppert's concentric shells), so the subsegments
+  /// on both sides of the corner come to equal lengths, and segments of
+  /// equal length at any angle do not encroach each other.
+  Vec3 split_point(int edge, const std::vector<int>& chain, size_t i) const {
+    const Vec3 &a = registry_.at(chain[i]), &b = registry_.at(chain[i + 1]);
+    const bool at_front = i == 0 && acute_corner(edge, chain.front());
+    const bool at_back = i + 2 == chain.size() && acute_corner(edge, chain.back());
+    if (at_front == at_back) return midpoint(a, b);
+    const Vec3& corner = at_front ? a : b;
+    const Vec3& far = at_front ? b : a;
+    const double length = norm(far - corner);
+    const double shell = std::exp2(std::round(std::log2(0.5 * length)));
+    return corner + (shell / length) * (far - corner);
+  }
+
+  /// Whether the edge meets another edge of one of its polygons at PLC
+  /// vertex v at an angle below 60 degrees.
+  bool acute_corner(int edge, int v) const {
+    const auto direction = [&](int e) {
+      const std::vector<int>& c = edges_[e].chain;
+      const int other = c.front() == v ? c[1] : c[c.size() - 2];
+      return normalized(registry_.at(other) - registry_.at(v));
+    };
+    const Vec3 mine = direction(edge);
+    for (int q : edges_[edge].polygons)
+      for (const auto& loop : work_[q].loops)
+        for (const LoopEdge& le : loop) {
+          const std::vector<int>& c = edges_[le.edge].chain;
+          if (le.edge == edge || (c.front() != v && c.back() != v)) continue;
+          if (dot(mine, direction(le.edge)) > 0.5) return true;
+        }
+    return false;
   }
 
   int edge_id(int a, int b) {
@@ -620,6 +663,7 @@ class Triangulator {
   std::map<std::pair<int, int>, int> edge_index_;
   std::vector<PlcEdge> edges_;
   std::vector<PolygonWork> work_;
+  Vec3 last_split_{};  ///< named when splitting does not end
   BoundaryTriangulation result_;
 };
 
