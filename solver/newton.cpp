@@ -62,7 +62,8 @@ NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
     const bool settled = currents_settled(now, currents, options.current_relative,
                                           system.current_rounding_floor(trial));
     currents = now;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!options.verbose && options.progress_after_seconds > 0 &&
         elapsed > options.progress_after_seconds)
       std::fprintf(stderr, "    newton %2d  update %.3e (tolerance units)  currents %s  (%.0f s)\n",
