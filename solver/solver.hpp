@@ -21,8 +21,9 @@ struct NewtonOptions {
   double current_relative = 1e-7;
   bool verbose = false;
   /// A solve still iterating after this many seconds prints one line per
-  /// iteration from then on (iteration, update, largest current), so a long
-  /// run never sits silent while a hard bias step fails; 0: never.
+  /// iteration from then on (iteration, update, whether the currents have
+  /// settled, seconds so far), so a long run never sits silent while a hard
+  /// bias step fails; 0: never.
   double progress_after_seconds = 30;
 };
 
