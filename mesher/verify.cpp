@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "mesher/detail/checks.hpp"
+#include "mesher/detail/exact_sphere.hpp"
 #include "mesher/detail/point_locator.hpp"
 #include "mesher/detail/vec.hpp"
 
@@ -70,7 +71,11 @@ long count_non_delaunay(const Mesh& mesh, const FaceTable& faces, MeshFlags* fla
     const double r2 = norm2(p[0] - c);
     const Vec3& e = mesh.points[mesh.tets[t2][faces.local[f][1]]];
     // Strictly inside by more than rounding: cospherical points are legal.
-    if (r2 - norm2(e - c) > 1e-9 * r2) {
+    // Rounding in the centre of a flat tetrahedron can pass that margin
+    // too, so a face flagged in floating point is decided exactly.
+    constexpr double kMargin = 1e-9;
+    if (r2 - norm2(e - c) > kMargin * r2 &&
+        exact_inside_margin(p[0], p[1], p[2], p[3], e) > kMargin) {
       ++count;
       if (flags) flags->non_delaunay[t1] = flags->non_delaunay[t2] = 1;
     }

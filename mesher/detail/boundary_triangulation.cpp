@@ -15,6 +15,7 @@
 #include "mesher/detail/plane_frame.hpp"
 #include "mesher/detail/polygon_cdt.hpp"
 #include "mesher/detail/wall.hpp"
+#include "mesher/detail/wedges.hpp"
 
 namespace tessera::detail {
 
@@ -62,6 +63,7 @@ class Triangulator {
     lines_.emplace(plc_, frames(), cells_.quantum());
     extrude_thin_films();
     split_edges();
+    find_wedges();
     repair_budget_ =
         std::max<long>(kMinRepairBudget, 2 * static_cast<long>(registry_.points().size()));
     for (size_t p = 0; p < plc_.polygons.size(); ++p)
@@ -70,8 +72,11 @@ class Triangulator {
                                              options_.edge_clearance, *lines_,
                                              lines_->of_polygon(static_cast<int>(p))))
           work_[p].interior.push_back(quantized(x, cells_.quantum()));
+    add_wedge_bands();
     add_requested();
     make_conforming();
+    // Splits of a tip edge bring chain points without rows.
+    for (int round = 0; round < kMaxLayerRounds && add_wedge_bands(); ++round) make_conforming();
     add_layers();
     emit();
     finish_stacks();
@@ -97,7 +102,8 @@ class Triangulator {
     follower_edge_.assign(edges_.size(), 0);
     const double max_thickness =
         kThinFilm * std::min({options_.max_size[0], options_.max_size[1], options_.max_size[2]});
-    for (const ThinFilm& film : find_thin_films(plc_, frames(), semiconductor_, max_thickness)) {
+    films_ = find_thin_films(plc_, frames(), semiconductor_, max_thickness);
+    for (const ThinFilm& film : films_) {
       all_layers_.push_back(film_layer(film, semiconductor_.size()));
       far_face_.push_back(film.follower);
       follower_[film.follower] = 1;
@@ -137,6 +143,305 @@ class Triangulator {
     std::vector<PlaneFrame> out;
     for (const PolygonWork& w : work_) out.push_back(w.frame);
     return out;
+  }
+
+  /// A tip edge and its rows (wedges.hpp), or a thin film's sheared end
+  /// (one face: the second is -1).
+  struct Wedge {
+    int edge = -1;
+    int region = -1;  ///< the wedge's; -1 for a film's end
+    std::array<int, 2> faces{};
+    std::array<Vec3, 2> into{};
+    std::vector<double> rows;
+    std::array<double, 2> depth{};  ///< how far each face reaches from the edge
+  };
+
+  /// The edges where two faces of one region meet at a sharp angle (any
+  /// pair of the edge's faces: a wedge tip that ends on a third face too).
+  void find_wedges() {
+    for (size_t e = 0; e < edges_.size(); ++e) {
+      const PlcEdge& edge = edges_[e];
+      if (follower_edge_[e]) continue;
+      for (size_t i = 0; i < edge.polygons.size(); ++i)
+        for (size_t j = i + 1; j < edge.polygons.size(); ++j)
+          add_wedge(static_cast<int>(e), edge.polygons[i], edge.polygons[j]);
+    }
+    for (const ThinFilm& film : films_)
+      for (int strip : film.strips) add_film_end(film, strip);
+    fit_wedge_rows();
+  }
+
+  /// Where a thin film's side face (strip) is not at right angles to the
+  /// film, the stacks at the leader's edge against it slide along the strip
+  /// by thickness x tan(tilt), which shears the prisms of the leader's
+  /// triangles at that edge, and their circumcentres leave the film unless
+  /// those triangles are narrow. Measured on a 1.75 nm film whose end is
+  /// tilted by 10 and 30 degrees: cells of 10 and 2.5 nm there, about
+  /// thickness / tan(tilt), were the widest with all six checks zero. So
+  /// the leader gets rows at power-of-two distances from that edge, from
+  /// that width up to its cells.
+  void add_film_end(const ThinFilm& film, int strip) {
+    const Vec3 &n_leader = work_[film.leader].frame.normal, &n_strip = work_[strip].frame.normal;
+    const double sine = std::abs(dot(n_leader, n_strip));
+    if (sine < 1e-9) return;  // at right angles: no shear
+    const double tangent = sine / std::sqrt(std::max(1e-300, 1 - sine * sine));
+    for (size_t e = 0; e < edges_.size(); ++e) {
+      const auto& on = edges_[e].polygons;
+      if (std::count(on.begin(), on.end(), film.leader) == 0 ||
+          std::count(on.begin(), on.end(), strip) == 0)
+        continue;
+      const Vec3& end = registry_.at(edges_[e].chain.front());
+      const Vec3 into = into_polygon(film.leader, static_cast<int>(e));
+      // Up to the spacing of the leader's points along the edge (its cells
+      // are as thin as the film across it).
+      const double spacing = longest_subsegment(static_cast<int>(e));
+      std::vector<double> rows;
+      for (double r = std::exp2(std::floor(std::log2(film.thickness / tangent))); r < spacing;
+           r *= 2)
+        rows.push_back(r);
+      if (rows.empty()) continue;
+      // A face meeting the leader at an acute angle across it (the
+      // silicon's end face under a film that rises towards it) takes the
+      // same rows, else its triangles hold them in their spheres.
+      Wedge band{static_cast<int>(e), -1,
+                 {film.leader, -1},   {into, Vec3{0, 0, 0}},
+                 std::move(rows),     {depth(film.leader, end, into), 0}};
+      for (int q : on) {
+        if (q == film.leader || q == strip || follower_[q]) continue;
+        const Vec3 into_q = into_polygon(q, static_cast<int>(e));
+        const auto angle = sharp_wedge(plc_.polygons[film.leader], work_[film.leader].frame, into,
+                                       plc_.polygons[q], work_[q].frame, into_q, 90 - 1e-6);
+        if (!angle || angle->region == film.region) continue;
+        band.region = angle->region;
+        band.faces[1] = q;
+        band.into[1] = into_q;
+        band.depth[1] = depth(q, end, into_q);
+      }
+      wedges_.push_back(std::move(band));
+    }
+  }
+
+  void add_wedge(int e, int a, int b) {
+    if (follower_[a] || follower_[b]) return;
+    const PlcEdge& edge = edges_[e];
+    const Vec3 into_a = into_polygon(a, e), into_b = into_polygon(b, e);
+    const auto angle = sharp_wedge(plc_.polygons[a], work_[a].frame, into_a, plc_.polygons[b],
+                                   work_[b].frame, into_b);
+    if (!angle) return;
+    const double longest = longest_subsegment(e);
+    const Vec3& end = registry_.at(edge.chain.front());
+    const Vec3 mid = midpoint(end, registry_.at(edge.chain.back()));
+    wedges_.push_back({e,
+                       angle->region,
+                       {a, b},
+                       {into_a, into_b},
+                       wedge_rows(longest, angle->radians, cells_.local_size(mid)),
+                       {depth(a, end, into_a), depth(b, end, into_b)}});
+  }
+
+  /// Rows keep clear of a face's far side: within a third of its depth,
+  /// or within 0.45 of it where a wedge at the far side has rows on it too
+  /// (measured on the wedge test's angles: longer rows on a face of its
+  /// own made the thinnest wedges worse).
+  void fit_wedge_rows() {
+    std::map<int, int> wedges_on;
+    for (const Wedge& w : wedges_)
+      for (int f : w.faces)
+        if (f >= 0) ++wedges_on[f];
+    std::vector<Wedge> kept;
+    for (Wedge& w : wedges_) {
+      double reach = w.depth[0] + w.depth[1];
+      for (int f = 0; f < 2; ++f)
+        if (w.faces[f] >= 0)
+          reach = std::min(reach, w.depth[f] * (wedges_on[w.faces[f]] > 1 ? 0.45 : 0.34));
+      while (!w.rows.empty() && w.rows.back() > reach) w.rows.pop_back();
+      // Faces too short for a row beyond the tip chain's spacing: the
+      // chain is split as finely as a first row at a quarter of the reach,
+      // and two rows go in (a film's end keeps its own rows).
+      if (w.rows.empty() && w.region >= 0 && w.faces[1] >= 0) {
+        const double first = std::exp2(std::floor(std::log2(reach / 2)));
+        split_chain_finer(w.edge, first);
+        w.rows = {first, 2 * first};
+      }
+      if (w.rows.empty()) continue;
+      kept.push_back(std::move(w));
+      if (kept.back().faces[1] >= 0) mirror_end_chains(kept.back());
+    }
+    wedges_ = std::move(kept);
+  }
+
+  /// Splits each subsegment of the edge's chain longer than `longest` into
+  /// equal parts no longer than it.
+  void split_chain_finer(int edge, double longest) {
+    std::vector<int>& chain = edges_[edge].chain;
+    std::vector<int> refined{chain.front()};
+    for (size_t i = 0; i + 1 < chain.size(); ++i) {
+      const Vec3 a = registry_.at(chain[i]), b = registry_.at(chain[i + 1]);
+      const int parts = static_cast<int>(std::ceil(norm(b - a) / longest * (1 - 1e-9)));
+      for (int k = 1; k < parts; ++k)
+        refined.push_back(
+            registry_.add(quantized(a + (double(k) / parts) * (b - a), cells_.quantum())));
+      refined.push_back(chain[i + 1]);
+    }
+    if (refined.size() == chain.size()) return;
+    chain = std::move(refined);
+    for (int p : edges_[edge].polygons) work_[p].dirty = true;
+  }
+
+  /// Where the tip edge ends on an end cap, the two faces' edges that leave
+  /// it along the rows (the cap's edges) get the same cell splits inside
+  /// the band: each takes the other's distances from the end.
+  void mirror_end_chains(const Wedge& w) {
+    const std::vector<int> tip = edges_[w.edge].chain;
+    const double reach = 1.5 * w.rows.back();
+    for (int end : {tip.front(), tip.back()}) {
+      const Vec3 from = registry_.at(end);
+      const std::array<int, 2> edge{end_edge(w, 0, end), end_edge(w, 1, end)};
+      if (edge[0] < 0 || edge[1] < 0) continue;
+      std::array<std::vector<double>, 2> distances;
+      for (int f = 0; f < 2; ++f)
+        for (int c : edges_[edge[f]].chain)
+          if (const double d = norm(registry_.at(c) - from); d > 0 && d < reach)
+            distances[f].push_back(d);
+      const double tol = 1e-9 * cells_.local_size(from);
+      std::set<int> walls;
+      for (int f = 0; f < 2; ++f)
+        for (double d : distances[1 - f]) {
+          const auto& mine = distances[f];
+          if (std::any_of(mine.begin(), mine.end(),
+                          [&](double m) { return std::abs(m - d) <= tol; }))
+            continue;
+          place_on_boundary(from + quantized(d * w.into[f], cells_.quantum()), {w.faces[f]}, walls);
+        }
+    }
+  }
+
+  /// The edge of face f that leaves tip point `end` along the rows, or -1.
+  int end_edge(const Wedge& w, int f, int end) const {
+    for (const auto& loop : work_[w.faces[f]].loops)
+      for (const LoopEdge& le : loop) {
+        const std::vector<int>& chain = edges_[le.edge].chain;
+        if (le.edge == w.edge || (chain.front() != end && chain.back() != end)) continue;
+        const Vec3 other = registry_.at(chain.front() == end ? chain.back() : chain.front());
+        if (dot(normalized(other - registry_.at(end)), w.into[f]) > 1 - 1e-9) return le.edge;
+      }
+    return -1;
+  }
+
+  double longest_subsegment(int edge) const {
+    const std::vector<int>& chain = edges_[edge].chain;
+    double longest = 0;
+    for (size_t i = 0; i + 1 < chain.size(); ++i)
+      longest = std::max(longest, norm(registry_.at(chain[i + 1]) - registry_.at(chain[i])));
+    return longest;
+  }
+
+  /// How far the polygon reaches from a line through `from` along `into`.
+  double depth(int polygon, const Vec3& from, const Vec3& into) const {
+    double d = 0;
+    const PlcPolygon& p = plc_.polygons[polygon];
+    for (const Vec3& v : p.vertices) d = std::max(d, dot(v - from, into));
+    return d;
+  }
+
+  /// The unit vector in the polygon's plane, at right angles to its edge,
+  /// pointing into it: left of the edge as its loop walks it, the loops
+  /// running counterclockwise about the frame's normal (holes clockwise).
+  Vec3 into_polygon(int polygon, int edge) const {
+    const std::vector<int>& chain = edges_[edge].chain;
+    const Vec3 along = registry_.at(chain.back()) - registry_.at(chain.front());
+    for (const auto& loop : work_[polygon].loops)
+      for (const LoopEdge& le : loop)
+        if (le.edge == edge)
+          return normalized(cross(work_[polygon].frame.normal, le.reversed ? -1.0 * along : along));
+    return {0, 0, 0};
+  }
+
+  /// Rows on both faces of every wedge beside each tip chain point that has
+  /// none yet, as far as both faces reach; the faces' own points in the
+  /// band are dropped. Returns whether any row was added.
+  bool add_wedge_bands() {
+    bool added = false;
+    std::set<int> walls;  // not used: the bands are cleared below
+    for (size_t k = 0; k < wedges_.size(); ++k) {
+      const Wedge& w = wedges_[k];
+      const std::vector<int> chain = edges_[w.edge].chain;
+      for (int v : chain) {
+        if (!banded_.insert({static_cast<int>(k), v}).second) continue;
+        const Vec3& base = registry_.at(v);
+        for (double r : w.rows) {
+          std::vector<std::pair<Vec3, int>> row;
+          for (int f = 0; f < 2; ++f)
+            if (w.faces[f] >= 0)
+              row.push_back({base + quantized(r * w.into[f], cells_.quantum()), w.faces[f]});
+          if (!std::all_of(row.begin(), row.end(),
+                           [&](const auto& x) { return lies_on(x.second, x.first); }))
+            break;  // a face ends
+          for (const auto& [p, face] : row)
+            if (const auto where = place_on_boundary(p, {face}, walls))
+              wedge_points_.insert(*where);
+          added = true;
+        }
+      }
+    }
+    if (added) clear_wedge_bands();
+    return added;
+  }
+
+  /// Whether p lies on the polygon: in its plane, inside it or on its edges.
+  bool lies_on(int polygon, const Vec3& p) const {
+    const PolygonWork& w = work_[polygon];
+    const double tol = 1e-9 * cells_.local_size(p);
+    if (std::abs(w.frame.height(p)) > tol) return false;
+    const auto loops = loops_in_plane(plc_.polygons[polygon], w.frame);
+    const Point2 x = w.frame.to_plane(p);
+    if (inside_with_clearance(x, loops, tol)) return true;
+    for (const auto& loop : loops)
+      for (size_t i = 0; i < loop.size(); ++i)
+        if (distance_to_segment(x, loop[i], loop[(i + 1) % loop.size()]) <= tol) return true;
+    return false;
+  }
+
+  static double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
+    const Point2 ab{b[0] - a[0], b[1] - a[1]}, ap{p[0] - a[0], p[1] - a[1]};
+    const double t =
+        std::clamp((ap[0] * ab[0] + ap[1] * ab[1]) / (ab[0] * ab[0] + ab[1] * ab[1]), 0.0, 1.0);
+    return std::hypot(ap[0] - t * ab[0], ap[1] - t * ab[1]);
+  }
+
+  /// Drops the cell points within 1.5 times the last row's distance of a
+  /// tip edge from its two faces and from the faces of its region at the
+  /// edge's ends (the wedge's end caps).
+  void clear_wedge_bands() {
+    for (const Wedge& w : wedges_) {
+      const Vec3 &a = registry_.at(edges_[w.edge].chain.front()),
+                 &b = registry_.at(edges_[w.edge].chain.back());
+      const double reach = 1.5 * w.rows.back();
+      for (size_t p = 0; p < work_.size(); ++p) {
+        const PlcPolygon& poly = plc_.polygons[p];
+        const bool face = static_cast<int>(p) == w.faces[0] || static_cast<int>(p) == w.faces[1];
+        const bool cap = w.region >= 0 &&
+                         (poly.regions[0] == w.region || poly.regions[1] == w.region) &&
+                         std::any_of(poly.vertices.begin(), poly.vertices.end(),
+                                     [&](const Vec3& v) { return v == a || v == b; });
+        if (!face && !cap) continue;
+        PolygonWork& work = work_[p];
+        std::vector<Vec3> kept;
+        for (const Vec3& x : work.interior)
+          if (wedge_points_.count(x) || placed_at_.count(x) ||
+              distance_to_segment(x, a, b) >= reach)
+            kept.push_back(x);
+        if (kept.size() == work.interior.size()) continue;
+        result_.interior_points_dropped += static_cast<long>(work.interior.size() - kept.size());
+        work.interior = std::move(kept);
+        work.dirty = true;
+      }
+    }
+  }
+
+  static double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+    const double t = std::clamp(dot(p - a, b - a) / norm2(b - a), 0.0, 1.0);
+    return norm(p - (a + t * (b - a)));
   }
 
   /// Places the stack points that lie on walls and wall edges, then makes
@@ -577,7 +882,7 @@ class Triangulator {
       std::set<int> drop;
       const int n_boundary = static_cast<int>(w.local_to_global.size() - w.interior.size());
       for (const Encroachment& e : w.cdt.encroachments) {
-        if (e.point >= n_boundary)
+        if (e.point >= n_boundary && !wedge_points_.count(w.interior[e.point - n_boundary]))
           drop.insert(e.point - n_boundary);
         else if (!follower_edge_[segment_edge[e.segment].first])  // a film's follows its leader
           splits[segment_edge[e.segment].first].insert(segment_edge[e.segment].second);
@@ -657,6 +962,10 @@ class Triangulator {
   std::vector<char> follower_;                ///< per polygon: a film's follower or strip
   std::vector<char> follower_edge_;           ///< per edge: not split by cells (a film's)
   bool films_placed_ = false;
+  std::vector<ThinFilm> films_;
+  std::vector<Wedge> wedges_;
+  std::set<std::pair<int, int>> banded_;   ///< (wedge, tip chain point) with rows
+  std::set<Vec3> wedge_points_;            ///< the rows' points: never dropped
   std::optional<WallLines> lines_;         ///< once the polygons' frames exist
   long repair_budget_ = kMinRepairBudget;  ///< repair points allowed in all
   PointRegistry registry_;

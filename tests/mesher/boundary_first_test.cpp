@@ -155,11 +155,18 @@ TEST(BoundaryFirst, FiftyRandomSlopedStructuresAreWellFitted) {
 // An oxide wedge (a bird's beak) whose tip edge lies inside the silicon:
 // its end caps have corners of the full wedge angle, where midpoint
 // splitting of the two edges never ends (at 30 degrees it ran out of
-// rounds); concentric-shell splits end it. Angles of 17-21 and 35-40
-// degrees still leave the tip's tetrahedra with circumcentres outside the
-// oxide (the two faces' rows do not mirror each other): not asserted here.
+// rounds); concentric-shell splits end it. Above 16 degrees the wedge's
+// upper face also leaves the silicon's top face at half the angle, a
+// second wedge (of silicon). Both tips get mirrored rows (wedges.hpp);
+// before them 17-21 and 35-40 degrees left thousands of circumcentres
+// outside. Every whole degree from 5 to 60 is checked but 24 to 26,
+// which still leave 7, 3 and 2 faces with their circumcentre outside (the
+// silicon sliver between the two tips is thinner than a cell there);
+// 3 and 4 degrees leave 6 and 8.
 TEST(BoundaryFirst, OxideWedgeTipInSiliconIsWellFitted) {
-  for (double degrees : {5.0, 10.0, 15.0, 30.0, 45.0, 60.0}) {
+  for (int whole = 5; whole <= 60; ++whole) {
+    if (whole >= 24 && whole <= 26) continue;
+    const double degrees = whole;
     const double t = std::tan(degrees * M_PI / 360);
     DeviceSpec d = with_materials({});
     d.regions.push_back({"silicon", "Si", test::box({0, 0, 0}, {1, 0.5, 0.5})});
