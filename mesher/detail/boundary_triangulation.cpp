@@ -154,6 +154,9 @@ class Triangulator {
     std::array<Vec3, 2> into{};
     std::vector<double> rows;
     std::array<double, 2> depth{};  ///< how far each face reaches from the edge
+    /// A wedge's longest tip subsegment, angle (radians) and cell size, from
+    /// which its rows follow (wedge_rows); zero for a film's end.
+    std::array<double, 3> spacing{};
   };
 
   /// The edges where two faces of one region meet at a sharp angle (any
@@ -235,14 +238,16 @@ class Triangulator {
                        angle->region,
                        {a, b},
                        {into_a, into_b},
-                       wedge_rows(longest, angle->radians, cells_.local_size(mid)),
-                       {depth(a, end, into_a), depth(b, end, into_b)}});
+                       {},
+                       {depth(a, end, into_a), depth(b, end, into_b)},
+                       {longest, angle->radians, cells_.local_size(mid)}});
   }
 
-  /// Rows keep clear of a face's far side: within a third of its depth,
-  /// or within 0.45 of it where a wedge at the far side has rows on it too
-  /// (measured on the wedge test's angles: longer rows on a face of its
-  /// own made the thinnest wedges worse).
+  /// Rows run to half a cell short of a face's far side, or to 0.45 of its
+  /// depth where a wedge at the far side has rows on it too. Measured on
+  /// the stress set (37 of 50 well fitted) against rows within a third of
+  /// the depth (35 of 50), which left the faces' unmirrored cell points
+  /// where a short wedge is thinner than its cells.
   void fit_wedge_rows() {
     std::map<int, int> wedges_on;
     for (const Wedge& w : wedges_)
@@ -250,10 +255,13 @@ class Triangulator {
         if (f >= 0) ++wedges_on[f];
     std::vector<Wedge> kept;
     for (Wedge& w : wedges_) {
+      const double cell = w.spacing[2];
       double reach = w.depth[0] + w.depth[1];
       for (int f = 0; f < 2; ++f)
         if (w.faces[f] >= 0)
-          reach = std::min(reach, w.depth[f] * (wedges_on[w.faces[f]] > 1 ? 0.45 : 0.34));
+          reach = std::min(reach,
+                           wedges_on[w.faces[f]] > 1 ? 0.45 * w.depth[f] : w.depth[f] - 0.5 * cell);
+      if (w.spacing[1] > 0) w.rows = wedge_rows(w.spacing[0], w.spacing[1], cell, reach);
       while (!w.rows.empty() && w.rows.back() > reach) w.rows.pop_back();
       // Faces too short for a row beyond the tip chain's spacing: the
       // chain is split as finely as a first row at a quarter of the reach,
@@ -879,6 +887,15 @@ class Triangulator {
       std::vector<std::pair<int, int>> segment_edge;  // (edge, chain position)
       PolygonCdtInput input = cdt_input(w, segment_edge);
       w.cdt = triangulate_polygon(input);
+      if (!w.cdt.crossings.empty()) {
+        const Vec3 at = w.frame.from_plane(w.cdt.crossings.front());
+        char where[160];
+        std::snprintf(where, sizeof where,
+                      "the boundary triangulation of PLC polygon %zu failed: its boundary "
+                      "segments cross near (%.6g, %.6g, %.6g) um",
+                      p, at[0], at[1], at[2]);
+        throw MeshError(where);
+      }
       std::set<int> drop;
       const int n_boundary = static_cast<int>(w.local_to_global.size() - w.interior.size());
       for (const Encroachment& e : w.cdt.encroachments) {

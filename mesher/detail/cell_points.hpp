@@ -28,7 +28,9 @@ class PointRegistry {
     if (added) points_.push_back(p);
     return it->second;
   }
-  const Vec3& at(int i) const { return points_[i]; }
+  /// By value: add() may move the points, and a reference held across it
+  /// (a chain's ends while a point is inserted) would dangle.
+  Vec3 at(int i) const { return points_[i]; }
   const std::vector<Vec3>& points() const { return points_; }
   std::vector<Vec3> take() { return std::move(points_); }
 

@@ -300,7 +300,12 @@ std::vector<Vec3> CellTree::apexes() const {
   return out;
 }
 
-double CellTree::local_size(const Vec3& p) const {
+double CellTree::local_size(const Vec3& point) const {
+  // A point a rounding outside the root box (a stack point on the
+  // device's top face) takes the size of the cells it touches there.
+  Vec3 p = point;
+  for (int a = 0; a < 3; ++a)
+    p[a] = std::clamp(p[a], root_lines_[a].front(), root_lines_[a].back());
   double size = 0;
   bool found = false;
   for (int leaf : leaves_touching(p, p)) {

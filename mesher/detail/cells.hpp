@@ -31,7 +31,8 @@ class CellTree {
   std::vector<int> leaves_touching(const Vec3& lo, const Vec3& hi) const;
   /// Corners of every leaf, without duplicates.
   std::vector<Vec3> apexes() const;
-  /// Smallest leaf extent over all axes near p (the local cell size).
+  /// Smallest leaf extent over all axes near p (the local cell size); a
+  /// point outside the root box takes the cells nearest to it.
   double local_size(const Vec3& p) const;
   /// Every cell plane is a multiple of this (vec::coordinate_quantum).
   double quantum() const { return quantum_; }

@@ -45,6 +45,17 @@ struct PlaneFrame {
     const Vec3 d = vec::operator-(p, origin);
     return {vec::dot(d, e1), vec::dot(d, e2)};
   }
+  /// The point of the plane at 2D coordinates x (to_plane's inverse).
+  Vec3 from_plane(const std::array<double, 2>& x) const {
+    if (axis >= 0) {
+      Vec3 p = origin;
+      p[(axis + 1) % 3] = x[0];
+      p[(axis + 2) % 3] = x[1];
+      return p;
+    }
+    return vec::operator+(origin,
+                          vec::operator+(vec::operator*(x[0], e1), vec::operator*(x[1], e2)));
+  }
   /// Signed distance from the plane.
   double height(const Vec3& p) const { return vec::dot(vec::operator-(p, origin), normal); }
 };

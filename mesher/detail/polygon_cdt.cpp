@@ -8,6 +8,7 @@
 
 #include <deque>
 #include <map>
+#include <set>
 
 namespace tessera::detail {
 
@@ -62,14 +63,21 @@ PolygonCdt triangulate_polygon(const PolygonCdtInput& input) {
     handle[i] = cdt.insert(K::Point_2(input.points[i][0], input.points[i][1]));
     handle[i]->info() = static_cast<int>(i);
   }
+  PolygonCdt out;
+  // Crossing segments make vertices of their own, with no index: the
+  // input is no polygon. (A point given twice lands on one vertex, which
+  // keeps the last index: the earlier one takes no triangle.)
+  const std::set<Cdt::Vertex_handle> given(handle.begin(), handle.end());
   std::map<std::pair<int, int>, int> segment_of;
   for (size_t s = 0; s < input.segments.size(); ++s) {
     const auto [a, b] = input.segments[s];
     cdt.insert_constraint(handle[a], handle[b]);
     segment_of[{std::min(a, b), std::max(a, b)}] = static_cast<int>(s);
   }
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    if (!given.count(v)) out.crossings.push_back({v->point().x(), v->point().y()});
+  if (!out.crossings.empty()) return out;
   mark_nesting(cdt);
-  PolygonCdt out;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (f->info().nesting % 2 != 1) continue;
     out.triangles.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});

@@ -22,6 +22,9 @@ struct Encroachment {
 struct PolygonCdt {
   std::vector<std::array<int, 3>> triangles;  ///< point indices, inside the polygon only
   std::vector<Encroachment> encroachments;
+  /// Where two segments cross: the input is not a polygon, and nothing
+  /// else is filled in.
+  std::vector<Point2> crossings;
 };
 
 /// Triangulates the points with the segments as constraints; the polygon

@@ -39,13 +39,20 @@ std::optional<WedgeAngle> sharp_wedge(const PlcPolygon& a, const PlaneFrame& fa,
   return std::nullopt;
 }
 
-std::vector<double> wedge_rows(double longest_subsegment, double radians, double cell_size) {
-  constexpr int kMaxRows = 24;  // a bound for angles near zero
+std::vector<double> wedge_rows(double longest_subsegment, double radians, double cell_size,
+                               double reach) {
+  constexpr int kMaxRows = 64;  // a bound for angles near zero
+  // A prism between rows r and r' keeps its circumcentre inside the wedge
+  // while r' >= r / cos(angle).
+  const double ratio = 1.02 / std::cos(radians);
   std::vector<double> rows;
-  for (double r = std::exp2(std::ceil(std::log2(longest_subsegment)));; r *= 2) {
+  for (double r = std::exp2(std::ceil(std::log2(longest_subsegment)));
+       r <= reach && rows.size() < kMaxRows;
+       r = std::max(r * ratio, std::min(2 * r, r + cell_size))) {
     rows.push_back(r);
-    if (r * std::sin(radians) >= cell_size || rows.size() == kMaxRows) return rows;
+    if (r * std::sin(radians) >= cell_size) break;
   }
+  return rows;
 }
 
 }  // namespace tessera::detail

@@ -37,10 +37,13 @@ std::optional<WedgeAngle> sharp_wedge(const PlcPolygon& a, const PlaneFrame& fa,
                                       const PlcPolygon& b, const PlaneFrame& fb, const Vec3& into_b,
                                       double below_degrees = kSharpWedgeDegrees);
 
-/// The rows' distances from the tip edge: powers of two from the first at
-/// or above the edge's longest subsegment (so that no row point lies in a
-/// subsegment's diametral sphere) until the faces are `cell_size` apart,
-/// where the faces' own cell points no longer reach across.
-std::vector<double> wedge_rows(double longest_subsegment, double radians, double cell_size);
+/// The rows' distances from the tip edge, up to `reach`: from the first
+/// power of two at or above the edge's longest subsegment (so that no row
+/// point lies in a subsegment's diametral sphere), doubling until the
+/// spacing is a cell, then a cell apart (growing by at least 1/cos of the
+/// angle), until the faces are `cell_size` apart, where the faces' own cell
+/// points no longer reach across.
+std::vector<double> wedge_rows(double longest_subsegment, double radians, double cell_size,
+                               double reach);
 
 }  // namespace tessera::detail

@@ -13,6 +13,18 @@
 
 namespace tessera::test {
 
+/// The volume of one region's tetrahedra.
+inline double region_volume(const Mesh& mesh, int region) {
+  double v = 0;
+  for (size_t t = 0; t < mesh.tets.size(); ++t)
+    if (mesh.tet_region[t] == region) {
+      const Tet& k = mesh.tets[t];
+      v +=
+          signed_volume(mesh.points[k[0]], mesh.points[k[1]], mesh.points[k[2]], mesh.points[k[3]]);
+    }
+  return v;
+}
+
 inline void expect_all_six_zero(const Mesh& mesh, const std::string& what) {
   MeshFlags flags;
   const MeshQuality q = verify_mesh(mesh, &flags);
