@@ -406,15 +406,9 @@ class Triangulator {
     if (inside_with_clearance(x, loops, tol)) return true;
     for (const auto& loop : loops)
       for (size_t i = 0; i < loop.size(); ++i)
-        if (distance_to_segment(x, loop[i], loop[(i + 1) % loop.size()]) <= tol) return true;
+        if (tessera::distance_to_segment(x, loop[i], loop[(i + 1) % loop.size()]) <= tol)
+          return true;
     return false;
-  }
-
-  static double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
-    const Point2 ab{b[0] - a[0], b[1] - a[1]}, ap{p[0] - a[0], p[1] - a[1]};
-    const double t =
-        std::clamp((ap[0] * ab[0] + ap[1] * ab[1]) / (ab[0] * ab[0] + ab[1] * ab[1]), 0.0, 1.0);
-    return std::hypot(ap[0] - t * ab[0], ap[1] - t * ab[1]);
   }
 
   /// Drops the cell points within 1.5 times the last row's distance of a
