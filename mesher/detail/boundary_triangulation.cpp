@@ -87,6 +87,9 @@ class Triangulator {
   static constexpr int kMaxRounds = 60;
   static constexpr int kMaxRepairPasses = 40;
   static constexpr int kMaxLayerRounds = 6;
+  /// Points this many coordinate quanta apart (about 1e-9 of the device's
+  /// extent) are one point.
+  static constexpr double kSamePoint = 1 << 20;
   static constexpr long kMinRepairBudget = 2000;
   /// A film thinner than this fraction of the smallest maximum cell size
   /// is extruded from one face to the other.
@@ -565,6 +568,9 @@ class Triangulator {
       const double length2 = norm2(b - a), t = dot(p - a, b - a) / length2;
       if (!(t > 1e-12 && t < 1 - 1e-12)) continue;
       if (norm2(a + t * (b - a) - p) > tol * tol) continue;
+      // A point already on the chain there (a row where a cell line crosses).
+      for (int c : e.chain)
+        if (norm2(registry_.at(c) - p) <= tol * tol) return registry_.at(c);
       const Vec3 x = snap_onto_segment(p, a, b);
       const int index = registry_.add(x);
       if (std::find(e.chain.begin(), e.chain.end(), index) == e.chain.end()) {
@@ -878,6 +884,7 @@ class Triangulator {
       PolygonWork& w = work_[p];
       if (!w.dirty) continue;
       w.dirty = false;
+      drop_repeated_interior(w);
       std::vector<std::pair<int, int>> segment_edge;  // (edge, chain position)
       PolygonCdtInput input = cdt_input(w, segment_edge);
       w.cdt = triangulate_polygon(input);
@@ -910,6 +917,32 @@ class Triangulator {
     if (!splits.empty()) changed = true;
     apply_splits(splits, result_.gabriel_splits);
     return changed;
+  }
+
+  /// Drops interior points within a rounding (a millionth of a cell at
+  /// the finest) of an earlier one or of a chain point. Two triangles of a
+  /// cocircular pair share their circumcentre, so repair can ask for one
+  /// point twice; the CDT would keep both and make a triangle of zero area,
+  /// whose circumcentre, asked for in the next round, can lie anywhere, off
+  /// the polygon's plane too.
+  void drop_repeated_interior(PolygonWork& w) const {
+    const double tol = kSamePoint * cells_.quantum();
+    std::multimap<long long, Vec3> seen;  // by x in steps of tol
+    const auto repeats = [&](const Vec3& x) {
+      const long long key = std::llround(x[0] / tol);
+      for (long long k = key - 1; k <= key + 1; ++k)
+        for (auto [it, end] = seen.equal_range(k); it != end; ++it)
+          if (norm2(it->second - x) <= tol * tol) return true;
+      seen.emplace(key, x);
+      return false;
+    };
+    for (const auto& loop : w.loops)
+      for (const LoopEdge& le : loop)
+        for (int v : edges_[le.edge].chain) repeats(registry_.at(v));
+    std::vector<Vec3> kept;
+    for (const Vec3& x : w.interior)
+      if (!repeats(x)) kept.push_back(x);
+    w.interior = std::move(kept);
   }
 
   /// The polygon's boundary chain points first, then its interior points.

@@ -150,13 +150,15 @@ TEST(BoundaryFirst, FiftyRandomSlopedStructuresAreWellFitted) {
 // upper face also leaves the silicon's top face at half the angle, a
 // second wedge (of silicon). Both tips get mirrored rows (wedges.hpp);
 // before them 17-21 and 35-40 degrees left thousands of circumcentres
-// outside. Every whole degree from 3 to 60 is checked but 10-14 and 24,
-// which still leave 9, 6, 3, 3, 1 and 4 faces with their circumcentre
-// outside (where the tip's rows end, and where the silicon sliver between
-// the two tips is thinner than a cell).
+// outside. 10-14 degrees failed where repair asked for one circumcentre
+// twice (a cocircular pair of triangles) and the zero-area triangle between
+// the two copies then asked for a point off the face. Every whole degree
+// from 3 to 60 is checked but 24, which still leaves 4 faces with their
+// circumcentre outside, where the silicon sliver between the two tips is
+// thinner than a cell.
 TEST(BoundaryFirst, OxideWedgeTipInSiliconIsWellFitted) {
   for (int whole = 3; whole <= 60; ++whole) {
-    if ((whole >= 10 && whole <= 14) || whole == 24) continue;
+    if (whole == 24) continue;
     const double degrees = whole;
     const double t = std::tan(degrees * M_PI / 360);
     DeviceSpec d = with_materials({});
