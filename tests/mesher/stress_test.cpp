@@ -5,11 +5,11 @@
 // at right angles to the film), and a buried oxide wedge (a bird's beak)
 // with a tip angle of 10-60 degrees at a random place and heading, all
 // extruded along a random horizontal axis. Region volumes exact in every
-// case; all six checks zero in 37 of the 50. The other 13 still leave 4-12
-// faces or tetrahedra with their circumcentre outside (at a wedge tip whose
-// faces are shorter than its cells, or at a film's sheared end): they are
-// printed, not asserted, and listed here so that any other seed that
-// breaks fails the test.
+// case; all six checks zero in 45 of the 50. The other 5 still leave 4-12
+// faces with their circumcentre outside (at a wedge tip whose faces are
+// shorter than its cells, where it meets the end caps): they are printed,
+// not asserted, and listed here so that any other seed that breaks fails
+// the test.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -88,7 +88,7 @@ SlopedFilmStructure sloped_film_structure(unsigned seed) {
   return s;
 }
 
-const std::set<unsigned> kNotYetWellFitted{4, 6, 7, 17, 20, 29, 31, 32, 33, 37, 42, 44, 49};
+const std::set<unsigned> kNotYetWellFitted{4, 7, 17, 20, 29};
 
 TEST(StressSet, FiftyRandomSlopedStructuresWithThinFilmsAndSharpWedges) {
   int clean = 0;
@@ -113,6 +113,37 @@ TEST(StressSet, FiftyRandomSlopedStructuresWithThinFilmsAndSharpWedges) {
   }
   std::printf("%d of 50 structures with all six checks zero\n", clean);
   EXPECT_GE(clean, 50 - static_cast<int>(kNotYetWellFitted.size()));
+}
+
+// Oxide 1 and 2 nm thick on a silicon surface tilted by 10-60 degrees,
+// ending on the vertical end faces: at one end the end face leans over the
+// film's foot, at the other it overhangs it, so the stacks there slide
+// along it by thickness x tan(tilt). Above 40 degrees this left 73-133
+// faces and tetrahedra with their circumcentre outside the film until the
+// first row at the leaning end went where its stack meets the film's top
+// corner.
+TEST(StressSet, ThinFilmsOnSurfacesTiltedTenToSixtyDegrees) {
+  const double length = 0.8, depth = 0.7, width = 0.4, h = 0.086;
+  for (double film : {0.001, 0.002})
+    for (int degrees = 10; degrees <= 60; degrees += 5) {
+      const double tilt = degrees * M_PI / 180;
+      const double rise = length * std::tan(tilt), lift = film / std::cos(tilt);
+      const test::Polygon2 silicon{{0, 0}, {length, 0}, {length, depth + rise}, {0, depth}};
+      const test::Polygon2 oxide{
+          {0, depth}, {length, depth + rise}, {length, depth + rise + lift}, {0, depth + lift}};
+      const DeviceSpec device =
+          test::device_of({test::prism_region("silicon", "Si", 1, silicon, 0, width),
+                           test::prism_region("film", "SiO2", 1, oxide, 0, width)});
+      CellOptions options;
+      options.max_size = {h, h, h};
+      options.min_size = {0.002, 0.002, 0.002};
+      options.doping_step = 0;
+      const Mesh mesh = build_boundary_first_mesh(device, options);
+      const std::string what =
+          "film " + std::to_string(film * 1e3) + " nm, tilt " + std::to_string(degrees) + " deg";
+      test::expect_all_six_zero(mesh, what);
+      EXPECT_NEAR(region_volume(mesh, 1), test::polygon_area(oxide) * width, 1e-12) << what;
+    }
 }
 
 }  // namespace
