@@ -368,7 +368,11 @@ class Triangulator {
         w.rows = {first, 2 * first};
       }
       if (w.rows.empty()) continue;
-      if (w.spacing[1] == 0) add_cap_splits_as_rows(w);  // a film's end or a layered wall
+      // A film's end, a layered wall, or a wedge alone on both its faces
+      // (where two wedges share a face, their rows already meet there).
+      const bool alone =
+          wedges_on[w.faces[0]] == 1 && (w.faces[1] < 0 || wedges_on[w.faces[1]] == 1);
+      if (w.spacing[1] == 0 || alone) add_cap_splits_as_rows(w);
       kept.push_back(std::move(w));
       if (kept.back().faces[1] >= 0) mirror_end_chains(kept.back());
     }
@@ -503,7 +507,9 @@ class Triangulator {
   /// film's prism over it the diagonal face from the obtuse corner has its
   /// circumcentre outside the film. So the splits become rows, as far as
   /// the band is cleared; a row near a split gives way to it. Measured on
-  /// the stress set: 45 of 50 well fitted, against 37 of 50 without.
+  /// the stress set: 49 of 50 well fitted, against 37 of 50 without (45
+  /// with film ends alone; on the oxide wedge in silicon, wedges sharing a
+  /// face with the silicon sliver's failed at 20-41 degrees with it).
   void add_cap_splits_as_rows(Wedge& w) {
     const std::vector<int>& tip = edges_[w.edge].chain;
     std::vector<double> all;  // the cap edges' points' distances from the tip

@@ -135,7 +135,9 @@ void expect_prism_stacks(const Mesh& mesh, const std::vector<double>& d, const s
   EXPECT_GT(f.slab_tets, 3 * f.interface_faces * static_cast<long>(d.size()) / 2) << what;
   EXPECT_EQ(f.stray_nodes, 0) << what;
   EXPECT_EQ(f.tets_not_adjacent - f.of_them_on_walls, 0) << what;
-  if (!sheared_walls) EXPECT_EQ(f.of_them_on_walls, 0) << what;
+  if (!sheared_walls) {
+    EXPECT_EQ(f.of_them_on_walls, 0) << what;
+  }
   std::printf(
       "%s: %ld interface faces, %ld slab tetrahedra, %ld of them across layers (all "
       "at a wall)\n",

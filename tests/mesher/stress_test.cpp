@@ -5,11 +5,11 @@
 // at right angles to the film), and a buried oxide wedge (a bird's beak)
 // with a tip angle of 10-60 degrees at a random place and heading, all
 // extruded along a random horizontal axis. Region volumes exact in every
-// case; all six checks zero in 45 of the 50. The other 5 still leave 4-12
+// case; all six checks zero in 49 of the 50. The other one still leaves 8
 // faces with their circumcentre outside (at a wedge tip whose faces are
-// shorter than its cells, where it meets the end caps): they are printed,
-// not asserted, and listed here so that any other seed that breaks fails
-// the test.
+// shorter than its cells, where it meets the end caps): it is printed, not
+// asserted, and listed here so that any other seed that breaks fails the
+// test.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -88,7 +88,7 @@ SlopedFilmStructure sloped_film_structure(unsigned seed) {
   return s;
 }
 
-const std::set<unsigned> kNotYetWellFitted{4, 7, 17, 20, 29};
+const std::set<unsigned> kNotYetWellFitted{29};
 
 TEST(StressSet, FiftyRandomSlopedStructuresWithThinFilmsAndSharpWedges) {
   int clean = 0;
