@@ -268,7 +268,8 @@ class Triangulator {
   }
 
   /// How far along the wall, from the edge, a stack rises by 1 along the
-  /// layered face's normal (0 where the wall leans over the face).
+  /// layered face's normal: 1 for a wall at right angles to the face, else
+  /// 0 (no rows).
   double stack_slide(const LayeredInterface& li, int face, int wall, int edge) const {
     const Vec3 into_face = into_polygon(face, edge), into_wall = into_polygon(wall, edge);
     const Vec3 mid =
@@ -277,7 +278,10 @@ class Triangulator {
     Vec3 normal = work_[face].frame.normal;
     if (!li.in_growth_side(mid + h * into_face + h * normal)) normal = -1.0 * normal;
     const double rise = dot(into_wall, normal);
-    return rise > 0.1 ? 1 / rise : 0;
+    // Only a wall at right angles to the face: beside a sloped wall the
+    // stacks are sheared along it, and the rows across made the sloped
+    // isolation's mesh worse (149 faces and tetrahedra outside, from 0).
+    return rise > 1 - 1e-6 ? 1 : 0;
   }
 
   /// Whether `across` is a face, not in the wall's plane, of a region on
@@ -399,7 +403,11 @@ class Triangulator {
 
   /// Where the tip edge ends on an end cap, the two faces' edges that leave
   /// it along the rows (the cap's edges) get the same cell splits inside
-  /// the band: each takes the other's distances from the end.
+  /// the band: each takes the other's distances from the end, but for one
+  /// within 5% of a split of its own (a cell plane crossing both edges near
+  /// one distance), which would leave a subsegment far shorter than its
+  /// neighbours, held in the spheres of the cap's triangles (4 faces
+  /// outside on the oxide wedge at 24 degrees).
   void mirror_end_chains(const Wedge& w) {
     const std::vector<int> tip = edges_[w.edge].chain;
     const double reach = 1.5 * w.rows.back();
@@ -418,7 +426,7 @@ class Triangulator {
         for (double d : distances[1 - f]) {
           const auto& mine = distances[f];
           if (std::any_of(mine.begin(), mine.end(),
-                          [&](double m) { return std::abs(m - d) <= tol; }))
+                          [&](double m) { return std::abs(m - d) <= std::max(tol, 0.05 * d); }))
             continue;
           place_on_boundary(from + quantized(d * w.into[f], cells_.quantum()), {w.faces[f]}, walls);
         }

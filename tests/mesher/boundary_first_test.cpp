@@ -152,13 +152,12 @@ TEST(BoundaryFirst, FiftyRandomSlopedStructuresAreWellFitted) {
 // before them 17-21 and 35-40 degrees left thousands of circumcentres
 // outside. 10-14 degrees failed where repair asked for one circumcentre
 // twice (a cocircular pair of triangles) and the zero-area triangle between
-// the two copies then asked for a point off the face. Every whole degree
-// from 3 to 60 is checked but 24, which still leaves 4 faces with their
-// circumcentre outside, where the silicon sliver between the two tips is
-// thinner than a cell.
+// the two copies then asked for a point off the face; 24 degrees where a
+// cell plane crossed both cap edges near one distance from the tip, and
+// mirroring the two splits left a subsegment 2% of its neighbours. Every
+// whole degree from 3 to 60 is checked.
 TEST(BoundaryFirst, OxideWedgeTipInSiliconIsWellFitted) {
   for (int whole = 3; whole <= 60; ++whole) {
-    if (whole == 24) continue;
     const double degrees = whole;
     const double t = std::tan(degrees * M_PI / 360);
     DeviceSpec d = with_materials({});
