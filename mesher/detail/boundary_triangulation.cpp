@@ -160,9 +160,18 @@ class Triangulator {
     /// A wedge's longest tip subsegment, angle (radians) and cell size, from
     /// which its rows follow (wedge_rows); zero for a film's end.
     std::array<double, 3> spacing{};
-    /// Per row and face, the offset of its points from their tip point, if
-    /// not the rounded row distance along `into` (empty: that for all).
+    /// Per row and face, the offset of its points from their tip point
+    /// (set_row_offsets).
     std::vector<std::array<Vec3, 2>> offsets;
+  };
+
+  /// A point of a face's cap edge (an edge that leaves the tip's end along
+  /// the rows): its distance from that end and its offset from it, exact on
+  /// the lattice.
+  struct CapSplit {
+    int face = 0;  ///< 0 or 1, as in Wedge::faces
+    double distance = 0;
+    Vec3 offset{};
   };
 
   /// The edges where two faces of one region meet at a sharp angle (any
@@ -221,9 +230,14 @@ class Triangulator {
       // A face meeting the leader at an acute angle across it (the
       // silicon's end face under a film that rises towards it) takes the
       // same rows, else its triangles hold them in their spheres.
-      Wedge band{static_cast<int>(e), -1,
-                 {film.leader, -1},   {into, Vec3{0, 0, 0}},
-                 std::move(rows),     {depth(film.leader, end, into), 0}};
+      Wedge band{static_cast<int>(e),
+                 -1,
+                 {film.leader, -1},
+                 {into, Vec3{0, 0, 0}},
+                 std::move(rows),
+                 {depth(film.leader, end, into), 0},
+                 {},
+                 {}};
       for (int q : on) {
         if (q == film.leader || q == strip || follower_[q]) continue;
         const Vec3 into_q = into_polygon(q, static_cast<int>(e));
@@ -269,7 +283,8 @@ class Triangulator {
                        {into_a, into_b},
                        {},
                        {depth(a, end, into_a), depth(b, end, into_b)},
-                       {longest, angle->radians, cells_.local_size(mid)}});
+                       {longest, angle->radians, cells_.local_size(mid)},
+                       {}});
   }
 
   /// Rows run to half a cell short of a face's far side, or to 0.45 of its
@@ -305,7 +320,10 @@ class Triangulator {
       // (where two wedges share a face, their rows already meet there).
       const bool alone =
           wedges_on[w.faces[0]] == 1 && (w.faces[1] < 0 || wedges_on[w.faces[1]] == 1);
-      if (w.spacing[1] == 0 || alone) add_cap_splits_as_rows(w);
+      const std::vector<CapSplit> splits =
+          w.spacing[1] == 0 || alone ? cap_splits(w) : std::vector<CapSplit>{};
+      if (!splits.empty()) add_cap_splits_as_rows(w, splits);
+      set_row_offsets(w, splits);
       kept.push_back(std::move(w));
       if (kept.back().faces[1] >= 0) mirror_end_chains(kept.back());
     }
@@ -415,14 +433,10 @@ class Triangulator {
       for (int v : chain) {
         if (!banded_.insert({static_cast<int>(k), v}).second) continue;
         const Vec3& base = registry_.at(v);
-        for (size_t k = 0; k < w.rows.size(); ++k) {
+        for (const auto& offset : w.offsets) {
           std::vector<std::pair<Vec3, int>> row;
           for (int f = 0; f < 2; ++f)
-            if (w.faces[f] >= 0)
-              row.push_back(
-                  {base + (w.offsets.empty() ? quantized(w.rows[k] * w.into[f], cells_.quantum())
-                                             : w.offsets[k][f]),
-                   w.faces[f]});
+            if (w.faces[f] >= 0) row.push_back({base + offset[f], w.faces[f]});
           if (!std::all_of(row.begin(), row.end(),
                            [&](const auto& x) { return lies_on(x.second, x.first); }))
             break;  // a face ends
@@ -447,17 +461,9 @@ class Triangulator {
   /// the stress set: 49 of 50 well fitted, against 37 of 50 without (45
   /// with film ends alone; on the oxide wedge in silicon, wedges sharing a
   /// face with the silicon sliver's failed at 20-41 degrees with it).
-  void add_cap_splits_as_rows(Wedge& w) {
-    const std::vector<int>& tip = edges_[w.edge].chain;
-    std::vector<double> all;  // the cap edges' points' distances from the tip
-    for (int end : {tip.front(), tip.back()})
-      for (int f = 0; f < 2; ++f) {
-        const int edge = w.faces[f] >= 0 ? end_edge(w, f, end) : -1;
-        if (edge < 0) continue;
-        const Vec3 from = registry_.at(end);
-        for (int c : edges_[edge].chain)
-          if (const double d = norm(registry_.at(c) - from); d > 0) all.push_back(d);
-      }
+  void add_cap_splits_as_rows(Wedge& w, const std::vector<CapSplit>& cap) const {
+    std::vector<double> all;
+    for (const CapSplit& c : cap) all.push_back(c.distance);
     std::sort(all.begin(), all.end());
     // As far as the band is cleared (1.5 times the last row), which grows
     // with the splits taken.
@@ -479,24 +485,39 @@ class Triangulator {
     w.rows.clear();
     for (double r : rows)
       if (w.rows.empty() || r > w.rows.back() * (1 + 1e-9)) w.rows.push_back(r);
-    // A row through a split is placed by the split's own offset from its
-    // end of the tip, exact on the lattice: the offset rounded from the
-    // row's distance would miss the split by a rounding, so the row's
-    // points would not be on one line, and the four points of two rows
-    // beside the cap not on one plane: a sliver on the face, dropped as
-    // flat, leaves a hole in the film.
+  }
+
+  /// The chain points of the faces' cap edges at both ends of the tip (the
+  /// far end first), but the tip's own ends.
+  std::vector<CapSplit> cap_splits(const Wedge& w) const {
+    const std::vector<int>& tip = edges_[w.edge].chain;
+    std::vector<CapSplit> out;
+    for (int f = 0; f < 2; ++f)
+      for (int end : {tip.back(), tip.front()}) {
+        const int edge = w.faces[f] >= 0 ? end_edge(w, f, end) : -1;
+        if (edge < 0) continue;
+        const Vec3 from = registry_.at(end);
+        for (int c : edges_[edge].chain)
+          if (const Vec3 offset = registry_.at(c) - from; norm(offset) > 0)
+            out.push_back({f, norm(offset), offset});
+      }
+    return out;
+  }
+
+  /// Each row's offsets along the faces: a row through a cap split takes
+  /// the split's own offset, exact on the lattice, else the rounded row
+  /// distance along `into`. Rounded from the distance, a split's offset
+  /// would miss it by a rounding, so the row's points would not be on one
+  /// line, and the four points of two rows beside the cap not on one plane:
+  /// a sliver on the face, dropped as flat, leaves a hole in the film.
+  void set_row_offsets(Wedge& w, const std::vector<CapSplit>& splits) const {
     w.offsets.assign(w.rows.size(), {});
     for (size_t k = 0; k < w.rows.size(); ++k)
       for (int f = 0; f < 2; ++f) {
         w.offsets[k][f] = quantized(w.rows[k] * w.into[f], cells_.quantum());
-        for (int end : {tip.back(), tip.front()}) {
-          const int edge = w.faces[f] >= 0 ? end_edge(w, f, end) : -1;
-          if (edge < 0) continue;
-          const Vec3 from = registry_.at(end);
-          for (int c : edges_[edge].chain)
-            if (std::abs(norm(registry_.at(c) - from) - w.rows[k]) <= 1e-9 * w.rows[k])
-              w.offsets[k][f] = registry_.at(c) - from;
-        }
+        for (const CapSplit& c : splits)
+          if (c.face == f && std::abs(c.distance - w.rows[k]) <= 1e-9 * w.rows[k])
+            w.offsets[k][f] = c.offset;
       }
   }
 
@@ -662,16 +683,13 @@ class Triangulator {
           }))
         continue;
       const Vec3 &a = registry_.at(e.chain.front()), &b = registry_.at(e.chain.back());
-      // A stack that ends on a vertex (a film's corner lands on the
-      // follower's): nothing to add.
-      for (const Vec3* end : {&a, &b})
-        if (norm2(*end - p) <= tol * tol) return *end;
+      // A point already on the chain there: nothing to add (a film's corner
+      // stack on the follower's vertex, a row where a cell line crosses).
+      for (int c : e.chain)
+        if (norm2(registry_.at(c) - p) <= tol * tol) return registry_.at(c);
       const double length2 = norm2(b - a), t = dot(p - a, b - a) / length2;
       if (!(t > 1e-12 && t < 1 - 1e-12)) continue;
       if (norm2(a + t * (b - a) - p) > tol * tol) continue;
-      // A point already on the chain there (a row where a cell line crosses).
-      for (int c : e.chain)
-        if (norm2(registry_.at(c) - p) <= tol * tol) return registry_.at(c);
       const Vec3 x = snap_onto_segment(p, a, b);
       const int index = registry_.add(x);
       if (std::find(e.chain.begin(), e.chain.end(), index) == e.chain.end()) {
