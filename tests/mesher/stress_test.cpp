@@ -42,6 +42,19 @@ test::Polygon2 wedge(std::array<double, 2> tip, double heading, double angle, do
   return {tip, corner(heading - angle / 2), corner(heading + angle / 2)};
 }
 
+/// The cross-sections of silicon `length` wide and `depth` deep whose top
+/// rises at `tilt` (radians), and of an oxide film `film` thick along the
+/// surface normal on it, ending on the vertical faces u = 0 and u = length.
+struct TiltedFilm {
+  test::Polygon2 silicon, oxide;
+};
+
+TiltedFilm tilted_film(double length, double depth, double tilt, double film) {
+  const double rise = length * std::tan(tilt), lift = film / std::cos(tilt);
+  return {{{0, 0}, {length, 0}, {length, depth + rise}, {0, depth}},
+          {{0, depth}, {length, depth + rise}, {length, depth + rise + lift}, {0, depth + lift}}};
+}
+
 bool inside(const test::Polygon2& p, double u0, double u1, double v0, double v1) {
   for (const auto& x : p)
     if (x[0] < u0 || x[0] > u1 || x[1] < v0 || x[1] > v1) return false;
@@ -57,7 +70,6 @@ SlopedFilmStructure sloped_film_structure(unsigned seed) {
   const double width = 0.3 + 0.3 * unit(rng);
   const double tilt = 35 * unit(rng) * M_PI / 180;
   const double film = 0.001 + 0.004 * unit(rng);  // along the surface normal
-  const double rise = length * std::tan(tilt), lift = film / std::cos(tilt);
   const double angle = (10 + 50 * unit(rng)) * M_PI / 180;
   // The wedge stays two cells inside the silicon below its lowest surface.
   const double margin = 2 * h;
@@ -67,9 +79,7 @@ SlopedFilmStructure sloped_film_structure(unsigned seed) {
                                     margin + (depth - 2 * margin) * unit(rng)};
     beak = wedge(tip, 2 * M_PI * unit(rng), angle, 0.1 + 0.15 * unit(rng));
   } while (!inside(beak, margin, length - margin, margin, depth - margin));
-  const test::Polygon2 silicon{{0, 0}, {length, 0}, {length, depth + rise}, {0, depth}};
-  const test::Polygon2 oxide{
-      {0, depth}, {length, depth + rise}, {length, depth + rise + lift}, {0, depth + lift}};
+  const auto [silicon, oxide] = tilted_film(length, depth, tilt, film);
   SlopedFilmStructure s;
   s.device = test::device_of({test::prism_region("silicon", "Si", axis, silicon, 0, width),
                               test::prism_region("film", "SiO2", axis, oxide, 0, width),
@@ -126,11 +136,7 @@ TEST(StressSet, ThinFilmsOnSurfacesTiltedTenToSixtyDegrees) {
   const double length = 0.8, depth = 0.7, width = 0.4, h = 0.086;
   for (double film : {0.001, 0.002})
     for (int degrees = 10; degrees <= 60; degrees += 5) {
-      const double tilt = degrees * M_PI / 180;
-      const double rise = length * std::tan(tilt), lift = film / std::cos(tilt);
-      const test::Polygon2 silicon{{0, 0}, {length, 0}, {length, depth + rise}, {0, depth}};
-      const test::Polygon2 oxide{
-          {0, depth}, {length, depth + rise}, {length, depth + rise + lift}, {0, depth + lift}};
+      const auto [silicon, oxide] = tilted_film(length, depth, degrees * M_PI / 180, film);
       const DeviceSpec device =
           test::device_of({test::prism_region("silicon", "Si", 1, silicon, 0, width),
                            test::prism_region("film", "SiO2", 1, oxide, 0, width)});
