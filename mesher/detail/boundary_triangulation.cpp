@@ -186,6 +186,7 @@ class Triangulator {
     }
     for (const ThinFilm& film : films_)
       for (int strip : film.strips) add_film_end(film, strip);
+    for (const LayeredInterface& li : layers_) add_layer_edges(li);
     fit_wedge_rows();
   }
 
@@ -253,6 +254,76 @@ class Triangulator {
     }
   }
 
+  /// Where a layered face ends on a wall of its growth side (the channel's
+  /// edge against the isolation beside it), the wall takes the stacks'
+  /// points in rows a layer apart, while the face of the region across the
+  /// wall that leaves the same edge (the isolation's top) has only its
+  /// cells: its tetrahedra on the wall's thin rows then have faces whose
+  /// circumcentres leave the region. That face gets the same rows, at the
+  /// distances from the edge at which the stacks meet the wall.
+  void add_layer_edges(const LayeredInterface& li) {
+    const auto layered = [&](int q) {
+      return std::find(li.polygons.begin(), li.polygons.end(), q) != li.polygons.end();
+    };
+    for (int face : li.polygons)
+      for (const auto& loop : work_[face].loops)
+        for (const LoopEdge& le : loop) {
+          const std::vector<int>& on = edges_[le.edge].polygons;
+          for (int wall : on) {
+            if (wall == face || layered(wall) || !bounds_growth_side(plc_.polygons[wall], li))
+              continue;
+            const double slide = stack_slide(li, face, wall, le.edge);
+            if (slide <= 0) continue;
+            for (int across : on)
+              if (faces_across_wall(li, wall, across) && !layered(across))
+                add_layer_edge(li, le.edge, across, slide);
+          }
+        }
+  }
+
+  /// How far along the wall, from the edge, a stack rises by 1 along the
+  /// layered face's normal: 1 for a wall at right angles to the face, else
+  /// 0 (no rows).
+  double stack_slide(const LayeredInterface& li, int face, int wall, int edge) const {
+    const Vec3 into_face = into_polygon(face, edge), into_wall = into_polygon(wall, edge);
+    const Vec3 mid =
+        midpoint(registry_.at(edges_[edge].chain.front()), registry_.at(edges_[edge].chain.back()));
+    const double h = 1e-3 * cells_.local_size(mid);
+    Vec3 normal = work_[face].frame.normal;
+    if (!li.in_growth_side(mid + h * into_face + h * normal)) normal = -1.0 * normal;
+    const double rise = dot(into_wall, normal);
+    // Only a wall at right angles to the face: beside a sloped wall the
+    // stacks are sheared along it, and the rows across made the sloped
+    // isolation's mesh worse (149 faces and tetrahedra outside, from 0).
+    return rise > 1 - 1e-6 ? 1 : 0;
+  }
+
+  /// Whether `across` is a face, not in the wall's plane, of a region on
+  /// the wall's far side from the growth side.
+  bool faces_across_wall(const LayeredInterface& li, int wall, int across) const {
+    if (across == wall || bounds_growth_side(plc_.polygons[across], li)) return false;
+    if (std::abs(dot(work_[across].frame.normal, work_[wall].frame.normal)) > 1 - 1e-6)
+      return false;
+    for (int r : plc_.polygons[wall].regions)
+      if (r >= 0 && !li.grows_into[r] &&
+          (plc_.polygons[across].regions[0] == r || plc_.polygons[across].regions[1] == r))
+        return true;
+    return false;
+  }
+
+  void add_layer_edge(const LayeredInterface& li, int edge, int across, double slide) {
+    std::vector<double> rows;
+    for (double d : li.distances) rows.push_back(d * slide);
+    const Vec3 into = into_polygon(across, edge);
+    const Vec3& end = registry_.at(edges_[edge].chain.front());
+    wedges_.push_back({edge,
+                       -1,
+                       {across, -1},
+                       {into, Vec3{0, 0, 0}},
+                       std::move(rows),
+                       {depth(across, end, into), 0}});
+  }
+
   /// Along the leader, from its edge with the strip, how far per unit
   /// thickness the stack of that edge sits when it slides along the strip:
   /// positive where the strip leans over the leader (the top corner lies
@@ -316,7 +387,7 @@ class Triangulator {
         w.rows = {first, 2 * first};
       }
       if (w.rows.empty()) continue;
-      // A film's end, or a wedge alone on both its faces
+      // A film's end, a layered wall, or a wedge alone on both its faces
       // (where two wedges share a face, their rows already meet there).
       const bool alone =
           wedges_on[w.faces[0]] == 1 && (w.faces[1] < 0 || wedges_on[w.faces[1]] == 1);
@@ -451,7 +522,7 @@ class Triangulator {
     return added;
   }
 
-  /// A band of a film's end or of a wedge has rows
+  /// A band of a film's end or of a face across a layered wall has rows
   /// that ignore the cell splits of its faces' cap edges (the edges that
   /// leave the band's edge at its ends). A split between two rows makes an
   /// obtuse triangle with the next row's point inside the face, and in a

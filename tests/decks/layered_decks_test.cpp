@@ -185,9 +185,12 @@ TEST(LayeredDecks, SlopedIsolationNmosHasItsPrismStacksWithAndWithoutLayersAllSi
 // The planar nMOS turned in the length–depth plane (decks/nmos_oblique.toml):
 // an oblique silicon surface under an oblique 1–5 nm oxide film, extruded
 // from the interface to its top face. Without layers the mesh is well
-// fitted at every tilt from 10° to 60°; with layers, at 45° and at 30° for
-// 2 and 5 nm (at 10° and 60° faces in the isolation beside the channel
-// edge are not yet: printed).
+// fitted at every tilt from 10° to 60°; with layers, at 10° (the deck's
+// own), 45°, and 30° for 2 and 5 nm. At 10° four faces in the isolation
+// beside the channel edge had their circumcentre outside until the
+// isolation's top got the rows at which the stacks meet the channel's side
+// wall. At 60° faces in the isolation where the channel walls meet the
+// source end are not yet well fitted: printed.
 TEST(LayeredDecks, ObliqueSurfaceNmosThinFilmsAllSixZero) {
   for (const char* tilt : {"10", "30", "45", "60"})
     for (const char* tox : {"0.001", "0.002", "0.005"}) {
@@ -197,21 +200,23 @@ TEST(LayeredDecks, ObliqueSurfaceNmosThinFilmsAllSixZero) {
                     {"mesh.layers=false", std::string("tilt=") + tilt, std::string("tox=") + tox}),
           what);
     }
-  BoundaryFirstLog log;
-  const Mesh on = mesh_deck("nmos_oblique.toml", {"tilt=45"}, &log);
-  test::expect_all_six_zero(on, "tilt 45, layers on");
-  ASSERT_EQ(log.layers.size(), 1u);
-  EXPECT_NEAR(log.layers[0].first_min_um, 0.001, 0.05 * 0.001);
-  EXPECT_NEAR(log.layers[0].first_max_um, 0.001, 0.05 * 0.001);
+  for (const char* tilt : {"10", "45"}) {
+    BoundaryFirstLog log;
+    const Mesh on = mesh_deck("nmos_oblique.toml", {std::string("tilt=") + tilt}, &log);
+    const std::string what = std::string("tilt ") + tilt + ", layers on";
+    test::expect_all_six_zero(on, what);
+    ASSERT_EQ(log.layers.size(), 1u) << what;
+    if (std::string(tilt) == "10")
+      EXPECT_EQ(log.layers[0].triangles_stacked, log.layers[0].triangles) << what;
+    EXPECT_NEAR(log.layers[0].first_min_um, 0.001, 0.05 * 0.001) << what;
+    EXPECT_NEAR(log.layers[0].first_max_um, 0.001, 0.05 * 0.001) << what;
+  }
   for (const char* tox : {"0.002", "0.005"})
     test::expect_all_six_zero(
         mesh_deck("nmos_oblique.toml", {"tilt=30", std::string("tox=") + tox}),
         std::string("tilt 30, layers on, tox ") + tox);
-  for (const char* tilt : {"10", "60"}) {
-    const MeshQuality q =
-        verify_mesh(mesh_deck("nmos_oblique.toml", {std::string("tilt=") + tilt}));
-    std::printf("tilt %s, layers on: %ld violations\n", tilt, q.violations());
-  }
+  const MeshQuality q = verify_mesh(mesh_deck("nmos_oblique.toml", {"tilt=60"}));
+  std::printf("tilt 60, layers on: %ld violations\n", q.violations());
 }
 
 // At 30° an obtuse triangle of the isolation's drain end face, beside the
@@ -231,11 +236,21 @@ TEST(LayeredDecks, ObliqueSurfaceAt30DegreesIsRepairedFromVerification) {
 
 // The tensor mesh with the layered deck's lines and the layer planes as z
 // lines: the same nodes in the silicon, so the two must agree closely.
+// Both grade the width from 2.5 nm at the trench sides (the decks' own
+// 40 nm at mc = 0.5 leaves the channel's corner against the isolation
+// under-resolved: weak-inversion Id rises 8.6-9.3% when it is refined, on
+// both meshes alike). Only with the corner resolved is the comparison
+// about the layers rather than about how each mesh happens to share that
+// error: the layered mesh's rows on the isolation's top beside the
+// channel edge moved it 2.7% from the coarse tensor mesh, but only 0.03%
+// with the corner resolved (worst point 0.44% from the tensor mesh).
 TEST(LayeredDecks, PlanarNmosIdVgWithLayersMatchesTheTensorMeshWithinOnePercent) {
   const fs::path layered = test::fresh_dir("nmos_layers"), tensor = test::fresh_dir("nmos_lines");
   // mc = 0.5: the CI size (the deck's own mc = 1, 28800 nodes, is the
   // mesh-convergence study's coarser mesh).
-  const std::string common = " --set sweep.0.step=0.25 --set output.fields=false --set mc=0.5";
+  const std::string common =
+      " --set sweep.0.step=0.25 --set output.fields=false --set mc=0.5"
+      " --set 'mesh.y.grading=[{at=0,h=0.0025,ratio=1.6},{at=\"W\",h=0.0025,ratio=1.6}]'";
   const auto l =
       test::run_tessera("run " + deck("nmos_layers.toml") + " -o " + layered.string() + common);
   ASSERT_EQ(l.status, 0) << l.output;
