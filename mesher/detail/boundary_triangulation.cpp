@@ -321,7 +321,9 @@ class Triangulator {
                        {across, -1},
                        {into, Vec3{0, 0, 0}},
                        std::move(rows),
-                       {depth(across, end, into), 0}});
+                       {depth(across, end, into), 0},
+                       {},
+                       {}});
   }
 
   /// Along the leader, from its edge with the strip, how far per unit
@@ -672,7 +674,7 @@ class Triangulator {
       if (std::getenv("TESSERA_MESH_DEBUG"))
         std::fprintf(stderr, "layers round %d: %zu stacks, %zu placed, %ld repair points so far\n",
                      round, stacks.size(), placed_.size(), result_.repair_points);
-      if (!added) return;
+      if (!added && !refine_under_free_stacks(snap, stacks)) return;
       clear_layer_bands(stacks, walls);
       make_conforming();
     }
@@ -922,23 +924,54 @@ class Triangulator {
     std::set<int> encroached;
     for (const Vec3& p : snap.points)
       for (int t : spheres.triangles_containing(p)) encroached.insert(t);
-    std::map<int, std::set<int>> splits;
-    bool changed = false;
     long unresolved = 0;
-    for (int t : encroached) {
+    const long refined = refine_triangles(snap, encroached, &unresolved);
+    result_.repair_unresolved = unresolved;
+    return refined > 0;
+  }
+
+  /// Places each triangle's circumcentre in its polygon (or splits the
+  /// subsegment it encroaches), except in a follower (which follows its
+  /// leader) and for a triangle already below the smallest repair size
+  /// (counted in `unresolved`). Returns how many were refined.
+  long refine_triangles(const Snapshot& snap, const std::set<int>& triangles,
+                        long* unresolved = nullptr) {
+    std::map<int, std::set<int>> splits;
+    long refined = 0;
+    for (int t : triangles) {
       const Tri& tri = snap.triangles[t];
       const Vec3 c = circumcenter(snap.points[tri[0]], snap.points[tri[1]], snap.points[tri[2]]);
       if (norm(snap.points[tri[0]] - c) < kSmallestRepair * cells_.local_size(c)) {
-        ++unresolved;
+        if (unresolved) ++*unresolved;
         continue;
       }
-      if (follower_[snap.polygon[t]]) continue;  // follows its leader
+      if (follower_[snap.polygon[t]]) continue;
       place_repair_point(work_[snap.polygon[t]], c, splits);
-      changed = true;
+      ++refined;
     }
-    result_.repair_unresolved = unresolved;
     apply_splits(splits, result_.repair_points);
-    return changed;
+    return refined;
+  }
+
+  /// A stack inside its region is cut at its first point in the forbidden
+  /// region (finish_stacks). Where that point lies in the sphere of a
+  /// boundary triangle, or of an edge opposite its obtuse angle (a coarse
+  /// triangle of an end face just below the rows at which the stacks meet
+  /// it), the triangle is refined instead, as repair refines a triangle
+  /// that a boundary point encroaches. Returns whether anything was added.
+  bool refine_under_free_stacks(const Snapshot& snap, const std::vector<LayerStack>& stacks) {
+    const ForbiddenRegion spheres(snap.points, snap.triangles);
+    std::set<int> encroached;
+    for (const LayerStack& s : stacks) {
+      if (!s.constraints.empty() || far_face_[s.interface] >= 0) continue;
+      for (const Vec3& p : s.points) {
+        if (!all_layers_[s.interface].in_growth_side(p)) break;
+        const std::vector<int> t = spheres.triangles_encroached(p);
+        encroached.insert(t.begin(), t.end());
+        if (!t.empty()) break;
+      }
+    }
+    return refine_triangles(snap, encroached) > 0;
   }
 
   /// The points verification asked for, placed as repair places a

@@ -19,15 +19,15 @@ ForbiddenRegion::ForbiddenRegion(const std::vector<Vec3>& points, const std::vec
   for (size_t t = 0; t < triangles.size(); ++t) {
     const Tri& tri = triangles[t];
     const Vec3 c = circumcenter(points[tri[0]], points[tri[1]], points[tri[2]]);
-    spheres_.push_back({c, norm2(points[tri[0]] - c), static_cast<int>(t)});
+    spheres_.push_back({c, norm2(points[tri[0]] - c), static_cast<int>(t), true});
     for (int k = 0; k < 3; ++k) {
       const Vec3 &apex = points[tri[k]], &a = points[tri[(k + 1) % 3]],
                  &b = points[tri[(k + 2) % 3]];
       if (dot(a - apex, b - apex) < 0)
-        spheres_.push_back({midpoint(a, b), 0.25 * norm2(b - a), -1});
+        spheres_.push_back({midpoint(a, b), 0.25 * norm2(b - a), static_cast<int>(t), false});
     }
   }
-  for (const KeepOut& k : keep_out) spheres_.push_back({k.center, k.radius2, -1});
+  for (const KeepOut& k : keep_out) spheres_.push_back({k.center, k.radius2, -1, false});
   if (spheres_.empty()) return;
   double smallest = 0;
   for (const Sphere& sp : spheres_) {
@@ -80,9 +80,20 @@ bool ForbiddenRegion::contains(const Vec3& p) const {
 std::vector<int> ForbiddenRegion::triangles_containing(const Vec3& p) const {
   std::vector<int> out;
   visit_candidates(p, [&](int s) {
+    if (spheres_[s].own && inside(p, s)) out.push_back(spheres_[s].triangle);
+    return false;
+  });
+  return out;
+}
+
+std::vector<int> ForbiddenRegion::triangles_encroached(const Vec3& p) const {
+  std::vector<int> out;
+  visit_candidates(p, [&](int s) {
     if (spheres_[s].triangle >= 0 && inside(p, s)) out.push_back(spheres_[s].triangle);
     return false;
   });
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 

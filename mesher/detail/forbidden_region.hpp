@@ -33,12 +33,16 @@ class ForbiddenRegion {
   bool contains(const Vec3& p) const;
   /// The triangles (by index) whose own diametral spheres hold p strictly.
   std::vector<int> triangles_containing(const Vec3& p) const;
+  /// The triangles whose own spheres, or those of their edges opposite an
+  /// obtuse angle, hold p strictly.
+  std::vector<int> triangles_encroached(const Vec3& p) const;
 
  private:
   struct Sphere {
     Vec3 center;
     double radius2;
-    int triangle;  ///< -1 for an edge's sphere
+    int triangle;  ///< the triangle it comes from; -1 for a further sphere
+    bool own;      ///< the triangle's diametral sphere, not an edge's
   };
   /// Spheres are filed by size: level L has buckets 2^L times the finest,
   /// and a sphere goes to the finest level whose buckets are at least its

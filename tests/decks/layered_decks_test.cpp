@@ -206,8 +206,7 @@ TEST(LayeredDecks, ObliqueSurfaceNmosThinFilmsAllSixZero) {
     const std::string what = std::string("tilt ") + tilt + ", layers on";
     test::expect_all_six_zero(on, what);
     ASSERT_EQ(log.layers.size(), 1u) << what;
-    if (std::string(tilt) == "10")
-      EXPECT_EQ(log.layers[0].triangles_stacked, log.layers[0].triangles) << what;
+    EXPECT_EQ(log.layers[0].triangles_stacked, log.layers[0].triangles) << what;
     EXPECT_NEAR(log.layers[0].first_min_um, 0.001, 0.05 * 0.001) << what;
     EXPECT_NEAR(log.layers[0].first_max_um, 0.001, 0.05 * 0.001) << what;
   }
