@@ -87,6 +87,8 @@ class Triangulator {
   static constexpr int kMaxRounds = 60;
   static constexpr int kMaxRepairPasses = 40;
   static constexpr int kMaxLayerRounds = 6;
+  /// Splits in a row a point verification asked for may make.
+  static constexpr int kMaxRequestCascade = 8;
   /// Points this many coordinate quanta apart (about 1e-9 of the device's
   /// extent) are one point.
   static constexpr double kSamePoint = 1 << 20;
@@ -960,6 +962,16 @@ class Triangulator {
   /// it), the triangle is refined instead, as repair refines a triangle
   /// that a boundary point encroaches. Returns whether anything was added.
   bool refine_under_free_stacks(const Snapshot& snap, const std::vector<LayerStack>& stacks) {
+    std::vector<char> layered(plc_.polygons.size(), 0);
+    for (const LayeredInterface& li : all_layers_)
+      for (int q : li.polygons) layered[q] = 1;
+    // Only a triangle of a face without layers, away from the stack's own
+    // vertex: where layered faces meet at an edge, the stacks that cross
+    // their neighbours' are cut by design (layers stopped or merged).
+    const auto refinable = [&](int t, const LayerStack& s) {
+      const Tri& tri = snap.triangles[t];
+      return !layered[snap.polygon[t]] && std::count(tri.begin(), tri.end(), s.vertex) == 0;
+    };
     const ForbiddenRegion spheres(snap.points, snap.triangles);
     std::set<int> encroached;
     for (const LayerStack& s : stacks) {
@@ -967,34 +979,48 @@ class Triangulator {
       for (const Vec3& p : s.points) {
         if (!all_layers_[s.interface].in_growth_side(p)) break;
         const std::vector<int> t = spheres.triangles_encroached(p);
-        encroached.insert(t.begin(), t.end());
-        if (!t.empty()) break;
+        if (t.empty()) continue;
+        if (std::all_of(t.begin(), t.end(), [&](int k) { return refinable(k, s); }))
+          encroached.insert(t.begin(), t.end());
+        break;
       }
     }
     return refine_triangles(snap, encroached) > 0;
   }
 
   /// The points verification asked for, placed as repair places a
-  /// triangle's circumcentre.
+  /// triangle's circumcentre. A point that splits a subsegment instead is
+  /// tried again on the split chain, until it is placed or splits no more:
+  /// points asked for in later rounds of centre repair near one subsegment
+  /// all split it once, so without this they add nothing and the repair
+  /// stalls (the beak's 64-degree base corners of stress seed 29).
   void add_requested() {
-    std::map<int, std::set<int>> splits;
+    std::vector<PolygonPoint> pending;
     for (const PolygonPoint& r : requested_)
       if (!follower_[r.polygon])
-        place_repair_point(work_[r.polygon], quantized(r.point, cells_.quantum()), splits);
-    apply_splits(splits, result_.repair_points);
+        pending.push_back({r.polygon, quantized(r.point, cells_.quantum())});
+    for (int cascade = 0; cascade < kMaxRequestCascade && !pending.empty(); ++cascade) {
+      std::map<int, std::set<int>> splits;
+      std::vector<PolygonPoint> split_for;
+      for (const PolygonPoint& r : pending)
+        if (!place_repair_point(work_[r.polygon], r.point, splits)) split_for.push_back(r);
+      apply_splits(splits, result_.repair_points);
+      pending = std::move(split_for);
+    }
   }
 
   /// A repair point joins its polygon, or, where it lies in a subsegment's
   /// diametral circle, that subsegment is marked for splitting instead
-  /// (Ruppert's rule).
-  void place_repair_point(PolygonWork& w, const Vec3& p, std::map<int, std::set<int>>& splits) {
+  /// (Ruppert's rule). Returns whether the point joined.
+  bool place_repair_point(PolygonWork& w, const Vec3& p, std::map<int, std::set<int>>& splits) {
     if (const auto segment = encroached_segment(w, p)) {
       splits[segment->first].insert(segment->second);
-      return;
+      return false;
     }
     w.interior.push_back(p);
     w.dirty = true;
     ++result_.repair_points;
+    return true;
   }
 
   /// A subsegment of the polygon (edge, chain position) whose diametral

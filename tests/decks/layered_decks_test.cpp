@@ -185,12 +185,14 @@ TEST(LayeredDecks, SlopedIsolationNmosHasItsPrismStacksWithAndWithoutLayersAllSi
 // The planar nMOS turned in the length–depth plane (decks/nmos_oblique.toml):
 // an oblique silicon surface under an oblique 1–5 nm oxide film, extruded
 // from the interface to its top face. Without layers the mesh is well
-// fitted at every tilt from 10° to 60°; with layers, at 10° (the deck's
-// own), 45°, and 30° for 2 and 5 nm. At 10° four faces in the isolation
-// beside the channel edge had their circumcentre outside until the
+// fitted at every tilt from 10° to 60°; with layers too, every interface
+// triangle on its full stack, and at 30° for 2 and 5 nm. Each tilt once
+// failed: at 10° faces in the isolation beside the channel edge (until the
 // isolation's top got the rows at which the stacks meet the channel's side
-// wall. At 60° faces in the isolation where the channel walls meet the
-// source end are not yet well fitted: printed.
+// wall), at 45° 12 triangles short of a layer (a coarse drain end-face
+// triangle below the rows, now refined), at 60° faces in the isolation
+// where the channel walls meet the source end (until repair from
+// verification retried its points on split chains).
 TEST(LayeredDecks, ObliqueSurfaceNmosThinFilmsAllSixZero) {
   for (const char* tilt : {"10", "30", "45", "60"})
     for (const char* tox : {"0.001", "0.002", "0.005"}) {
@@ -200,7 +202,7 @@ TEST(LayeredDecks, ObliqueSurfaceNmosThinFilmsAllSixZero) {
                     {"mesh.layers=false", std::string("tilt=") + tilt, std::string("tox=") + tox}),
           what);
     }
-  for (const char* tilt : {"10", "45"}) {
+  for (const char* tilt : {"10", "30", "45", "60"}) {
     BoundaryFirstLog log;
     const Mesh on = mesh_deck("nmos_oblique.toml", {std::string("tilt=") + tilt}, &log);
     const std::string what = std::string("tilt ") + tilt + ", layers on";
@@ -214,8 +216,6 @@ TEST(LayeredDecks, ObliqueSurfaceNmosThinFilmsAllSixZero) {
     test::expect_all_six_zero(
         mesh_deck("nmos_oblique.toml", {"tilt=30", std::string("tox=") + tox}),
         std::string("tilt 30, layers on, tox ") + tox);
-  const MeshQuality q = verify_mesh(mesh_deck("nmos_oblique.toml", {"tilt=60"}));
-  std::printf("tilt 60, layers on: %ld violations\n", q.violations());
 }
 
 // At 30° an obtuse triangle of the isolation's drain end face, beside the

@@ -4,18 +4,17 @@
 // an oxide film 1-5 nm thick that ends on the device's vertical faces (not
 // at right angles to the film), and a buried oxide wedge (a bird's beak)
 // with a tip angle of 10-60 degrees at a random place and heading, all
-// extruded along a random horizontal axis. Region volumes exact in every
-// case; all six checks zero in 49 of the 50. The other one still leaves 8
-// faces with their circumcentre outside (at a wedge tip whose faces are
-// shorter than its cells, where it meets the end caps): it is printed, not
-// asserted, and listed here so that any other seed that breaks fails the
-// test.
+// extruded along a random horizontal axis. All six checks zero and region
+// volumes exact in all 50. Seed 29 was the last to fall (8 faces at the
+// beak's 64-degree base corners): repair from verification asked for
+// points that each split a subsegment another had split already, so it
+// stalled, until a point that splits a subsegment is tried again on the
+// split chain (add_requested, mesher/detail/boundary_triangulation.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <random>
-#include <set>
 
 #include "mesher/mesher.hpp"
 #include "tests/common/mesh_checks.hpp"
@@ -98,19 +97,15 @@ SlopedFilmStructure sloped_film_structure(unsigned seed) {
   return s;
 }
 
-const std::set<unsigned> kNotYetWellFitted{29};
-
 TEST(StressSet, FiftyRandomSlopedStructuresWithThinFilmsAndSharpWedges) {
   int clean = 0;
   for (unsigned seed = 1; seed <= 50; ++seed) {
     const SlopedFilmStructure s = sloped_film_structure(seed);
     const Mesh mesh = build_boundary_first_mesh(s.device, s.options);
     const MeshQuality q = verify_mesh(mesh);
-    if (!kNotYetWellFitted.count(seed)) {
-      EXPECT_EQ(q.violations(), 0) << s.what;
-      EXPECT_EQ(q.missing_boundary_faces.value_or(-1), 0) << s.what;
-      EXPECT_EQ(q.isolated_boundary_nodes.value_or(-1), 0) << s.what;
-    }
+    EXPECT_EQ(q.violations(), 0) << s.what;
+    EXPECT_EQ(q.missing_boundary_faces.value_or(-1), 0) << s.what;
+    EXPECT_EQ(q.isolated_boundary_nodes.value_or(-1), 0) << s.what;
     bool volumes = true;
     for (int r = 0; r < 3; ++r) {
       const double v = region_volume(mesh, r);
@@ -122,7 +117,7 @@ TEST(StressSet, FiftyRandomSlopedStructuresWithThinFilmsAndSharpWedges) {
                 q.violations(), volumes ? "" : ", volumes off");
   }
   std::printf("%d of 50 structures with all six checks zero\n", clean);
-  EXPECT_GE(clean, 50 - static_cast<int>(kNotYetWellFitted.size()));
+  EXPECT_EQ(clean, 50);
 }
 
 // Oxide 1 and 2 nm thick on a silicon surface tilted by 10-60 degrees,
