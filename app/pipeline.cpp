@@ -57,6 +57,7 @@ MeshedDevice mesh_device(const Deck& deck) {
   }
   out.report = make_mesh_report(out.mesh, quality, &out.flags);
   out.report.timings_s = log.timings;
+  out.report.timings_s.erase("self_check");  // reported as "verify", below
   if (deck.mesh.type == MeshType::boundary_first) {
     out.report.layers = log.layers;
     out.report.repair_points = log.repair_points;

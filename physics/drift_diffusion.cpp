@@ -67,18 +67,12 @@ class DriftDiffusion final : public NonlinearSystem {
     return m;
   }
 
-  std::vector<double> terminal_currents(const std::vector<double>& x) const override {
-    std::vector<double> current(m_.contact_names.size(), 0.0);
-    double unused = 0;
-    contact_balance(x, current, unused);
-    return current;
-  }
-
-  double current_rounding_floor(const std::vector<double>& x) const override {
-    std::vector<double> current(m_.contact_names.size(), 0.0);
+  TerminalCurrents terminal_currents(const std::vector<double>& x) const override {
+    TerminalCurrents out{std::vector<double>(m_.contact_names.size(), 0.0), 0};
     double magnitude = 0;
-    contact_balance(x, current, magnitude);
-    return 64 * 2.2e-16 * magnitude;
+    contact_balance(x, out.amperes, magnitude);
+    out.rounding_floor = 64 * 2.2e-16 * magnitude;
+    return out;
   }
 
  private:

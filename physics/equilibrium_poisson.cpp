@@ -47,8 +47,7 @@ class EquilibriumPoisson final : public NonlinearSystem {
     return detail::max_abs(dx, 0, n_unknowns()) / tol_.psi;
   }
 
-  std::vector<double> terminal_currents(const std::vector<double>&) const override { return {}; }
-  double current_rounding_floor(const std::vector<double>&) const override { return 0.0; }
+  TerminalCurrents terminal_currents(const std::vector<double>&) const override { return {}; }
 
  private:
   const DeviceModel& m_;

@@ -64,6 +64,14 @@ struct Assembly {
   }
 };
 
+/// Terminal currents (A), one per contact (empty if not meaningful), and
+/// the scale of the edge fluxes summed into them (A): a current below about
+/// 1e-13 of it is rounding.
+struct TerminalCurrents {
+  std::vector<double> amperes;
+  double rounding_floor = 0;
+};
+
 /// A nonlinear system F(x) = 0 that solver/'s Newton method drives.
 class NonlinearSystem {
  public:
@@ -78,11 +86,9 @@ class NonlinearSystem {
   /// Size of an update in units of the tolerance: converged when <= 1.
   virtual double update_measure(const std::vector<double>& x,
                                 const std::vector<double>& dx) const = 0;
-  /// Terminal currents (A) at x, one per contact; empty if not meaningful.
-  virtual std::vector<double> terminal_currents(const std::vector<double>& x) const = 0;
-  /// Scale of the edge fluxes summed into the terminal currents (A), so a
-  /// current below ~1e-13 of it is rounding.
-  virtual double current_rounding_floor(const std::vector<double>& x) const = 0;
+  /// Terminal currents at x, with the rounding floor of the contact
+  /// fluxes they sum, from one pass over the contacts.
+  virtual TerminalCurrents terminal_currents(const std::vector<double>& x) const = 0;
 };
 
 struct Tolerances {

@@ -37,7 +37,7 @@ NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
   detail::LinearSolver linear(system.n_unknowns());
   Assembly assembly;
   std::vector<double> dx, trial = x;
-  std::vector<double> currents = system.terminal_currents(trial);
+  std::vector<double> currents = system.terminal_currents(trial).amperes;
   for (int it = 1; it <= options.max_iterations; ++it) {
     result.iterations = it;
     const auto ta = std::chrono::steady_clock::now();
@@ -58,9 +58,10 @@ NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
       if (options.verbose) std::fprintf(stderr, "    newton %2d  update not finite\n", it);
       break;
     }
-    const std::vector<double> now = system.terminal_currents(trial);
-    const bool settled = currents_settled(now, currents, options.current_relative,
-                                          system.current_rounding_floor(trial));
+    const TerminalCurrents terminal = system.terminal_currents(trial);
+    const std::vector<double>& now = terminal.amperes;
+    const bool settled =
+        currents_settled(now, currents, options.current_relative, terminal.rounding_floor);
     currents = now;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

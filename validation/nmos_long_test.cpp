@@ -57,7 +57,7 @@ class LongChannel : public ::testing::Test {
           }
           // Relative to the largest current, or to the rounding floor
           // of the cancelling contact fluxes when that is larger.
-          const double floor = system->current_rounding_floor(x);
+          const double floor = system->terminal_currents(x).rounding_floor;
           imbalance_ = std::max(imbalance_, std::abs(sum) / std::max(1e-6 * largest, floor));
         });
   }
@@ -90,8 +90,9 @@ void LongChannel::drain_current_within_three_percent() {
       std::printf("               %5.2f  %.5e  %.5e  %.4f%s\n", c.vg[k], c.id_sim[k],
                   c.id_theory[k], c.id_sim[k] / c.id_theory[k],
                   compared ? "" : "  (below the junction leakage: not compared)");
-      if (compared)
+      if (compared) {
         EXPECT_NEAR(c.id_sim[k] / c.id_theory[k], 1.0, 0.03) << "Vsub " << vb << " Vg " << c.vg[k];
+      }
     }
   }
 }

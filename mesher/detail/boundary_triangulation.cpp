@@ -627,16 +627,10 @@ class Triangulator {
                          std::any_of(poly.vertices.begin(), poly.vertices.end(),
                                      [&](const Vec3& v) { return v == a || v == b; });
         if (!face && !cap) continue;
-        PolygonWork& work = work_[p];
-        std::vector<Vec3> kept;
-        for (const Vec3& x : work.interior)
-          if (wedge_points_.count(x) || placed_at_.count(x) ||
-              distance_to_segment(x, a, b) >= reach)
-            kept.push_back(x);
-        if (kept.size() == work.interior.size()) continue;
-        result_.interior_points_dropped += static_cast<long>(work.interior.size() - kept.size());
-        work.interior = std::move(kept);
-        work.dirty = true;
+        drop_interior(work_[p], [&](const Vec3& x) {
+          return !wedge_points_.count(x) && !placed_at_.count(x) &&
+                 distance_to_segment(x, a, b) < reach;
+        });
       }
     }
   }
@@ -822,21 +816,26 @@ class Triangulator {
                  last / 3});
           }
         }
-      std::vector<Vec3> kept;
-      for (const Vec3& p : w.interior) {
+      drop_interior(w, [&](const Vec3& p) {
         const Point2 x = w.frame.to_plane(p);
-        const bool in_band =
-            !placed_at_.count(p) && std::any_of(bands.begin(), bands.end(), [&](const auto& b) {
-              return near_loop(x, b.first, b.second);
-            });
-        if (!in_band) kept.push_back(p);
-      }
-      if (kept.size() != w.interior.size()) {
-        result_.interior_points_dropped += static_cast<long>(w.interior.size() - kept.size());
-        w.interior = std::move(kept);
-        w.dirty = true;
-      }
+        return !placed_at_.count(p) && std::any_of(bands.begin(), bands.end(), [&](const auto& b) {
+          return near_loop(x, b.first, b.second);
+        });
+      });
     }
+  }
+
+  /// Drops the polygon's interior points for which `drop` holds, counted
+  /// in the result; the polygon is triangulated again if any went.
+  template <class Drop>
+  void drop_interior(PolygonWork& w, Drop drop) {
+    std::vector<Vec3> kept;
+    for (const Vec3& x : w.interior)
+      if (!drop(x)) kept.push_back(x);
+    if (kept.size() == w.interior.size()) return;
+    result_.interior_points_dropped += static_cast<long>(w.interior.size() - kept.size());
+    w.interior = std::move(kept);
+    w.dirty = true;
   }
 
   /// The final stacks, each cut at its first point that is not in the
@@ -1146,22 +1145,16 @@ class Triangulator {
                       p, at[0], at[1], at[2]);
         throw MeshError(where);
       }
-      std::set<int> drop;
+      std::set<Vec3> drop;
       const int n_boundary = static_cast<int>(w.local_to_global.size() - w.interior.size());
       for (const Encroachment& e : w.cdt.encroachments) {
         if (e.point >= n_boundary && !wedge_points_.count(w.interior[e.point - n_boundary]))
-          drop.insert(e.point - n_boundary);
+          drop.insert(w.interior[e.point - n_boundary]);
         else if (!follower_edge_[segment_edge[e.segment].first])  // a film's follows its leader
           splits[segment_edge[e.segment].first].insert(segment_edge[e.segment].second);
       }
-      if (!drop.empty()) {
-        std::vector<Vec3> kept;
-        for (size_t i = 0; i < w.interior.size(); ++i)
-          if (!drop.count(static_cast<int>(i))) kept.push_back(w.interior[i]);
-        result_.interior_points_dropped += static_cast<long>(w.interior.size() - kept.size());
-        w.interior = std::move(kept);
-        w.dirty = changed = true;
-      }
+      drop_interior(w, [&](const Vec3& x) { return drop.count(x) > 0; });
+      changed = changed || !drop.empty();
     }
     if (!splits.empty()) changed = true;
     apply_splits(splits, result_.gabriel_splits);

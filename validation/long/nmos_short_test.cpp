@@ -42,7 +42,7 @@ Family run_family(const std::string& deck, const std::string& refined) {
                     sum += i;
                     largest = std::max(largest, std::abs(i));
                   }
-                  const double floor = system->current_rounding_floor(x);
+                  const double floor = system->terminal_currents(x).rounding_floor;
                   f.worst_imbalance =
                       std::max(f.worst_imbalance, std::abs(sum) / std::max(1e-6 * largest, floor));
                 });
