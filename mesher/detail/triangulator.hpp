@@ -1,0 +1,408 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The boundary triangulator's state and steps (boundary_triangulation.hpp
+// is the stage's contract; this header is private to it). Its member
+// functions live in three files: boundary_triangulation.cpp (the pipeline:
+// edges, films, Gabriel and repair rounds, the polygons' CDTs, the result),
+// wedge_bands.cpp (rows at wedge tips, films' sheared ends and layered
+// walls) and layer_walls.cpp (layer stacks placed on walls, and cut).
+#include <array>
+#include <map>
+#include <optional>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "mesher/detail/boundary_triangulation.hpp"
+#include "mesher/detail/cell_points.hpp"
+#include "mesher/detail/films.hpp"
+#include "mesher/detail/plane_frame.hpp"
+#include "mesher/detail/polygon_cdt.hpp"
+#include "mesher/detail/wall.hpp"
+
+namespace tessera::detail {
+
+/// A PLC edge and its chain of points from one end to the other.
+struct PlcEdge {
+  std::vector<int> chain;
+  std::vector<int> polygons;
+};
+
+/// One loop of a polygon: its edges, each with the direction it is walked.
+struct LoopEdge {
+  int edge = -1;
+  bool reversed = false;
+};
+
+struct PolygonWork {
+  PlaneFrame frame;
+  std::vector<std::vector<LoopEdge>> loops;
+  std::vector<Vec3> interior;
+  bool dirty = true;
+  PolygonCdt cdt;
+  std::vector<int> local_to_global;  ///< of the last CDT's points
+};
+
+class Triangulator {
+ public:
+  Triangulator(const Plc& plc, const CellTree& cells, const CellOptions& options,
+               const std::vector<LayeredInterface>& layers, std::vector<bool> semiconductor,
+               const std::vector<PolygonPoint>& requested)
+      : plc_(plc),
+        requested_(requested),
+        cells_(cells),
+        options_(options),
+        layers_(layers),
+        semiconductor_(std::move(semiconductor)),
+        grid_(grid_coordinates(cells)),
+        registry_(cells.quantum()) {}
+
+  BoundaryTriangulation run();
+
+ private:
+  static constexpr int kMaxRounds = 60;
+  static constexpr int kMaxRepairPasses = 40;
+  static constexpr int kMaxLayerRounds = 6;
+  /// Splits in a row a point verification asked for may make.
+  static constexpr int kMaxRequestCascade = 8;
+  /// Points this many coordinate quanta apart (about 1e-9 of the device's
+  /// extent) are one point.
+  static constexpr double kSamePoint = 1 << 20;
+  static constexpr long kMinRepairBudget = 2000;
+  /// A film thinner than this fraction of the smallest maximum cell size
+  /// is extruded from one face to the other.
+  static constexpr double kThinFilm = 0.5;
+
+  /// Thin oblique films become one-layer interfaces after the user's
+  /// layers; their followers and strips take no cell points, and the
+  /// follower's edges no cell splits (films.hpp).
+  void extrude_thin_films();
+
+  void split_edges();
+
+  void make_conforming();
+
+  std::vector<PlaneFrame> frames() const;
+
+  /// A tip edge and its rows (wedges.hpp), or a thin film's sheared end
+  /// (one face: the second is -1).
+  struct Wedge {
+    int edge = -1;
+    int region = -1;  ///< the wedge's; -1 for a film's end
+    std::array<int, 2> faces{};
+    std::array<Vec3, 2> into{};
+    std::vector<double> rows;
+    std::array<double, 2> depth{};  ///< how far each face reaches from the edge
+    /// A wedge's longest tip subsegment, angle (radians) and cell size, from
+    /// which its rows follow (wedge_rows); zero for a film's end.
+    std::array<double, 3> spacing{};
+    /// Per row and face, the offset of its points from their tip point
+    /// (set_row_offsets).
+    std::vector<std::array<Vec3, 2>> offsets;
+  };
+
+  /// A point of a face's cap edge (an edge that leaves the tip's end along
+  /// the rows): its distance from that end and its offset from it, exact on
+  /// the lattice.
+  struct CapSplit {
+    int face = 0;  ///< 0 or 1, as in Wedge::faces
+    double distance = 0;
+    Vec3 offset{};
+  };
+
+  /// The edges where two faces of one region meet at a sharp angle (any
+  /// pair of the edge's faces: a wedge tip that ends on a third face too).
+  void find_wedges();
+
+  /// Where a thin film's side face (strip) is not at right angles to the
+  /// film, the stacks at the leader's edge against it slide along the strip
+  /// by thickness x tan(tilt), which shears the prisms of the leader's
+  /// triangles at that edge, and their circumcentres leave the film unless
+  /// those triangles are narrow. Measured on a 1.75 nm film whose end is
+  /// tilted by 10 and 30 degrees: cells of 10 and 2.5 nm there, about
+  /// thickness / tan(tilt), were the widest with all six checks zero. So
+  /// the leader gets rows at power-of-two distances from that edge, from
+  /// that width up to its cells.
+  void add_film_end(const ThinFilm& film, int strip);
+
+  /// Where a layered face ends on a wall of its growth side (the channel's
+  /// edge against the isolation beside it), the wall takes the stacks'
+  /// points in rows a layer apart, while the face of the region across the
+  /// wall that leaves the same edge (the isolation's top) has only its
+  /// cells: its tetrahedra on the wall's thin rows then have faces whose
+  /// circumcentres leave the region. That face gets the same rows, at the
+  /// distances from the edge at which the stacks meet the wall.
+  void add_layer_edges(const LayeredInterface& li);
+
+  /// How far along the wall, from the edge, a stack rises by 1 along the
+  /// layered face's normal: 1 for a wall at right angles to the face, else
+  /// 0 (no rows).
+  double stack_slide(const LayeredInterface& li, int face, int wall, int edge) const;
+
+  /// Whether `across` is a face, not in the wall's plane, of a region on
+  /// the wall's far side from the growth side.
+  bool faces_across_wall(const LayeredInterface& li, int wall, int across) const;
+
+  void add_layer_edge(const LayeredInterface& li, int edge, int across, double slide);
+
+  /// Along the leader, from its edge with the strip, how far per unit
+  /// thickness the stack of that edge sits when it slides along the strip:
+  /// positive where the strip leans over the leader (the top corner lies
+  /// over the leader's inside), negative where it overhangs.
+  double lean_over_leader(const ThinFilm& film, int strip, const Vec3& into) const;
+
+  void add_wedge(int e, int a, int b);
+
+  /// Rows run to half a cell short of a face's far side, or to 0.45 of its
+  /// depth where a wedge at the far side has rows on it too. Measured on
+  /// the stress set (37 of 50 well fitted) against rows within a third of
+  /// the depth (35 of 50), which left the faces' unmirrored cell points
+  /// where a short wedge is thinner than its cells.
+  void fit_wedge_rows();
+
+  /// Splits each subsegment of the edge's chain longer than `longest` into
+  /// equal parts no longer than it.
+  void split_chain_finer(int edge, double longest);
+
+  /// Where the tip edge ends on an end cap, the two faces' edges that leave
+  /// it along the rows (the cap's edges) get the same cell splits inside
+  /// the band: each takes the other's distances from the end, but for one
+  /// within 5% of a split of its own (a cell plane crossing both edges near
+  /// one distance), which would leave a subsegment far shorter than its
+  /// neighbours, held in the spheres of the cap's triangles (4 faces
+  /// outside on the oxide wedge at 24 degrees).
+  void mirror_end_chains(const Wedge& w);
+
+  /// The edge of face f that leaves tip point `end` along the rows, or -1.
+  int end_edge(const Wedge& w, int f, int end) const;
+
+  double longest_subsegment(int edge) const;
+
+  /// How far the polygon reaches from a line through `from` along `into`.
+  double depth(int polygon, const Vec3& from, const Vec3& into) const;
+
+  /// The unit vector in the polygon's plane, at right angles to its edge,
+  /// pointing into it: left of the edge as its loop walks it, the loops
+  /// running counterclockwise about the frame's normal (holes clockwise).
+  Vec3 into_polygon(int polygon, int edge) const;
+
+  /// Rows on both faces of every wedge beside each tip chain point that has
+  /// none yet, as far as both faces reach; the faces' own points in the
+  /// band are dropped. Returns whether any row was added.
+  bool add_wedge_bands();
+
+  /// A band of a film's end or of a face across a layered wall has rows
+  /// that ignore the cell splits of its faces' cap edges (the edges that
+  /// leave the band's edge at its ends). A split between two rows makes an
+  /// obtuse triangle with the next row's point inside the face, and in a
+  /// film's prism over it the diagonal face from the obtuse corner has its
+  /// circumcentre outside the film. So the splits become rows, as far as
+  /// the band is cleared; a row near a split gives way to it. Measured on
+  /// the stress set: 49 of 50 well fitted, against 37 of 50 without (45
+  /// with film ends alone; on the oxide wedge in silicon, wedges sharing a
+  /// face with the silicon sliver's failed at 20-41 degrees with it).
+  void add_cap_splits_as_rows(Wedge& w, const std::vector<CapSplit>& cap) const;
+
+  /// The chain points of the faces' cap edges at both ends of the tip (the
+  /// far end first), but the tip's own ends.
+  std::vector<CapSplit> cap_splits(const Wedge& w) const;
+
+  /// Each row's offsets along the faces: a row through a cap split takes
+  /// the split's own offset, exact on the lattice, else the rounded row
+  /// distance along `into`. Rounded from the distance, a split's offset
+  /// would miss it by a rounding, so the row's points would not be on one
+  /// line, and the four points of two rows beside the cap not on one plane:
+  /// a sliver on the face, dropped as flat, leaves a hole in the film.
+  void set_row_offsets(Wedge& w, const std::vector<CapSplit>& splits) const;
+
+  /// Whether p lies on the polygon: in its plane, inside it or on its edges.
+  bool lies_on(int polygon, const Vec3& p) const;
+
+  /// Drops the cell points within 1.5 times the last row's distance of a
+  /// tip edge from its two faces and from the faces of its region at the
+  /// edge's ends (the wedge's end caps).
+  void clear_wedge_bands();
+
+  static double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b);
+
+  /// Places the stack points that lie on walls and wall edges, then makes
+  /// the triangulation conforming again; repeated while new edge vertices
+  /// (from Gabriel splits or repair) bring new stacks.
+  void add_layers();
+
+  /// Where a stack runs down a wall Q and, across Q, another face R of the
+  /// same region meets Q at an acute angle (the isolation oxide's top
+  /// corner beside a sloped wall), R gets the stack's points mirrored at
+  /// the same distances from the edge: concentric shells, so that the
+  /// wedge's triangles pair a row of Q with a row of R and keep their
+  /// circumcentres inside the wedge.
+  void add_wedge_shells(const std::vector<std::vector<int>>& polygons_at,
+                        std::vector<LayerStack>& stacks) const;
+
+  static bool shares_region(const PlcPolygon& a, const PlcPolygon& b);
+
+  bool contains_point(int polygon, const Vec3& p) const;
+
+  /// Adds a stack point to the target polygon whose plane it lies in
+  /// (strictly inside it), or to the chain of a target's edge it lies on,
+  /// snapped exactly onto that plane or edge; where it went, or nothing if
+  /// it is on neither (the stack has left its walls).
+  std::optional<Vec3> place_on_boundary(const Vec3& p, const std::vector<int>& targets,
+                                        std::set<int>& walls);
+
+  /// p exactly on an axis-aligned polygon's plane (its quantized
+  /// coordinate); on an oblique one p stays where the stack put it, an
+  /// exact translate of its base.
+  Vec3 snap_onto_polygon(Vec3 p, int polygon) const;
+
+  /// p exactly on the coordinates that segment ab keeps fixed.
+  static Vec3 snap_onto_segment(Vec3 p, const Vec3& a, const Vec3& b);
+
+  /// Drops a wall's own (cell) points inside the band that its stacks
+  /// sweep: the quadrilaterals between neighbouring stacks along each
+  /// chain, widened by a third of the last layer's thickness.
+  void clear_layer_bands(const std::vector<LayerStack>& stacks, const std::set<int>& walls);
+
+  /// Drops the polygon's interior points for which `drop` holds, counted
+  /// in the result; the polygon is triangulated again if any went.
+  template <class Drop>
+  void drop_interior(PolygonWork& w, Drop drop) {
+    std::vector<Vec3> kept;
+    for (const Vec3& x : w.interior)
+      if (!drop(x)) kept.push_back(x);
+    if (kept.size() == w.interior.size()) return;
+    result_.interior_points_dropped += static_cast<long>(w.interior.size() - kept.size());
+    w.interior = std::move(kept);
+    w.dirty = true;
+  }
+
+  /// The final stacks, each cut at its first point that is not in the
+  /// boundary triangulation (for a wall point) or that lies outside the
+  /// growth side or inside a boundary triangle's diametral sphere (for an
+  /// interior point).
+  void finish_stacks();
+  /// Repair stops refining a triangle whose circumradius is below this
+  /// fraction of the local cell size; what is left is reported.
+  static constexpr double kSmallestRepair = 1.0 / 64;
+
+  void make_gabriel();
+
+  /// The current triangles over the registry's points followed by every
+  /// polygon's interior points, and the polygon of each triangle.
+  struct Snapshot {
+    std::vector<Vec3> points;
+    std::vector<Tri> triangles;
+    std::vector<int> polygon;
+  };
+
+  Snapshot snapshot() const;
+
+  /// Boundary repair (DESIGN.md, step 7): a boundary point strictly inside
+  /// the diametral sphere of another polygon's triangle (faces meeting at an
+  /// edge, an oblique wall beside an axis-aligned cap) can keep that
+  /// triangle out of the Delaunay tetrahedralization. The triangle's
+  /// circumcentre joins its polygon, or, where the centre would encroach a
+  /// subsegment, that subsegment is split (Ruppert's rule). Returns whether
+  /// anything was added.
+  bool repair_round();
+
+  /// Places each triangle's circumcentre in its polygon (or splits the
+  /// subsegment it encroaches), except in a follower (which follows its
+  /// leader) and for a triangle already below the smallest repair size
+  /// (counted in `unresolved`). Returns how many were refined.
+  long refine_triangles(const Snapshot& snap, const std::set<int>& triangles,
+                        long* unresolved = nullptr);
+
+  /// A stack inside its region is cut at its first point in the forbidden
+  /// region (finish_stacks). Where that point lies in the sphere of a
+  /// boundary triangle, or of an edge opposite its obtuse angle (a coarse
+  /// triangle of an end face just below the rows at which the stacks meet
+  /// it), the triangle is refined instead, as repair refines a triangle
+  /// that a boundary point encroaches. Returns whether anything was added.
+  bool refine_under_free_stacks(const Snapshot& snap, const std::vector<LayerStack>& stacks);
+
+  /// The points verification asked for, placed as repair places a
+  /// triangle's circumcentre. A point that splits a subsegment instead is
+  /// tried again on the split chain, until it is placed or splits no more:
+  /// points asked for in later rounds of centre repair near one subsegment
+  /// all split it once, so without this they add nothing and the repair
+  /// stalls (the beak's 64-degree base corners of stress seed 29).
+  void add_requested();
+
+  /// A repair point joins its polygon, or, where it lies in a subsegment's
+  /// diametral circle, that subsegment is marked for splitting instead
+  /// (Ruppert's rule). Returns whether the point joined.
+  bool place_repair_point(PolygonWork& w, const Vec3& p, std::map<int, std::set<int>>& splits);
+
+  /// A subsegment of the polygon (edge, chain position) whose diametral
+  /// circle holds p, if any.
+  std::optional<std::pair<int, int>> encroached_segment(const PolygonWork& w, const Vec3& p) const;
+
+  /// Splits the given subsegments (edge -> chain positions), in every
+  /// polygon that shares them: at their midpoints, or on concentric shells
+  /// where they touch an acute corner (split_point).
+  void apply_splits(const std::map<int, std::set<int>>& splits, long& counter);
+
+  /// Where subsegment i of an edge's chain is split. Midpoint splitting
+  /// of two segments that meet at an angle below 60 degrees never ends:
+  /// each split leaves the neighbour's subsegment encroached. A subsegment
+  /// that starts at such a corner is split at a power-of-two distance from
+  /// the corner instead (Ruppert's concentric shells), so the subsegments
+  /// on both sides of the corner come to equal lengths, and segments of
+  /// equal length at any angle do not encroach each other.
+  Vec3 split_point(int edge, const std::vector<int>& chain, size_t i) const;
+
+  /// Whether the edge meets another edge of one of its polygons at PLC
+  /// vertex v at an angle below 60 degrees.
+  bool acute_corner(int edge, int v) const;
+
+  int edge_id(int a, int b);
+
+  void collect_edges();
+
+  /// Triangulates every dirty polygon and applies the fixes it asks for.
+  /// Returns whether anything changed.
+  bool refine_round();
+
+  /// Drops interior points within a rounding (a millionth of a cell at
+  /// the finest) of an earlier one or of a chain point. Two triangles of a
+  /// cocircular pair share their circumcentre, so repair can ask for one
+  /// point twice; the CDT would keep both and make a triangle of zero area,
+  /// whose circumcentre, asked for in the next round, can lie anywhere, off
+  /// the polygon's plane too.
+  void drop_repeated_interior(PolygonWork& w) const;
+
+  /// The polygon's boundary chain points first, then its interior points.
+  PolygonCdtInput cdt_input(PolygonWork& w, std::vector<std::pair<int, int>>& segment_edge);
+
+  void emit();
+
+  const Plc& plc_;
+  const std::vector<PolygonPoint>& requested_;
+  const CellTree& cells_;
+  const CellOptions& options_;
+  const std::vector<LayeredInterface>& layers_;
+  const std::vector<bool> semiconductor_;  ///< per region
+  const GridCoordinates grid_;
+  std::map<Vec3, Vec3> placed_;  ///< stack points given to walls and edges: where they went
+  std::set<Vec3> placed_at_;     ///< the places
+  std::vector<LayeredInterface> all_layers_;  ///< the user's, then thin films'
+  std::vector<int> far_face_;                 ///< per layer: a film's follower, else -1
+  std::vector<char> follower_;                ///< per polygon: a film's follower or strip
+  std::vector<char> follower_edge_;           ///< per edge: not split by cells (a film's)
+  bool films_placed_ = false;
+  std::vector<ThinFilm> films_;
+  std::vector<Wedge> wedges_;
+  std::set<std::pair<int, int>> banded_;   ///< (wedge, tip chain point) with rows
+  std::set<Vec3> wedge_points_;            ///< the rows' points: never dropped
+  std::optional<WallLines> lines_;         ///< once the polygons' frames exist
+  long repair_budget_ = kMinRepairBudget;  ///< repair points allowed in all
+  PointRegistry registry_;
+  std::map<std::pair<int, int>, int> edge_index_;
+  std::vector<PlcEdge> edges_;
+  std::vector<PolygonWork> work_;
+  Vec3 last_split_{};  ///< named when splitting does not end
+  BoundaryTriangulation result_;
+};
+
+}  // namespace tessera::detail

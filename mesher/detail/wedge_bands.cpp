@@ -1,0 +1,363 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Rows of points at wedge tips, at thin films' sheared ends and across
+// layered walls (triangulator.hpp).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "mesher/detail/forbidden_region.hpp"
+#include "mesher/detail/triangulator.hpp"
+#include "mesher/detail/wedges.hpp"
+
+namespace tessera::detail {
+
+using namespace vec;
+
+void Triangulator::find_wedges() {
+  for (size_t e = 0; e < edges_.size(); ++e) {
+    const PlcEdge& edge = edges_[e];
+    if (follower_edge_[e]) continue;
+    for (size_t i = 0; i < edge.polygons.size(); ++i)
+      for (size_t j = i + 1; j < edge.polygons.size(); ++j)
+        add_wedge(static_cast<int>(e), edge.polygons[i], edge.polygons[j]);
+  }
+  for (const ThinFilm& film : films_)
+    for (int strip : film.strips) add_film_end(film, strip);
+  for (const LayeredInterface& li : layers_) add_layer_edges(li);
+  fit_wedge_rows();
+}
+
+void Triangulator::add_film_end(const ThinFilm& film, int strip) {
+  const Vec3 &n_leader = work_[film.leader].frame.normal, &n_strip = work_[strip].frame.normal;
+  const double sine = std::abs(dot(n_leader, n_strip));
+  if (sine < 1e-9) return;  // at right angles: no shear
+  const double tangent = sine / std::sqrt(std::max(1e-300, 1 - sine * sine));
+  for (size_t e = 0; e < edges_.size(); ++e) {
+    const auto& on = edges_[e].polygons;
+    if (std::count(on.begin(), on.end(), film.leader) == 0 ||
+        std::count(on.begin(), on.end(), strip) == 0)
+      continue;
+    const Vec3& end = registry_.at(edges_[e].chain.front());
+    const Vec3 into = into_polygon(film.leader, static_cast<int>(e));
+    // Up to the spacing of the leader's points along the edge (its cells
+    // are as thin as the film across it).
+    const double spacing = longest_subsegment(static_cast<int>(e));
+    const double lean = film.thickness * lean_over_leader(film, strip, into);
+    const double first = std::exp2(std::floor(std::log2(film.thickness / tangent)));
+    std::vector<double> rows;
+    if (first < lean) {
+      // The strip leans over the leader so far (above 35 degrees) that
+      // the stacks of rows nearer the edge than `lean` would leave the
+      // film. The first row goes where its stack meets the strip at the
+      // film's top corner, which makes the end a prism over a right
+      // triangle. (Below, a row there would be a sliver of the film.)
+      for (double r = lean; r < spacing || rows.empty(); r *= 2) rows.push_back(r);
+    } else {
+      for (double r = first; r < spacing; r *= 2) rows.push_back(r);
+    }
+    if (rows.empty()) continue;
+    // A face meeting the leader at an acute angle across it (the
+    // silicon's end face under a film that rises towards it) takes the
+    // same rows, else its triangles hold them in their spheres.
+    Wedge band{static_cast<int>(e),
+               -1,
+               {film.leader, -1},
+               {into, Vec3{0, 0, 0}},
+               std::move(rows),
+               {depth(film.leader, end, into), 0},
+               {},
+               {}};
+    for (int q : on) {
+      if (q == film.leader || q == strip || follower_[q]) continue;
+      const Vec3 into_q = into_polygon(q, static_cast<int>(e));
+      const auto angle = sharp_wedge(plc_.polygons[film.leader], work_[film.leader].frame, into,
+                                     plc_.polygons[q], work_[q].frame, into_q, 90 - 1e-6);
+      if (!angle || angle->region == film.region) continue;
+      band.region = angle->region;
+      band.faces[1] = q;
+      band.into[1] = into_q;
+      band.depth[1] = depth(q, end, into_q);
+    }
+    wedges_.push_back(std::move(band));
+  }
+}
+
+void Triangulator::add_layer_edges(const LayeredInterface& li) {
+  const auto layered = [&](int q) {
+    return std::find(li.polygons.begin(), li.polygons.end(), q) != li.polygons.end();
+  };
+  for (int face : li.polygons)
+    for (const auto& loop : work_[face].loops)
+      for (const LoopEdge& le : loop) {
+        const std::vector<int>& on = edges_[le.edge].polygons;
+        for (int wall : on) {
+          if (wall == face || layered(wall) || !bounds_growth_side(plc_.polygons[wall], li))
+            continue;
+          const double slide = stack_slide(li, face, wall, le.edge);
+          if (slide <= 0) continue;
+          for (int across : on)
+            if (faces_across_wall(li, wall, across) && !layered(across))
+              add_layer_edge(li, le.edge, across, slide);
+        }
+      }
+}
+
+double Triangulator::stack_slide(const LayeredInterface& li, int face, int wall, int edge) const {
+  const Vec3 into_face = into_polygon(face, edge), into_wall = into_polygon(wall, edge);
+  const Vec3 mid =
+      midpoint(registry_.at(edges_[edge].chain.front()), registry_.at(edges_[edge].chain.back()));
+  const double h = 1e-3 * cells_.local_size(mid);
+  Vec3 normal = work_[face].frame.normal;
+  if (!li.in_growth_side(mid + h * into_face + h * normal)) normal = -1.0 * normal;
+  const double rise = dot(into_wall, normal);
+  // Only a wall at right angles to the face: beside a sloped wall the
+  // stacks are sheared along it, and the rows across made the sloped
+  // isolation's mesh worse (149 faces and tetrahedra outside, from 0).
+  return rise > 1 - 1e-6 ? 1 : 0;
+}
+
+bool Triangulator::faces_across_wall(const LayeredInterface& li, int wall, int across) const {
+  if (across == wall || bounds_growth_side(plc_.polygons[across], li)) return false;
+  if (std::abs(dot(work_[across].frame.normal, work_[wall].frame.normal)) > 1 - 1e-6) return false;
+  for (int r : plc_.polygons[wall].regions)
+    if (r >= 0 && !li.grows_into[r] &&
+        (plc_.polygons[across].regions[0] == r || plc_.polygons[across].regions[1] == r))
+      return true;
+  return false;
+}
+
+void Triangulator::add_layer_edge(const LayeredInterface& li, int edge, int across, double slide) {
+  std::vector<double> rows;
+  for (double d : li.distances) rows.push_back(d * slide);
+  const Vec3 into = into_polygon(across, edge);
+  const Vec3& end = registry_.at(edges_[edge].chain.front());
+  wedges_.push_back({edge,
+                     -1,
+                     {across, -1},
+                     {into, Vec3{0, 0, 0}},
+                     std::move(rows),
+                     {depth(across, end, into), 0},
+                     {},
+                     {}});
+}
+
+double Triangulator::lean_over_leader(const ThinFilm& film, int strip, const Vec3& into) const {
+  const Vec3& n_strip = work_[strip].frame.normal;
+  Vec3 n_film = work_[film.leader].frame.normal;
+  if (dot(plc_.polygons[film.follower].vertices[0] - plc_.polygons[film.leader].vertices[0],
+          n_film) < 0)
+    n_film = -1.0 * n_film;
+  const double across = dot(into, n_strip);
+  return std::abs(across) < 1e-12 ? 0 : -dot(n_film, n_strip) / across;
+}
+
+void Triangulator::add_wedge(int e, int a, int b) {
+  if (follower_[a] || follower_[b]) return;
+  const PlcEdge& edge = edges_[e];
+  const Vec3 into_a = into_polygon(a, e), into_b = into_polygon(b, e);
+  const auto angle = sharp_wedge(plc_.polygons[a], work_[a].frame, into_a, plc_.polygons[b],
+                                 work_[b].frame, into_b);
+  if (!angle) return;
+  const double longest = longest_subsegment(e);
+  const Vec3& end = registry_.at(edge.chain.front());
+  const Vec3 mid = midpoint(end, registry_.at(edge.chain.back()));
+  wedges_.push_back({e,
+                     angle->region,
+                     {a, b},
+                     {into_a, into_b},
+                     {},
+                     {depth(a, end, into_a), depth(b, end, into_b)},
+                     {longest, angle->radians, cells_.local_size(mid)},
+                     {}});
+}
+
+void Triangulator::fit_wedge_rows() {
+  std::map<int, int> wedges_on;
+  for (const Wedge& w : wedges_)
+    for (int f : w.faces)
+      if (f >= 0) ++wedges_on[f];
+  std::vector<Wedge> kept;
+  for (Wedge& w : wedges_) {
+    const double cell = w.spacing[2];
+    double reach = w.depth[0] + w.depth[1];
+    for (int f = 0; f < 2; ++f)
+      if (w.faces[f] >= 0)
+        reach = std::min(reach,
+                         wedges_on[w.faces[f]] > 1 ? 0.45 * w.depth[f] : w.depth[f] - 0.5 * cell);
+    if (w.spacing[1] > 0) w.rows = wedge_rows(w.spacing[0], w.spacing[1], cell, reach);
+    while (!w.rows.empty() && w.rows.back() > reach) w.rows.pop_back();
+    // Faces too short for a row beyond the tip chain's spacing: the
+    // chain is split as finely as a first row at a quarter of the reach,
+    // and two rows go in (a film's end keeps its own rows).
+    if (w.rows.empty() && w.region >= 0 && w.faces[1] >= 0) {
+      const double first = std::exp2(std::floor(std::log2(reach / 2)));
+      split_chain_finer(w.edge, first);
+      w.rows = {first, 2 * first};
+    }
+    if (w.rows.empty()) continue;
+    // A film's end, a layered wall, or a wedge alone on both its faces
+    // (where two wedges share a face, their rows already meet there).
+    const bool alone = wedges_on[w.faces[0]] == 1 && (w.faces[1] < 0 || wedges_on[w.faces[1]] == 1);
+    const std::vector<CapSplit> splits =
+        w.spacing[1] == 0 || alone ? cap_splits(w) : std::vector<CapSplit>{};
+    if (!splits.empty()) add_cap_splits_as_rows(w, splits);
+    set_row_offsets(w, splits);
+    kept.push_back(std::move(w));
+    if (kept.back().faces[1] >= 0) mirror_end_chains(kept.back());
+  }
+  wedges_ = std::move(kept);
+}
+
+void Triangulator::split_chain_finer(int edge, double longest) {
+  std::vector<int>& chain = edges_[edge].chain;
+  std::vector<int> refined{chain.front()};
+  for (size_t i = 0; i + 1 < chain.size(); ++i) {
+    const Vec3 a = registry_.at(chain[i]), b = registry_.at(chain[i + 1]);
+    const int parts = static_cast<int>(std::ceil(norm(b - a) / longest * (1 - 1e-9)));
+    for (int k = 1; k < parts; ++k)
+      refined.push_back(
+          registry_.add(quantized(a + (double(k) / parts) * (b - a), cells_.quantum())));
+    refined.push_back(chain[i + 1]);
+  }
+  if (refined.size() == chain.size()) return;
+  chain = std::move(refined);
+  for (int p : edges_[edge].polygons) work_[p].dirty = true;
+}
+
+void Triangulator::mirror_end_chains(const Wedge& w) {
+  const std::vector<int> tip = edges_[w.edge].chain;
+  const double reach = 1.5 * w.rows.back();
+  for (int end : {tip.front(), tip.back()}) {
+    const Vec3 from = registry_.at(end);
+    const std::array<int, 2> edge{end_edge(w, 0, end), end_edge(w, 1, end)};
+    if (edge[0] < 0 || edge[1] < 0) continue;
+    std::array<std::vector<double>, 2> distances;
+    for (int f = 0; f < 2; ++f)
+      for (int c : edges_[edge[f]].chain)
+        if (const double d = norm(registry_.at(c) - from); d > 0 && d < reach)
+          distances[f].push_back(d);
+    const double tol = 1e-9 * cells_.local_size(from);
+    std::set<int> walls;
+    for (int f = 0; f < 2; ++f)
+      for (double d : distances[1 - f]) {
+        const auto& mine = distances[f];
+        if (std::any_of(mine.begin(), mine.end(),
+                        [&](double m) { return std::abs(m - d) <= std::max(tol, 0.05 * d); }))
+          continue;
+        place_on_boundary(from + quantized(d * w.into[f], cells_.quantum()), {w.faces[f]}, walls);
+      }
+  }
+}
+
+int Triangulator::end_edge(const Wedge& w, int f, int end) const {
+  for (const auto& loop : work_[w.faces[f]].loops)
+    for (const LoopEdge& le : loop) {
+      const std::vector<int>& chain = edges_[le.edge].chain;
+      if (le.edge == w.edge || (chain.front() != end && chain.back() != end)) continue;
+      const Vec3 other = registry_.at(chain.front() == end ? chain.back() : chain.front());
+      if (dot(normalized(other - registry_.at(end)), w.into[f]) > 1 - 1e-9) return le.edge;
+    }
+  return -1;
+}
+
+bool Triangulator::add_wedge_bands() {
+  bool added = false;
+  std::set<int> walls;  // not used: the bands are cleared below
+  for (size_t k = 0; k < wedges_.size(); ++k) {
+    const Wedge& w = wedges_[k];
+    const std::vector<int> chain = edges_[w.edge].chain;
+    for (int v : chain) {
+      if (!banded_.insert({static_cast<int>(k), v}).second) continue;
+      const Vec3& base = registry_.at(v);
+      for (const auto& offset : w.offsets) {
+        std::vector<std::pair<Vec3, int>> row;
+        for (int f = 0; f < 2; ++f)
+          if (w.faces[f] >= 0) row.push_back({base + offset[f], w.faces[f]});
+        if (!std::all_of(row.begin(), row.end(),
+                         [&](const auto& x) { return lies_on(x.second, x.first); }))
+          break;  // a face ends
+        for (const auto& [p, face] : row)
+          if (const auto where = place_on_boundary(p, {face}, walls)) wedge_points_.insert(*where);
+        added = true;
+      }
+    }
+  }
+  if (added) clear_wedge_bands();
+  return added;
+}
+
+void Triangulator::add_cap_splits_as_rows(Wedge& w, const std::vector<CapSplit>& cap) const {
+  std::vector<double> all;
+  for (const CapSplit& c : cap) all.push_back(c.distance);
+  std::sort(all.begin(), all.end());
+  // As far as the band is cleared (1.5 times the last row), which grows
+  // with the splits taken.
+  double last = w.rows.back();
+  std::vector<double> splits;
+  for (double d : all) {
+    if (d >= 1.5 * last) break;
+    splits.push_back(d);
+    last = std::max(last, d);
+  }
+  // The splits stay (other faces share the cap edges); a row within a
+  // quarter of its distance of one gives way to it.
+  std::vector<double> rows = splits;
+  for (double r : w.rows)
+    if (std::none_of(splits.begin(), splits.end(),
+                     [&](double d) { return std::abs(d - r) < 0.25 * r; }))
+      rows.push_back(r);
+  std::sort(rows.begin(), rows.end());
+  w.rows.clear();
+  for (double r : rows)
+    if (w.rows.empty() || r > w.rows.back() * (1 + 1e-9)) w.rows.push_back(r);
+}
+
+std::vector<Triangulator::CapSplit> Triangulator::cap_splits(const Wedge& w) const {
+  const std::vector<int>& tip = edges_[w.edge].chain;
+  std::vector<CapSplit> out;
+  for (int f = 0; f < 2; ++f)
+    for (int end : {tip.back(), tip.front()}) {
+      const int edge = w.faces[f] >= 0 ? end_edge(w, f, end) : -1;
+      if (edge < 0) continue;
+      const Vec3 from = registry_.at(end);
+      for (int c : edges_[edge].chain)
+        if (const Vec3 offset = registry_.at(c) - from; norm(offset) > 0)
+          out.push_back({f, norm(offset), offset});
+    }
+  return out;
+}
+
+void Triangulator::set_row_offsets(Wedge& w, const std::vector<CapSplit>& splits) const {
+  w.offsets.assign(w.rows.size(), {});
+  for (size_t k = 0; k < w.rows.size(); ++k)
+    for (int f = 0; f < 2; ++f) {
+      w.offsets[k][f] = quantized(w.rows[k] * w.into[f], cells_.quantum());
+      for (const CapSplit& c : splits)
+        if (c.face == f && std::abs(c.distance - w.rows[k]) <= 1e-9 * w.rows[k])
+          w.offsets[k][f] = c.offset;
+    }
+}
+
+void Triangulator::clear_wedge_bands() {
+  for (const Wedge& w : wedges_) {
+    const Vec3 &a = registry_.at(edges_[w.edge].chain.front()),
+               &b = registry_.at(edges_[w.edge].chain.back());
+    const double reach = 1.5 * w.rows.back();
+    for (size_t p = 0; p < work_.size(); ++p) {
+      const PlcPolygon& poly = plc_.polygons[p];
+      const bool face = static_cast<int>(p) == w.faces[0] || static_cast<int>(p) == w.faces[1];
+      const bool cap = w.region >= 0 &&
+                       (poly.regions[0] == w.region || poly.regions[1] == w.region) &&
+                       std::any_of(poly.vertices.begin(), poly.vertices.end(),
+                                   [&](const Vec3& v) { return v == a || v == b; });
+      if (!face && !cap) continue;
+      drop_interior(work_[p], [&](const Vec3& x) {
+        return !wedge_points_.count(x) && !placed_at_.count(x) &&
+               distance_to_segment(x, a, b) < reach;
+      });
+    }
+  }
+}
+
+}  // namespace tessera::detail
