@@ -20,6 +20,7 @@ const std::map<std::string, std::string> kCiOverrides{
     {"nmos_idvg", "--set sweep.idvg.step=0.5 --set mc=0.5"},
     {"nmos_sloped", "--set sweep.idvg.step=0.75"},
     {"pn_diode_bf", "--set sweep.forward.step=0.35"},
+    {"pn_diode_layers", "--set sweep.forward.step=0.35"},
     {"nmos_idvd", "--set sweep.idvd.step=0.75 --set mc=0.5"},
     {"nmos_long", "--set sweep.idvg.step=1.1 --set h_x=1.0 --set sweep.idvg.outer.values=[0,-1]"},
     {"nmos_layers", "--set sweep.idvg.step=0.75 --set mc=0.5"},

@@ -233,6 +233,30 @@ TEST(LayeredDecks, ObliqueSurfaceAt30DegreesIsRepairedFromVerification) {
   EXPECT_EQ(log.quality->violations(), verify_mesh(mesh).violations());
 }
 
+// The pn diode under an uncharged oxide, with layers in the silicon under
+// it and without (decks/pn_diode_layers.toml): the current runs along the
+// bar, so the layers must not change it. Measured: at most 0.0041% apart
+// over the 15 points (0-0.7 V).
+TEST(LayeredDecks, PnDiodeUnderOxideConvergesWithLayersAndMatchesWithout) {
+  BoundaryFirstLog log;
+  test::expect_all_six_zero(mesh_deck("pn_diode_layers.toml", {}, &log), "diode, layers on");
+  ASSERT_EQ(log.layers.size(), 1u);
+  EXPECT_EQ(log.layers[0].achieved_min, 5);
+  EXPECT_EQ(log.layers[0].triangles_stacked, log.layers[0].triangles);
+  const fs::path on = test::fresh_dir("pn_layers"), off = test::fresh_dir("pn_no_layers");
+  const auto l = test::run_tessera("run " + deck("pn_diode_layers.toml") + " -o " + on.string());
+  ASSERT_EQ(l.status, 0) << l.output;
+  const auto n = test::run_tessera("run " + deck("pn_diode_layers.toml") + " -o " + off.string() +
+                                   " --set mesh.layers=false");
+  ASSERT_EQ(n.status, 0) << n.output;
+  const CurveTable a = read_curve_csv(on / "forward.csv"), b = read_curve_csv(off / "forward.csv");
+  ASSERT_EQ(a.rows.size(), 15u);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  const size_t anode = 2;  // V(anode), V(cathode), I(anode), ...
+  for (size_t k = 1; k < a.rows.size(); ++k)
+    EXPECT_NEAR(a.rows[k][anode] / b.rows[k][anode], 1.0, 1e-3) << "V " << a.rows[k][0];
+}
+
 // The tensor mesh with the layered deck's lines and the layer planes as z
 // lines: the same nodes in the silicon, so the two must agree closely.
 // Both grade the width from 2.5 nm at the trench sides (the decks' own
