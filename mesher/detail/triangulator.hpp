@@ -87,15 +87,20 @@ class Triangulator {
   /// A tip edge and its rows (wedges.hpp), or a thin film's sheared end
   /// (one face: the second is -1).
   struct Wedge {
+    /// A sharp wedge's tip, whose rows follow from its spacing, angle and
+    /// cell (wedge_rows); a thin film's sheared end, or a face across a
+    /// layered wall, whose rows are given.
+    enum class Kind { tip, film_end, layered_wall };
+    Kind kind = Kind::tip;
     int edge = -1;
     int region = -1;  ///< the wedge's; -1 for a film's end
     std::array<int, 2> faces{};
     std::array<Vec3, 2> into{};
     std::vector<double> rows;
     std::array<double, 2> depth{};  ///< how far each face reaches from the edge
-    /// A wedge's longest tip subsegment, angle (radians) and cell size, from
-    /// which its rows follow (wedge_rows); zero for a film's end.
-    std::array<double, 3> spacing{};
+    double longest = 0;             ///< a tip's longest subsegment
+    double radians = 0;             ///< a tip's angle
+    double cell = 0;                ///< the cell size at a tip; 0 for given rows
     /// Per row and face, the offset of its points from their tip point
     /// (set_row_offsets).
     std::vector<std::array<Vec3, 2>> offsets;
@@ -144,6 +149,10 @@ class Triangulator {
   bool faces_across_wall(const LayeredInterface& li, int wall, int across) const;
 
   void add_layer_edge(const LayeredInterface& li, int edge, int across, double slide);
+
+  /// Given rows on one face from an edge (a film's end, a face across a
+  /// layered wall), as far as the face reaches.
+  Wedge one_face_band(Wedge::Kind kind, int edge, int face, std::vector<double> rows) const;
 
   /// Along the leader, from its edge with the strip, how far per unit
   /// thickness the stack of that edge sits when it slides along the strip:

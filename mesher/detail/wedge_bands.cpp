@@ -60,14 +60,8 @@ void Triangulator::add_film_end(const ThinFilm& film, int strip) {
     // A face meeting the leader at an acute angle across it (the
     // silicon's end face under a film that rises towards it) takes the
     // same rows, else its triangles hold them in their spheres.
-    Wedge band{static_cast<int>(e),
-               -1,
-               {film.leader, -1},
-               {into, Vec3{0, 0, 0}},
-               std::move(rows),
-               {depth(film.leader, end, into), 0},
-               {},
-               {}};
+    Wedge band =
+        one_face_band(Wedge::Kind::film_end, static_cast<int>(e), film.leader, std::move(rows));
     for (int q : on) {
       if (q == film.leader || q == strip || follower_[q]) continue;
       const Vec3 into_q = into_polygon(q, static_cast<int>(e));
@@ -130,16 +124,19 @@ bool Triangulator::faces_across_wall(const LayeredInterface& li, int wall, int a
 void Triangulator::add_layer_edge(const LayeredInterface& li, int edge, int across, double slide) {
   std::vector<double> rows;
   for (double d : li.distances) rows.push_back(d * slide);
-  const Vec3 into = into_polygon(across, edge);
-  const Vec3& end = registry_.at(edges_[edge].chain.front());
-  wedges_.push_back({edge,
-                     -1,
-                     {across, -1},
-                     {into, Vec3{0, 0, 0}},
-                     std::move(rows),
-                     {depth(across, end, into), 0},
-                     {},
-                     {}});
+  wedges_.push_back(one_face_band(Wedge::Kind::layered_wall, edge, across, std::move(rows)));
+}
+
+Triangulator::Wedge Triangulator::one_face_band(Wedge::Kind kind, int edge, int face,
+                                                std::vector<double> rows) const {
+  Wedge w;
+  w.kind = kind;
+  w.edge = edge;
+  w.faces = {face, -1};
+  w.into = {into_polygon(face, edge), Vec3{0, 0, 0}};
+  w.rows = std::move(rows);
+  w.depth = {depth(face, registry_.at(edges_[edge].chain.front()), w.into[0]), 0};
+  return w;
 }
 
 double Triangulator::lean_over_leader(const ThinFilm& film, int strip, const Vec3& into) const {
@@ -162,14 +159,17 @@ void Triangulator::add_wedge(int e, int a, int b) {
   const double longest = longest_subsegment(e);
   const Vec3& end = registry_.at(edge.chain.front());
   const Vec3 mid = midpoint(end, registry_.at(edge.chain.back()));
-  wedges_.push_back({e,
-                     angle->region,
-                     {a, b},
-                     {into_a, into_b},
-                     {},
-                     {depth(a, end, into_a), depth(b, end, into_b)},
-                     {longest, angle->radians, cells_.local_size(mid)},
-                     {}});
+  Wedge w;
+  w.kind = Wedge::Kind::tip;
+  w.edge = e;
+  w.region = angle->region;
+  w.faces = {a, b};
+  w.into = {into_a, into_b};
+  w.depth = {depth(a, end, into_a), depth(b, end, into_b)};
+  w.longest = longest;
+  w.radians = angle->radians;
+  w.cell = cells_.local_size(mid);
+  wedges_.push_back(std::move(w));
 }
 
 void Triangulator::fit_wedge_rows() {
@@ -179,13 +179,13 @@ void Triangulator::fit_wedge_rows() {
       if (f >= 0) ++wedges_on[f];
   std::vector<Wedge> kept;
   for (Wedge& w : wedges_) {
-    const double cell = w.spacing[2];
+    const double cell = w.cell;
     double reach = w.depth[0] + w.depth[1];
     for (int f = 0; f < 2; ++f)
       if (w.faces[f] >= 0)
         reach = std::min(reach,
                          wedges_on[w.faces[f]] > 1 ? 0.45 * w.depth[f] : w.depth[f] - 0.5 * cell);
-    if (w.spacing[1] > 0) w.rows = wedge_rows(w.spacing[0], w.spacing[1], cell, reach);
+    if (w.kind == Wedge::Kind::tip) w.rows = wedge_rows(w.longest, w.radians, cell, reach);
     while (!w.rows.empty() && w.rows.back() > reach) w.rows.pop_back();
     // Faces too short for a row beyond the tip chain's spacing: the
     // chain is split as finely as a first row at a quarter of the reach,
@@ -200,7 +200,7 @@ void Triangulator::fit_wedge_rows() {
     // (where two wedges share a face, their rows already meet there).
     const bool alone = wedges_on[w.faces[0]] == 1 && (w.faces[1] < 0 || wedges_on[w.faces[1]] == 1);
     const std::vector<CapSplit> splits =
-        w.spacing[1] == 0 || alone ? cap_splits(w) : std::vector<CapSplit>{};
+        w.kind != Wedge::Kind::tip || alone ? cap_splits(w) : std::vector<CapSplit>{};
     if (!splits.empty()) add_cap_splits_as_rows(w, splits);
     set_row_offsets(w, splits);
     kept.push_back(std::move(w));
