@@ -77,24 +77,24 @@ bool ForbiddenRegion::contains(const Vec3& p) const {
   return visit_candidates(p, [&](int s) { return inside(p, s); });
 }
 
-std::vector<int> ForbiddenRegion::triangles_containing(const Vec3& p) const {
+std::vector<int> ForbiddenRegion::triangles_holding(const Vec3& p, bool edge_spheres) const {
   std::vector<int> out;
   visit_candidates(p, [&](int s) {
-    if (spheres_[s].own && inside(p, s)) out.push_back(spheres_[s].triangle);
-    return false;
-  });
-  return out;
-}
-
-std::vector<int> ForbiddenRegion::triangles_encroached(const Vec3& p) const {
-  std::vector<int> out;
-  visit_candidates(p, [&](int s) {
-    if (spheres_[s].triangle >= 0 && inside(p, s)) out.push_back(spheres_[s].triangle);
+    const Sphere& sp = spheres_[s];
+    if (sp.triangle >= 0 && (sp.own || edge_spheres) && inside(p, s)) out.push_back(sp.triangle);
     return false;
   });
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+std::vector<int> ForbiddenRegion::triangles_containing(const Vec3& p) const {
+  return triangles_holding(p, false);
+}
+
+std::vector<int> ForbiddenRegion::triangles_encroached(const Vec3& p) const {
+  return triangles_holding(p, true);
 }
 
 }  // namespace tessera::detail

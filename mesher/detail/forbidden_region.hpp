@@ -53,6 +53,8 @@ class ForbiddenRegion {
   };
   static constexpr double kTolerance = 1e-9;
   static long long key(long long i, long long j, long long k);
+  /// The triangles whose own spheres (and, if asked, their edges') hold p.
+  std::vector<int> triangles_holding(const Vec3& p, bool edge_spheres) const;
   bool inside(const Vec3& p, int sphere) const;
   /// Calls visit(sphere) for the spheres filed where p lies until it
   /// returns true; returns whether one did.

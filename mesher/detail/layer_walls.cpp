@@ -8,7 +8,6 @@
 
 #include "mesher/detail/forbidden_region.hpp"
 #include "mesher/detail/triangulator.hpp"
-#include "mesher/detail/wedges.hpp"
 
 namespace tessera::detail {
 
@@ -25,9 +24,9 @@ void Triangulator::add_layers() {
     std::set<int> walls;
     bool added = false;
     for (const LayerStack& s : stacks) {
+      if (runs_inside(s)) continue;  // placed after
       std::vector<int> targets = s.constraints;
       if (far_face_[s.interface] >= 0) targets.push_back(far_face_[s.interface]);
-      if (targets.empty()) continue;  // a stack inside its region: placed after
       for (const Vec3& p : s.points) {
         if (placed_.count(p)) continue;
         const auto where = place_on_boundary(p, targets, walls);
@@ -49,9 +48,7 @@ void Triangulator::add_layers() {
 
 void Triangulator::add_wedge_shells(const std::vector<std::vector<int>>& polygons_at,
                                     std::vector<LayerStack>& stacks) const {
-  std::vector<char> layered(plc_.polygons.size(), 0);
-  for (const LayeredInterface& li : layers_)
-    for (int p : li.polygons) layered[p] = 1;
+  const std::vector<char> layered = layered_polygons(layers_);
   std::vector<LayerStack> shells;
   for (const LayerStack& s : stacks) {
     if (s.constraints.size() != 1 || s.points.empty()) continue;
@@ -189,7 +186,7 @@ void Triangulator::finish_stacks() {
   const ForbiddenRegion spheres(result_.points, result_.triangles);
   std::set<Vec3> inside;
   for (LayerStack& s : stacks) {
-    const bool free = s.constraints.empty() && far_face_[s.interface] < 0;
+    const bool free = runs_inside(s);
     size_t fit = 0;
     for (; fit < s.points.size(); ++fit) {
       Vec3& p = s.points[fit];
@@ -209,9 +206,7 @@ void Triangulator::finish_stacks() {
 
 bool Triangulator::refine_under_free_stacks(const Snapshot& snap,
                                             const std::vector<LayerStack>& stacks) {
-  std::vector<char> layered(plc_.polygons.size(), 0);
-  for (const LayeredInterface& li : all_layers_)
-    for (int q : li.polygons) layered[q] = 1;
+  const std::vector<char> layered = layered_polygons(all_layers_);
   // Only a triangle of a face without layers, away from the stack's own
   // vertex: where layered faces meet at an edge, the stacks that cross
   // their neighbours' are cut by design (layers stopped or merged).
@@ -222,7 +217,7 @@ bool Triangulator::refine_under_free_stacks(const Snapshot& snap,
   const ForbiddenRegion spheres(snap.points, snap.triangles);
   std::set<int> encroached;
   for (const LayerStack& s : stacks) {
-    if (!s.constraints.empty() || far_face_[s.interface] >= 0) continue;
+    if (!runs_inside(s)) continue;
     for (const Vec3& p : s.points) {
       if (!all_layers_[s.interface].in_growth_side(p)) break;
       const std::vector<int> t = spheres.triangles_encroached(p);
@@ -233,6 +228,18 @@ bool Triangulator::refine_under_free_stacks(const Snapshot& snap,
     }
   }
   return refine_triangles(snap, encroached) > 0;
+}
+
+bool Triangulator::runs_inside(const LayerStack& s) const {
+  return s.constraints.empty() && far_face_[s.interface] < 0;
+}
+
+std::vector<char> Triangulator::layered_polygons(
+    const std::vector<LayeredInterface>& interfaces) const {
+  std::vector<char> out(plc_.polygons.size(), 0);
+  for (const LayeredInterface& li : interfaces)
+    for (int p : li.polygons) out[p] = 1;
+  return out;
 }
 
 }  // namespace tessera::detail

@@ -139,16 +139,16 @@ class Triangulator {
   /// distances from the edge at which the stacks meet the wall.
   void add_layer_edges(const LayeredInterface& li);
 
-  /// How far along the wall, from the edge, a stack rises by 1 along the
-  /// layered face's normal: 1 for a wall at right angles to the face, else
-  /// 0 (no rows).
-  double stack_slide(const LayeredInterface& li, int face, int wall, int edge) const;
+  /// Whether the wall stands at right angles to the layered face along the
+  /// edge, so that the stacks run straight down it, each point at its
+  /// layer's distance from the edge.
+  bool wall_at_right_angles(const LayeredInterface& li, int face, int wall, int edge) const;
 
   /// Whether `across` is a face, not in the wall's plane, of a region on
   /// the wall's far side from the growth side.
   bool faces_across_wall(const LayeredInterface& li, int wall, int across) const;
 
-  void add_layer_edge(const LayeredInterface& li, int edge, int across, double slide);
+  void add_layer_edge(const LayeredInterface& li, int edge, int across);
 
   /// Given rows on one face from an edge (a film's end, a face across a
   /// layered wall), as far as the face reaches.
@@ -329,6 +329,13 @@ class Triangulator {
   /// it), the triangle is refined instead, as repair refines a triangle
   /// that a boundary point encroaches. Returns whether anything was added.
   bool refine_under_free_stacks(const Snapshot& snap, const std::vector<LayerStack>& stacks);
+
+  /// Whether the stack runs inside its region, on no wall and towards no
+  /// film's far face (its points are placed after the boundary).
+  bool runs_inside(const LayerStack& s) const;
+
+  /// Per PLC polygon, whether it is a face of one of the interfaces.
+  std::vector<char> layered_polygons(const std::vector<LayeredInterface>& interfaces) const;
 
   /// The points verification asked for, placed as repair places a
   /// triangle's circumcentre. A point that splits a subsegment instead is

@@ -3,10 +3,7 @@
 // layered walls (triangulator.hpp).
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
-#include "mesher/detail/forbidden_region.hpp"
 #include "mesher/detail/triangulator.hpp"
 #include "mesher/detail/wedges.hpp"
 
@@ -88,16 +85,16 @@ void Triangulator::add_layer_edges(const LayeredInterface& li) {
         for (int wall : on) {
           if (wall == face || layered(wall) || !bounds_growth_side(plc_.polygons[wall], li))
             continue;
-          const double slide = stack_slide(li, face, wall, le.edge);
-          if (slide <= 0) continue;
+          if (!wall_at_right_angles(li, face, wall, le.edge)) continue;
           for (int across : on)
             if (faces_across_wall(li, wall, across) && !layered(across))
-              add_layer_edge(li, le.edge, across, slide);
+              add_layer_edge(li, le.edge, across);
         }
       }
 }
 
-double Triangulator::stack_slide(const LayeredInterface& li, int face, int wall, int edge) const {
+bool Triangulator::wall_at_right_angles(const LayeredInterface& li, int face, int wall,
+                                        int edge) const {
   const Vec3 into_face = into_polygon(face, edge), into_wall = into_polygon(wall, edge);
   const Vec3 mid =
       midpoint(registry_.at(edges_[edge].chain.front()), registry_.at(edges_[edge].chain.back()));
@@ -108,7 +105,7 @@ double Triangulator::stack_slide(const LayeredInterface& li, int face, int wall,
   // Only a wall at right angles to the face: beside a sloped wall the
   // stacks are sheared along it, and the rows across made the sloped
   // isolation's mesh worse (149 faces and tetrahedra outside, from 0).
-  return rise > 1 - 1e-6 ? 1 : 0;
+  return rise > 1 - 1e-6;
 }
 
 bool Triangulator::faces_across_wall(const LayeredInterface& li, int wall, int across) const {
@@ -121,10 +118,8 @@ bool Triangulator::faces_across_wall(const LayeredInterface& li, int wall, int a
   return false;
 }
 
-void Triangulator::add_layer_edge(const LayeredInterface& li, int edge, int across, double slide) {
-  std::vector<double> rows;
-  for (double d : li.distances) rows.push_back(d * slide);
-  wedges_.push_back(one_face_band(Wedge::Kind::layered_wall, edge, across, std::move(rows)));
+void Triangulator::add_layer_edge(const LayeredInterface& li, int edge, int across) {
+  wedges_.push_back(one_face_band(Wedge::Kind::layered_wall, edge, across, li.distances));
 }
 
 Triangulator::Wedge Triangulator::one_face_band(Wedge::Kind kind, int edge, int face,
@@ -179,13 +174,12 @@ void Triangulator::fit_wedge_rows() {
       if (f >= 0) ++wedges_on[f];
   std::vector<Wedge> kept;
   for (Wedge& w : wedges_) {
-    const double cell = w.cell;
     double reach = w.depth[0] + w.depth[1];
     for (int f = 0; f < 2; ++f)
       if (w.faces[f] >= 0)
         reach = std::min(reach,
-                         wedges_on[w.faces[f]] > 1 ? 0.45 * w.depth[f] : w.depth[f] - 0.5 * cell);
-    if (w.kind == Wedge::Kind::tip) w.rows = wedge_rows(w.longest, w.radians, cell, reach);
+                         wedges_on[w.faces[f]] > 1 ? 0.45 * w.depth[f] : w.depth[f] - 0.5 * w.cell);
+    if (w.kind == Wedge::Kind::tip) w.rows = wedge_rows(w.longest, w.radians, w.cell, reach);
     while (!w.rows.empty() && w.rows.back() > reach) w.rows.pop_back();
     // Faces too short for a row beyond the tip chain's spacing: the
     // chain is split as finely as a first row at a quarter of the reach,
