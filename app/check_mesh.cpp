@@ -20,9 +20,9 @@ namespace {
 
 /// The mesh for another tool: DIR/mesh.msh or DIR/mesh.node/.ele/.face.
 void export_mesh(const std::filesystem::path& dir, const Mesh& mesh, const std::string& format) {
-  if (format == "msh") write_msh(dir / "mesh.msh", mesh, MshVersion::v4_1);
-  if (format == "msh2") write_msh(dir / "mesh.msh", mesh, MshVersion::v2_2);
-  if (format == "tetgen") write_tetgen(dir / "mesh", mesh);
+  if (format == "msh") write_msh(path_under(dir, "mesh.msh"), mesh, MshVersion::v4_1);
+  if (format == "msh2") write_msh(path_under(dir, "mesh.msh"), mesh, MshVersion::v2_2);
+  if (format == "tetgen") write_tetgen(path_under(dir, "mesh"), mesh);
 }
 
 /// DIR/plc.poly and DIR/plc.geo; Gmsh's length is the deck's largest cell size.
@@ -30,10 +30,10 @@ void export_plc_files(const std::filesystem::path& dir, const Deck& deck) {
   deck.device.validate();
   const Plc plc = build_plc(deck.device);
   const Vec3& h = deck.mesh.cells.max_size;
-  write_plc_poly(dir / "plc.poly", plc, deck.device);
-  write_plc_geo(dir / "plc.geo", plc, deck.device, std::max({h[0], h[1], h[2]}));
+  write_plc_poly(path_under(dir, "plc.poly"), plc, deck.device);
+  write_plc_geo(path_under(dir, "plc.geo"), plc, deck.device, std::max({h[0], h[1], h[2]}));
   std::fprintf(stderr, "plc: %zu polygons -> %s, %s\n", plc.polygons.size(),
-               (dir / "plc.poly").c_str(), (dir / "plc.geo").c_str());
+               (path_under(dir, "plc.poly")).c_str(), (path_under(dir, "plc.geo")).c_str());
 }
 
 }  // namespace

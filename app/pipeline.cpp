@@ -76,8 +76,9 @@ MeshedDevice mesh_device(const Deck& deck) {
 }
 
 void write_mesh_outputs(const fs::path& dir, const MeshedDevice& meshed) {
-  write_file_atomically(dir / "mesh_report.json", mesh_report_json(meshed.report) + "\n");
-  write_vtu(dir / "mesh.vtu", meshed.mesh, NodeFields{}, &meshed.flags);
+  write_file_atomically(path_under(dir, "mesh_report.json"),
+                        mesh_report_json(meshed.report) + "\n");
+  write_vtu(path_under(dir, "mesh.vtu"), meshed.mesh, NodeFields{}, &meshed.flags);
 }
 
 void prepare_output_dir(const fs::path& dir, bool overwrite, bool resume) {

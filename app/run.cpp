@@ -66,7 +66,7 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
   const std::string fingerprint = deck_fingerprint(args.deck, args.sets);
   ResumeState saved;
   if (resume) {
-    saved = read_resume_state(dir / "state");
+    saved = read_resume_state(path_under(dir, "state"));
     if (saved.fingerprint != fingerprint)
       throw InputError(dir.string() +
                        ": the deck or its --set values changed since this run "
@@ -86,7 +86,7 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
   std::vector<double> equilibrium;
   std::vector<SweepSummary> summaries;
   auto write_report = [&] {
-    write_file_atomically(dir / "run_report.json",
+    write_file_atomically(path_under(dir, "run_report.json"),
                           run_report_json(deck, meshed.report, model, summaries) + "\n");
   };
   if (!solve_equilibrium(model, equilibrium, deck.solver)) {
@@ -102,7 +102,7 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
   bool all_converged = true, interrupted = false;
   for (size_t i = 0; i < deck.sweeps.size() && !interrupted; ++i) {
     const SweepSpec& sweep = deck.sweeps[i];
-    const fs::path csv = dir / (sweep.name + ".csv");
+    const fs::path csv = path_under(dir, sweep.name + ".csv");
     if (resume && static_cast<int>(i) < saved.sweep) {
       stored.push_back(stored_from_csv(csv, sweep, model.contact_names));
       summaries.push_back(summary_from_stored(stored.back()));
@@ -122,8 +122,8 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
           model, sweep, state, deck.solver,
           [&](const BiasPoint& p, const std::vector<double>& x) {
             recorder.record(p, x);
-            write_resume_state(dir / "state", {fingerprint, static_cast<int>(i), p.index + 1,
-                                               model.contact_voltage, x});
+            write_resume_state(path_under(dir, "state"), {fingerprint, static_cast<int>(i),
+                                                          p.index + 1, model.contact_voltage, x});
             if (g_interrupted) throw Interrupted{};
           },
           continuing ? saved.next_point : 0);
@@ -134,7 +134,8 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
         summary.result.points.push_back(p.point);
     }
     if (!interrupted)
-      write_resume_state(dir / "state", {fingerprint, static_cast<int>(i) + 1, 0, {}, {}});
+      write_resume_state(path_under(dir, "state"),
+                         {fingerprint, static_cast<int>(i) + 1, 0, {}, {}});
     summary.figures = recorder.figures(summary.result);
     all_converged = all_converged && summary.result.completed;
     summaries.push_back(std::move(summary));

@@ -17,10 +17,10 @@ SweepRecorder::SweepRecorder(const fs::path& dir, const Deck& deck, const Mesh& 
       mesh_(mesh),
       model_(model),
       sweep_(sweep),
-      csv_(dir / (sweep.name + ".csv"), model.contact_names, append) {
+      csv_(path_under(dir, sweep.name + ".csv"), model.contact_names, append) {
   stored_.name = sweep.name;
   stored_.contacts = model.contact_names;
-  if (deck.output.fields) fs::create_directories(dir / "fields");
+  if (deck.output.fields) fs::create_directories(path_under(dir, "fields"));
 }
 
 void SweepRecorder::record(const BiasPoint& point, const std::vector<double>& state) {
@@ -28,9 +28,9 @@ void SweepRecorder::record(const BiasPoint& point, const std::vector<double>& st
   NodeFields fields = device_fields(model_, state);
   if (deck_.output.fields) {
     const std::string file = sweep_.name + "_" + std::to_string(point.index) + ".vtu";
-    write_vtu(dir_ / "fields" / file, mesh_, fields);
+    write_vtu(path_under(dir_, fs::path("fields") / file), mesh_, fields);
     datasets_.push_back({pvd_value(point), file});
-    write_pvd(dir_ / "fields" / (sweep_.name + ".pvd"), datasets_);
+    write_pvd(path_under(dir_, fs::path("fields") / (sweep_.name + ".pvd")), datasets_);
   }
   stored_.points.push_back({point, std::move(fields)});
 }
@@ -44,7 +44,8 @@ void SweepRecorder::adopt_previous(StoredSweep previous) {
   stored_ = std::move(previous);
   for (const StoredPoint& p : stored_.points) {
     const std::string file = sweep_.name + "_" + std::to_string(p.point.index) + ".vtu";
-    if (fs::exists(dir_ / "fields" / file)) datasets_.push_back({pvd_value(p.point), file});
+    if (fs::exists(path_under(dir_, fs::path("fields") / file)))
+      datasets_.push_back({pvd_value(p.point), file});
   }
 }
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "device/device.hpp"
@@ -48,6 +49,25 @@ struct Deck {
 /// "sweep.iv.stop" — arrays of tables by name or index) or a bare
 /// parameter name. Throws DeckError listing every problem found.
 Deck load_deck(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// ---- output paths --------------------------------------------------------
+
+/// The longest name (a sweep's, a study variant's) that becomes a file name.
+inline constexpr std::size_t kMaxFileNameLength = 64;
+
+/// Whether a name from a deck may become part of a file name: see
+/// safe_file_name_rule(). Such a name has no separator and no "..", so it
+/// cannot lead out of the output directory.
+bool is_safe_file_name(std::string_view name);
+/// The rule of is_safe_file_name in words, for messages.
+std::string safe_file_name_rule();
+
+/// `dir / relative`, checked to lie under `dir` before anything opens it:
+/// lexically (no absolute part, no ".." that climbs out) and through
+/// symbolic links of its parent folders. Throws IoError otherwise. Every
+/// file a command writes under its -o directory is named through this.
+std::filesystem::path path_under(const std::filesystem::path& dir,
+                                 const std::filesystem::path& relative);
 
 // ---- writing -------------------------------------------------------------
 

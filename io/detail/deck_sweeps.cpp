@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "io/detail/deck_suggest.hpp"
+#include "io/io.hpp"
 
 namespace tessera::io_detail {
 
@@ -33,6 +34,14 @@ bool check_step(TableReader& reader, double start, double stop, double step) {
     return false;
   }
   return true;
+}
+
+bool check_file_name(TableReader& reader, const std::string& name) {
+  if (is_safe_file_name(name)) return true;
+  reader.problems().add(*reader.find("name"), reader.describe("name") + ": '" + name +
+                                                  "' names the output files, so it must be " +
+                                                  safe_file_name_rule());
+  return false;
 }
 
 namespace {
@@ -85,7 +94,8 @@ std::vector<SweepSpec> read_sweeps(TableReader& root, const DeviceSpec& device) 
       spec.equilibrium = *solve == 1;
     sweep.report_key_problems();
     if (start && stop && step) check_step(sweep, *start, *stop, *step);
-    if (name) check_unique_name(seen, "sweep", *name, *sweep.find("name"), root.problems());
+    if (name && check_file_name(sweep, *name))
+      check_unique_name(seen, "sweep", *name, *sweep.find("name"), root.problems());
     spec.name = name.value_or("");
     spec.contact = contact.value_or("");
     spec.start = start.value_or(0);

@@ -11,6 +11,10 @@ namespace tessera::io_detail {
 bool check_contact(TableReader& reader, const std::string& what, const std::string& name,
                    const Location& where, const DeviceSpec& device);
 
+/// Whether `name`, the `name` key of `reader`, is a safe file name
+/// (is_safe_file_name); reported at the key if not.
+bool check_file_name(TableReader& reader, const std::string& name);
+
 /// Whether the `step` of `reader` is non-zero and leads from start to stop;
 /// reported at the step if not.
 bool check_step(TableReader& reader, double start, double stop, double step);
