@@ -39,8 +39,14 @@ void export_plc_files(const std::filesystem::path& dir, const Deck& deck) {
 }  // namespace
 
 int mesh_command(const CommonArgs& args, const std::string& out_dir, const std::string& format,
-                 bool export_plc) {
+                 bool export_plc, bool overwrite) {
   const Deck deck = load_deck(args.deck, args.sets);
+  const OutputLock lock(out_dir);
+  // A mesh may replace an earlier mesh's files, never a run's results.
+  if (holds_run_results(out_dir) && !overwrite)
+    throw InputError(out_dir +
+                     ": holds the results of a run; pass --overwrite to replace them with "
+                     "this mesh, or choose another output directory");
   prepare_output_dir(out_dir, /*overwrite=*/true, /*resume=*/false);
   if (export_plc) export_plc_files(out_dir, deck);
   const MeshedDevice meshed = mesh_device(deck);

@@ -23,9 +23,10 @@ struct InspectArgs {
 int check_command(const CommonArgs& args);
 /// `format`: "" (none), "msh" (4.1), "msh2" (2.2) or "tetgen": DIR/mesh.*.
 /// `export_plc`: also DIR/plc.poly and DIR/plc.geo, the structure's PLC for
-/// TetGen and Gmsh, written before meshing.
+/// TetGen and Gmsh, written before meshing. A folder holding a run's
+/// results is refused unless `overwrite`.
 int mesh_command(const CommonArgs& args, const std::string& out_dir, const std::string& format,
-                 bool export_plc = false);
+                 bool export_plc = false, bool overwrite = false);
 int inspect_command(const InspectArgs& args);
 int run_command(const CommonArgs& args, const std::string& out_dir, bool overwrite, bool resume,
                 int argc, char** argv);

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
                    "also write the mesh for other tools: msh (Gmsh 4.1), "
                    "msh2 (Gmsh 2.2) or tetgen (.node/.ele/.face)")
       ->check(CLI::IsMember({"msh", "msh2", "tetgen"}));
+  mesh->add_flag("--overwrite", overwrite, "replace a run's results in the output directory");
   bool export_plc = false;
   mesh->add_flag("--export-plc", export_plc,
                  "also write the structure's PLC: DIR/plc.poly (TetGen), DIR/plc.geo (Gmsh)");
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*check) return check_command(common);
-    if (*mesh) return mesh_command(common, out_dir, mesh_format, export_plc);
+    if (*mesh) return mesh_command(common, out_dir, mesh_format, export_plc, overwrite);
     if (*inspect) return inspect_command(inspect_args);
     if (*run) return run_command(common, out_dir, overwrite, resume, argc, argv);
   } catch (const tessera::InputError& e) {

@@ -1,8 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/pipeline.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 
 namespace tessera::app {
 
@@ -25,10 +31,16 @@ const char* stage_name(MeshType type) {
   }
 }
 
+/// What `tessera run` writes beside the mesh outputs.
+bool is_run_result(const fs::path& p) {
+  const std::string name = p.filename().string();
+  return p.extension() == ".csv" || name == "run_report.json" || name == "results.h5" ||
+         name == "fields" || name == "state" || name == "journal";
+}
+
 bool is_result(const fs::path& p) {
   const std::string name = p.filename().string();
-  return p.extension() == ".csv" || name == "run_report.json" || name == "mesh_report.json" ||
-         name == "results.h5" || name == "fields" || name == "state" || name == "mesh.vtu";
+  return is_run_result(p) || name == "mesh_report.json" || name == "mesh.vtu";
 }
 
 }  // namespace
@@ -81,13 +93,53 @@ void write_mesh_outputs(const fs::path& dir, const MeshedDevice& meshed) {
   write_vtu(path_under(dir, "mesh.vtu"), meshed.mesh, NodeFields{}, &meshed.flags);
 }
 
+bool holds_run_results(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (is_run_result(entry.path())) return true;
+  return false;
+}
+
+OutputLock::OutputLock(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(dir.string() + ": cannot create the output directory: " + ec.message());
+  const fs::path path = dir / ".lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw IoError(path.string() + ": cannot open the lock: " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    char pid[32] = {0};
+    const ssize_t n = ::pread(fd_, pid, sizeof pid - 1, 0);
+    ::close(fd_);
+    fd_ = -1;
+    const std::string owner = n > 0 ? std::string(pid, static_cast<size_t>(n)) : "unknown";
+    throw InputError(dir.string() + ": in use by another tessera process (pid " +
+                     owner.substr(0, owner.find('\n')) +
+                     "); wait for it to finish or choose another output directory");
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
+    // The lock holds without the pid; only the message of a rival would lack it.
+  }
+}
+
+OutputLock::~OutputLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the flock
+}
+
 void prepare_output_dir(const fs::path& dir, bool overwrite, bool resume) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw IoError(dir.string() + ": cannot create the output directory: " + ec.message());
   std::vector<fs::path> results;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (is_result(entry.path())) results.push_back(entry.path());
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    // The caller holds the folder's lock, so a temporary left by
+    // write_file_atomically is an orphan of a process that was killed.
+    if (entry.path().filename().string().find(".tmp-") != std::string::npos)
+      fs::remove(entry.path(), ec);
+    else if (entry.path().parent_path() == dir && is_result(entry.path()))
+      results.push_back(entry.path());
+  }
   if (results.empty() || resume) return;
   if (!overwrite)
     throw InputError(dir.string() + ": already holds results (e.g. " +

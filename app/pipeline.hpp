@@ -26,8 +26,27 @@ Mesh read_deck_mesh(const DeviceSpec& device, const MesherOptions& options);
 /// Writes DIR/mesh_report.json and DIR/mesh.vtu (with the violation flags).
 void write_mesh_outputs(const std::filesystem::path& dir, const MeshedDevice& meshed);
 
+/// An exclusive lock (flock) on DIR/.lock, held for the object's life, so
+/// that two processes never write one output folder. Creates DIR. The lock
+/// file holds the owner's pid, named in the message when DIR is taken.
+/// Throws InputError if another process holds it.
+class OutputLock {
+ public:
+  explicit OutputLock(const std::filesystem::path& dir);
+  ~OutputLock();
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+/// Whether DIR holds results of `tessera run` (CSV, state, results.h5, ...).
+bool holds_run_results(const std::filesystem::path& dir);
+
 /// Creates DIR, refusing one that already holds results unless
-/// `overwrite` (results are removed) or `resume`. Throws InputError.
+/// `overwrite` (results are removed) or `resume`. Removes the temporaries
+/// of killed writers; call it with DIR locked. Throws InputError.
 void prepare_output_dir(const std::filesystem::path& dir, bool overwrite, bool resume);
 
 }  // namespace tessera::app

@@ -1,6 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `tessera run`: mesh, discretize, solve the equilibrium, run every sweep,
 // writing each converged point as it comes, and the state to resume from.
+//
+// Crash consistency: per point, the CSV row and the journal record are
+// appended first, the state naming them committed is renamed into place
+// last. Killed at any moment, the outputs hold at most one point beyond
+// the state, which --resume cuts off and computes again from the saved
+// cursor, so every point appears once and with the numbers of an
+// uninterrupted run.
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -20,38 +27,46 @@ namespace {
 
 std::atomic<bool> g_interrupted{false};
 
-extern "C" void on_interrupt(int) {
+extern "C" void on_stop_signal(int signal) {
   g_interrupted = true;
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C stops at once
+  std::signal(signal, SIG_DFL);  // a second one stops at once
+}
+
+/// Ctrl-C, `kill` and a closed terminal all stop after the point in
+/// progress, with what converged saved.
+void handle_stop_signals() {
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, on_stop_signal);
 }
 
 struct Interrupted {};
 
-/// Points of an earlier session, read back from the sweep's CSV.
-StoredSweep stored_from_csv(const fs::path& csv, const SweepSpec& sweep,
-                            const std::vector<std::string>& contacts) {
-  StoredSweep s{sweep.name, contacts, {}};
-  if (!fs::exists(csv)) return s;
-  const CurveTable t = read_curve_csv(csv);
-  const size_t n = contacts.size();
-  for (size_t r = 0; r < t.rows.size(); ++r) {
-    BiasPoint p;
-    p.index = static_cast<int>(r);
-    p.voltages.assign(t.rows[r].begin(), t.rows[r].begin() + n);
-    p.currents.assign(t.rows[r].begin() + n, t.rows[r].begin() + 2 * n);
-    p.newton_iterations = static_cast<int>(t.rows[r][2 * n]);
-    s.points.push_back({p, {}});
-  }
-  return s;
-}
-
-SweepSummary summary_from_stored(const StoredSweep& s) {
+SweepSummary summary_from_stored(const StoredSweep& s, const SweepRecorder& recorder) {
   SweepSummary summary;
   summary.result.name = s.name;
   for (const StoredPoint& p : s.points) summary.result.points.push_back(p.point);
   summary.result.points_requested = static_cast<int>(s.points.size());
   summary.result.completed = true;
+  summary.figures = recorder.figures(summary.result);
   return summary;
+}
+
+ResumeState read_matching_state(const fs::path& dir, const std::string& fingerprint) {
+  ResumeState saved = read_resume_state(path_under(dir, "state"));
+  if (saved.fingerprint != fingerprint)
+    throw InputError(dir.string() +
+                     ": the deck or its --set values changed since this run "
+                     "started; rerun with --overwrite");
+  return saved;
+}
+
+void check_same_mesh(const fs::path& dir, const ResumeState& saved, const std::string& mesh_hash,
+                     const Deck& deck) {
+  if (saved.mesh_hash == mesh_hash) return;
+  std::string which = "the mesh";
+  if (deck.mesh.type == MeshType::file) which += " file " + deck.mesh.file;
+  throw InputError(dir.string() + ": " + which +
+                   " changed since this run started (the saved state belongs to another "
+                   "mesh); rerun with --overwrite");
 }
 
 }  // namespace
@@ -63,17 +78,29 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
   if (const char* v = std::getenv("TESSERA_NEWTON_VERBOSE"); v && *v && *v != '0')
     deck.solver.newton.verbose = true;
   const fs::path dir(out_dir);
+  const OutputLock lock(dir);
   const std::string fingerprint = deck_fingerprint(args.deck, args.sets);
   ResumeState saved;
+  if (resume && !fs::exists(path_under(dir, "state"))) {
+    // Killed before its first point: nothing was committed, so resuming is
+    // starting over.
+    std::fprintf(stderr, "%s: no point was saved yet; starting from the first point\n",
+                 dir.string().c_str());
+    resume = false;
+    overwrite = true;
+  }
   if (resume) {
-    saved = read_resume_state(path_under(dir, "state"));
-    if (saved.fingerprint != fingerprint)
-      throw InputError(dir.string() +
-                       ": the deck or its --set values changed since this run "
-                       "started; rerun with --overwrite");
+    saved = read_matching_state(dir, fingerprint);
+    if (saved.finished) {
+      std::fprintf(stderr, "%s: this run already finished (%zu sweeps); nothing to resume\n",
+                   dir.string().c_str(), deck.sweeps.size());
+      return kDone;
+    }
   }
   prepare_output_dir(dir, overwrite, resume);
   MeshedDevice meshed = mesh_device(deck);
+  const std::string mesh_hash = mesh_fingerprint(meshed.mesh);
+  if (resume) check_same_mesh(dir, saved, mesh_hash, deck);
   write_mesh_outputs(dir, meshed);
 
   auto t0 = std::chrono::steady_clock::now();
@@ -94,60 +121,69 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
     write_report();
     return kNotConverged;
   }
-  if (resume && saved.state.size() != equilibrium.size())
-    throw InputError(dir.string() + "/state: saved for a different mesh; rerun with --overwrite");
 
-  std::signal(SIGINT, on_interrupt);
+  handle_stop_signals();
+  const fs::path state_path = path_under(dir, "state");
+  ResumeState progress{fingerprint, mesh_hash, 0, false, {}, {}};
   std::vector<StoredSweep> stored;
   bool all_converged = true, interrupted = false;
   for (size_t i = 0; i < deck.sweeps.size() && !interrupted; ++i) {
     const SweepSpec& sweep = deck.sweeps[i];
-    const fs::path csv = path_under(dir, sweep.name + ".csv");
-    if (resume && static_cast<int>(i) < saved.sweep) {
-      stored.push_back(stored_from_csv(csv, sweep, model.contact_names));
-      summaries.push_back(summary_from_stored(stored.back()));
+    const int index = static_cast<int>(i);
+    const bool done_before = resume && index < saved.sweep;
+    const bool in_progress = resume && index == saved.sweep;
+    std::optional<long> resume_rows;
+    if (done_before || in_progress) resume_rows = i < saved.rows.size() ? saved.rows[i] : 0;
+    SweepRecorder recorder(dir, deck, meshed.mesh, model, sweep, resume_rows);
+    progress.sweep = index;
+    progress.rows.push_back(recorder.rows());
+    if (done_before) {
+      summaries.push_back(summary_from_stored(recorder.stored(), recorder));
+      stored.push_back(std::move(recorder.stored()));
       continue;
     }
-    const bool continuing = resume && static_cast<int>(i) == saved.sweep && saved.next_point > 0;
-    std::vector<double> state = continuing ? saved.state : equilibrium;
-    if (continuing)
-      model.contact_voltage = saved.voltages;
-    else
+    SweepCursor cursor;
+    if (in_progress && !saved.cursor.history.empty()) {
+      cursor = saved.cursor;
+    } else {
       std::fill(model.contact_voltage.begin(), model.contact_voltage.end(), 0.0);
-    SweepRecorder recorder(dir, deck, meshed.mesh, model, sweep, continuing);
-    if (continuing) recorder.adopt_previous(stored_from_csv(csv, sweep, model.contact_names));
+      cursor = start_cursor(model, sweep, equilibrium);
+    }
     SweepSummary summary;
     try {
-      summary.result = run_sweep(
-          model, sweep, state, deck.solver,
-          [&](const BiasPoint& p, const std::vector<double>& x) {
-            recorder.record(p, x);
-            write_resume_state(path_under(dir, "state"), {fingerprint, static_cast<int>(i),
-                                                          p.index + 1, model.contact_voltage, x});
-            if (g_interrupted) throw Interrupted{};
-          },
-          continuing ? saved.next_point : 0);
+      summary.result = run_sweep(model, sweep, cursor, deck.solver,
+                                 [&](const BiasPoint& p, const SweepCursor& after) {
+                                   recorder.record(p, after.state());
+                                   progress.rows.back() = recorder.rows();
+                                   progress.cursor = after;
+                                   write_resume_state(state_path, progress);
+                                   if (g_interrupted) throw Interrupted{};
+                                 });
     } catch (const Interrupted&) {
       interrupted = true;
       summary.result.name = sweep.name;
-      for (const StoredPoint& p : recorder.stored().points)
-        summary.result.points.push_back(p.point);
     }
-    if (!interrupted)
-      write_resume_state(path_under(dir, "state"),
-                         {fingerprint, static_cast<int>(i) + 1, 0, {}, {}});
+    summary.result.points.clear();
+    for (const StoredPoint& p : recorder.stored().points) summary.result.points.push_back(p.point);
+    if (!interrupted) {
+      progress.sweep = index + 1;
+      progress.cursor = {};
+      write_resume_state(state_path, progress);
+    }
     summary.figures = recorder.figures(summary.result);
     all_converged = all_converged && summary.result.completed;
     summaries.push_back(std::move(summary));
     stored.push_back(std::move(recorder.stored()));
     write_report();
   }
-  write_results_h5(dir / "results.h5", meshed.mesh, stored);
+  write_results_h5(path_under(dir, "results.h5"), meshed.mesh, stored);
   write_report();
   if (interrupted) {
     std::fprintf(stderr, "tessera: interrupted; converged points saved, continue with --resume\n");
     return 130;
   }
+  progress.finished = true;
+  write_resume_state(state_path, progress);
   std::fprintf(stderr, "results in %s\n", dir.string().c_str());
   return all_converged ? kDone : kNotConverged;
 }

@@ -10,24 +10,49 @@ namespace tessera::app {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+fs::path csv_path(const fs::path& dir, const SweepSpec& sweep,
+                  const std::vector<std::string>& contacts, std::optional<long> resume_rows) {
+  const fs::path csv = path_under(dir, sweep.name + ".csv");
+  if (resume_rows && fs::exists(csv)) truncate_curve_csv(csv, contacts, *resume_rows);
+  if (resume_rows && !fs::exists(csv) && *resume_rows > 0)
+    throw IoError(csv.string() + ": missing, but the saved state says " +
+                  std::to_string(*resume_rows) + " rows were written; rerun with --overwrite");
+  return csv;
+}
+
+std::string vtu_name(const SweepSpec& sweep, int index) {
+  return sweep.name + "_" + std::to_string(index) + ".vtu";
+}
+
+}  // namespace
+
 SweepRecorder::SweepRecorder(const fs::path& dir, const Deck& deck, const Mesh& mesh,
-                             const DeviceModel& model, const SweepSpec& sweep, bool append)
+                             const DeviceModel& model, const SweepSpec& sweep,
+                             std::optional<long> resume_rows)
     : dir_(dir),
       deck_(deck),
       mesh_(mesh),
       model_(model),
       sweep_(sweep),
-      csv_(path_under(dir, sweep.name + ".csv"), model.contact_names, append) {
+      csv_(csv_path(dir, sweep, model.contact_names, resume_rows), model.contact_names,
+           resume_rows.has_value()),
+      journal_(path_under(dir, fs::path("journal") / (sweep.name + ".states")),
+               static_cast<size_t>(model.mesh.n_nodes) + 2 * model.semi_nodes.size(),
+               resume_rows.value_or(0), resume_rows.value_or(0) > 0) {
   stored_.name = sweep.name;
   stored_.contacts = model.contact_names;
   if (deck.output.fields) fs::create_directories(path_under(dir, "fields"));
+  if (resume_rows.value_or(0) > 0) adopt_previous();
 }
 
 void SweepRecorder::record(const BiasPoint& point, const std::vector<double>& state) {
   csv_.append(point);
+  journal_.append(point.index, state);
   NodeFields fields = device_fields(model_, state);
   if (deck_.output.fields) {
-    const std::string file = sweep_.name + "_" + std::to_string(point.index) + ".vtu";
+    const std::string file = vtu_name(sweep_, point.index);
     write_vtu(path_under(dir_, fs::path("fields") / file), mesh_, fields);
     datasets_.push_back({pvd_value(point), file});
     write_pvd(path_under(dir_, fs::path("fields") / (sweep_.name + ".pvd")), datasets_);
@@ -40,12 +65,25 @@ double SweepRecorder::pvd_value(const BiasPoint& point) const {
   return point.voltages[model_.contact_index(sweep_.contact)];
 }
 
-void SweepRecorder::adopt_previous(StoredSweep previous) {
-  stored_ = std::move(previous);
-  for (const StoredPoint& p : stored_.points) {
-    const std::string file = sweep_.name + "_" + std::to_string(p.point.index) + ".vtu";
-    if (fs::exists(path_under(dir_, fs::path("fields") / file)))
-      datasets_.push_back({pvd_value(p.point), file});
+void SweepRecorder::adopt_previous() {
+  const fs::path csv = path_under(dir_, sweep_.name + ".csv");
+  const CurveTable table = read_curve_csv(csv);
+  const auto states = journal_.read_all();
+  if (states.size() != table.rows.size())
+    throw IoError(csv.string() + ": " + std::to_string(table.rows.size()) +
+                  " rows, but the journal holds " + std::to_string(states.size()) +
+                  " points; rerun with --overwrite");
+  const size_t n = model_.contact_names.size();
+  for (size_t r = 0; r < table.rows.size(); ++r) {
+    BiasPoint p;
+    p.index = states[r].first;
+    p.voltages.assign(table.rows[r].begin(), table.rows[r].begin() + n);
+    p.currents.assign(table.rows[r].begin() + n, table.rows[r].begin() + 2 * n);
+    p.newton_iterations = static_cast<int>(table.rows[r][2 * n]);
+    stored_.points.push_back({p, device_fields(model_, states[r].second)});
+    const std::string file = vtu_name(sweep_, p.index);
+    if (deck_.output.fields && fs::exists(path_under(dir_, fs::path("fields") / file)))
+      datasets_.push_back({pvd_value(p), file});
   }
 }
 

@@ -77,6 +77,25 @@ CsvCurveWriter::CsvCurveWriter(const std::filesystem::path& path,
   if (!out_) throw IoError("cannot write " + path.string() + ": " + std::strerror(errno));
 }
 
+void truncate_curve_csv(const std::filesystem::path& path, const std::vector<std::string>& contacts,
+                        long rows) {
+  const std::string content = read_whole_file(path);
+  check_header(path, content, join(detail::curve_columns(contacts)));
+  std::size_t end = 0;
+  for (long line = 0; line <= rows; ++line) {  // the header, then `rows` rows
+    const std::size_t newline = content.find('\n', end);
+    if (newline == std::string::npos)
+      throw IoError(path.string() + ": holds " + std::to_string(line > 0 ? line - 1 : 0) +
+                    " complete rows, but the saved state says " + std::to_string(rows) +
+                    " were written; rerun with --overwrite");
+    end = newline + 1;
+  }
+  if (end == content.size()) return;
+  std::error_code ec;
+  std::filesystem::resize_file(path, end, ec);
+  if (ec) throw IoError("cannot truncate " + path.string() + ": " + ec.message());
+}
+
 void CsvCurveWriter::append(const BiasPoint& point) {
   std::string line;
   for (double value : detail::curve_row(point, point.voltages.size())) {

@@ -96,21 +96,55 @@ struct SweepResult {
   bool completed = false;
 };
 
+/// A converged state and the swept voltage (V) it belongs to.
+struct SweepAnchor {
+  double v = 0;
+  std::vector<double> x;
+};
+
+/// Where a sweep stands after a converged point: everything run_sweep needs
+/// to continue from there exactly as it would have without stopping, so a
+/// run resumed from a saved cursor computes the same numbers bit for bit.
+struct SweepCursor {
+  int next_point = 0;            ///< first requested point not yet done
+  int failed_row = -1;           ///< nested sweeps: the outer row given up; -1 none
+  int points_failed = 0;         ///< requested points given up so far
+  std::vector<double> voltages;  ///< contact voltages (V) of history.back()
+  /// The first converged point of the current outer row: the next row
+  /// starts from it, so the outer contact moves alone.
+  std::vector<double> row_start_voltages;
+  std::vector<double> row_start_state;
+  /// The last (at most two) converged states, continuation steps included:
+  /// the predictor extrapolates from them. history.back().x is the state.
+  std::vector<SweepAnchor> history;
+  const std::vector<double>& state() const { return history.back().x; }
+};
+
+/// The cursor of a sweep not yet started, from the converged `state` at the
+/// model's present contact voltages.
+SweepCursor start_cursor(const DeviceModel& model, const SweepSpec& sweep,
+                         std::vector<double> state);
+
 /// Called after each converged requested point with the state there.
 using PointCallback = std::function<void(const BiasPoint&, const std::vector<double>& state)>;
+/// Called after each converged requested point with the cursor after it.
+using CursorCallback = std::function<void(const BiasPoint&, const SweepCursor&)>;
 
 /// The requested bias values of a sweep; throws InputError if malformed.
 std::vector<double> sweep_values(const SweepSpec& sweep);
 
-/// Runs a sweep from the converged state `state` (at the model's current
-/// biases), which it leaves at the last converged point. Points before
-/// `first_point` count as done (resume: `state` is then the state of point
-/// first_point - 1). Nested sweeps run row by row; a row that does not
-/// converge is skipped, the others still run. Never throws on
+/// Runs a sweep from `cursor` (from start_cursor, or a saved one to
+/// resume), which it leaves after the last converged point; the model's
+/// contact voltages follow. Nested sweeps run row by row; a row that does
+/// not converge is skipped, the others still run. Never throws on
 /// non-convergence: the result says what converged.
+SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, SweepCursor& cursor,
+                      const SolverOptions& options, const CursorCallback& on_point);
+
+/// As above from the converged `state` at the model's present biases, which
+/// it leaves at the last converged point.
 SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, std::vector<double>& state,
-                      const SolverOptions& options, const PointCallback& on_point,
-                      int first_point = 0);
+                      const SolverOptions& options, const PointCallback& on_point);
 
 /// Equilibrium: Poisson with Boltzmann carriers, then the coupled system.
 /// Returns false if either did not converge.

@@ -38,19 +38,13 @@ std::string format_voltages(const DeviceModel& model, const std::vector<double>&
   return out;
 }
 
-/// A converged state and the swept voltage it belongs to.
-struct Anchor {
-  double v;
-  std::vector<double> x;
-};
-
 /// Linear extrapolation in ψ and in log n, log p from the last two
 /// converged points to voltage v.
-std::vector<double> predict(const DeviceModel& model, const std::vector<Anchor>& history,
+std::vector<double> predict(const DeviceModel& model, const std::vector<SweepAnchor>& history,
                             double v) {
-  const Anchor& last = history.back();
+  const SweepAnchor& last = history.back();
   if (history.size() < 2) return last.x;
-  const Anchor& prev = history[history.size() - 2];
+  const SweepAnchor& prev = history[history.size() - 2];
   if (last.v == prev.v) return last.x;
   const double r = std::clamp((v - last.v) / (last.v - prev.v), -2.0, 2.0);
   const size_t N = model.mesh.n_nodes;
@@ -72,7 +66,7 @@ class Continuation {
 
   /// Moves every contact from its present voltage to `target`. On success
   /// `history` ends with the converged state at the target.
-  bool reach(const std::vector<double>& target, int swept, std::vector<Anchor>& history,
+  bool reach(const std::vector<double>& target, int swept, std::vector<SweepAnchor>& history,
              BiasPoint& point) {
     const std::vector<double> from = model_.contact_voltage;
     double span = 0;
@@ -187,72 +181,104 @@ void print_point(const SweepSpec& sweep, const DeviceModel& model, const BiasPoi
 
 }  // namespace
 
-SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, std::vector<double>& state,
-                      const SolverOptions& options, const PointCallback& on_point,
-                      int first_point) {
+SweepCursor start_cursor(const DeviceModel& model, const SweepSpec& sweep,
+                         std::vector<double> state) {
+  const int swept = model.contact_index(sweep.contact);
+  if (swept < 0)
+    throw InputError("sweep '" + sweep.name + "': unknown contact '" + sweep.contact + "'");
+  SweepCursor cursor;
+  cursor.voltages = model.contact_voltage;
+  cursor.row_start_voltages = model.contact_voltage;
+  cursor.row_start_state = state;
+  cursor.history = {{model.contact_voltage[swept], std::move(state)}};
+  return cursor;
+}
+
+namespace {
+
+void check_equilibrium_biases(const DeviceModel& model, const SweepSpec& sweep,
+                              const std::vector<PlannedPoint>& plan) {
+  if (!sweep.equilibrium) return;
+  for (const PlannedPoint& p : plan)
+    for (size_t c = 0; c < p.voltages.size(); ++c)
+      if (model.contact_kind[c] == ContactKind::ohmic && p.voltages[c] != 0.0)
+        throw InputError("sweep '" + sweep.name +
+                         "': an equilibrium sweep needs every ohmic contact "
+                         "at 0 V, but '" +
+                         model.contact_names[c] + "' is at " + std::to_string(p.voltages[c]) +
+                         " V");
+}
+
+}  // namespace
+
+SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, SweepCursor& cursor,
+                      const SolverOptions& options, const CursorCallback& on_point) {
   const auto t0 = std::chrono::steady_clock::now();
   const int swept = model.contact_index(sweep.contact);
   if (swept < 0)
     throw InputError("sweep '" + sweep.name + "': unknown contact '" + sweep.contact + "'");
   const std::vector<PlannedPoint> plan = plan_points(model, sweep, swept);
+  check_equilibrium_biases(model, sweep, plan);
   SweepResult result;
   result.name = sweep.name;
   result.points_requested = static_cast<int>(plan.size());
-  if (sweep.equilibrium)
-    for (const PlannedPoint& p : plan)
-      for (size_t c = 0; c < p.voltages.size(); ++c)
-        if (model.contact_kind[c] == ContactKind::ohmic && p.voltages[c] != 0.0)
-          throw InputError("sweep '" + sweep.name +
-                           "': an equilibrium sweep needs every ohmic contact "
-                           "at 0 V, but '" +
-                           model.contact_names[c] + "' is at " + std::to_string(p.voltages[c]) +
-                           " V");
+  result.points_failed = cursor.points_failed;
   Continuation continuation(model, options, sweep.min_step, sweep.equilibrium);
-  std::vector<Anchor> history{{model.contact_voltage[swept], state}};
+  model.contact_voltage = cursor.voltages;
   // Each row starts from the first point of the row before, so the outer
   // contact moves alone; a row that fails does not stop the next one.
-  std::vector<double> row_start_state = state, row_start_voltages = model.contact_voltage;
-  int failed_row = -1;
-  for (size_t k = static_cast<size_t>(std::max(first_point, 0)); k < plan.size(); ++k) {
+  for (size_t k = static_cast<size_t>(std::max(cursor.next_point, 0)); k < plan.size(); ++k) {
     const PlannedPoint& planned = plan[k];
     const bool new_row = k > 0 && plan[k - 1].row != planned.row;
-    if (planned.row == failed_row) {
+    cursor.next_point = static_cast<int>(k) + 1;
+    if (planned.row == cursor.failed_row) {
       ++result.points_failed;
       continue;
     }
     if (new_row) {
-      state = row_start_state;
-      model.contact_voltage = row_start_voltages;
-      history = {{model.contact_voltage[swept], state}};
+      model.contact_voltage = cursor.row_start_voltages;
+      cursor.history = {{model.contact_voltage[swept], cursor.row_start_state}};
     }
     const auto tp = std::chrono::steady_clock::now();
     BiasPoint point;
     point.index = static_cast<int>(k);
-    if (!continuation.reach(planned.voltages, swept, history, point)) {
+    if (!continuation.reach(planned.voltages, swept, cursor.history, point)) {
       ++result.points_failed;
-      failed_row = planned.row;
+      cursor.failed_row = planned.row;
       std::fprintf(stderr,
                    "sweep '%s': no convergence toward %s = %.6g V; rest of this curve skipped\n",
                    sweep.name.c_str(), sweep.contact.c_str(), planned.voltages[swept]);
       if (sweep.outer_contact.empty()) {
-        result.points_failed = static_cast<int>(plan.size() - k);
+        result.points_failed += static_cast<int>(plan.size() - k - 1);
         break;
       }
       continue;
     }
-    state = history.back().x;
+    cursor.voltages = model.contact_voltage;
     if (k == 0 || new_row) {
-      row_start_state = state;
-      row_start_voltages = model.contact_voltage;
+      cursor.row_start_state = cursor.state();
+      cursor.row_start_voltages = model.contact_voltage;
     }
+    cursor.points_failed = result.points_failed;
     point.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
     print_point(sweep, model, point, plan.size());
     result.points.push_back(point);
-    if (on_point) on_point(point, state);
+    if (on_point) on_point(point, cursor);
   }
   result.newton_iterations_total = continuation.total_iterations;
   result.completed = result.points_failed == 0;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, std::vector<double>& state,
+                      const SolverOptions& options, const PointCallback& on_point) {
+  SweepCursor cursor = start_cursor(model, sweep, state);
+  SweepResult result =
+      run_sweep(model, sweep, cursor, options, [&](const BiasPoint& p, const SweepCursor& c) {
+        if (on_point) on_point(p, c.state());
+      });
+  state = cursor.state();
   return result;
 }
 
