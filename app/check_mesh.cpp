@@ -8,11 +8,22 @@
 
 namespace tessera::app {
 
-int check_command(const CommonArgs& args) {
-  const Deck deck = load_deck(args.deck, args.sets);
+int check_command(const CommonArgs& args, int argc, char** argv) {
+  const Deck deck = load_deck_for(args.deck, args.sets, args.strict);
   deck.device.validate();
-  std::printf("%s: ok (%zu regions, %zu contacts, %zu sweeps)\n", args.deck.c_str(),
-              deck.device.regions.size(), deck.device.contacts.size(), deck.sweeps.size());
+  // Everything `run` does before its first solve, so that a deck `check`
+  // passes is one `run` accepts: the size limit, the mesh (a mesh file read
+  // and matched to the deck), contacts on it, every sweep's plan and the
+  // linear solver's PETSc options.
+  const MeshedDevice meshed = mesh_device(deck);
+  const BoxMesh box = build_box_mesh(meshed.mesh);
+  const DeviceModel model(deck.device, box, deck.physics);
+  for (const SweepSpec& sweep : deck.sweeps) check_sweep(model, sweep);
+  PetscSession petsc(&argc, &argv, deck.solver.petsc_options);
+  check_linear_solver_options();
+  std::printf("%s: ok (%zu regions, %zu contacts, %zu sweeps; mesh of %ld nodes, %ld violations)\n",
+              args.deck.c_str(), deck.device.regions.size(), deck.device.contacts.size(),
+              deck.sweeps.size(), meshed.report.nodes, meshed.report.quality.violations());
   return kDone;
 }
 
@@ -40,7 +51,7 @@ void export_plc_files(const std::filesystem::path& dir, const Deck& deck) {
 
 int mesh_command(const CommonArgs& args, const std::string& out_dir, const std::string& format,
                  bool export_plc, bool overwrite) {
-  const Deck deck = load_deck(args.deck, args.sets);
+  const Deck deck = load_deck_for(args.deck, args.sets, args.strict);
   const OutputLock lock(out_dir);
   // A mesh may replace an earlier mesh's files, never a run's results.
   if (holds_run_results(out_dir) && !overwrite)

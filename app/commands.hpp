@@ -12,6 +12,7 @@ enum ExitStatus { kDone = 0, kInternal = 1, kBadInput = 2, kNotConverged = 3, kV
 struct CommonArgs {
   std::string deck;
   std::vector<std::string> sets;
+  bool strict = false;  ///< the deck's warnings refuse it
 };
 
 struct InspectArgs {
@@ -20,7 +21,8 @@ struct InspectArgs {
   double scale = 1;     ///< µm per length unit of the file
 };
 
-int check_command(const CommonArgs& args);
+/// Everything `run` does but the solves; `argc`, `argv` go to PETSc.
+int check_command(const CommonArgs& args, int argc, char** argv);
 /// `format`: "" (none), "msh" (4.1), "msh2" (2.2) or "tetgen": DIR/mesh.*.
 /// `export_plc`: also DIR/plc.poly and DIR/plc.geo, the structure's PLC for
 /// TetGen and Gmsh, written before meshing. A folder holding a run's

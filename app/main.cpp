@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include "app/commands.hpp"
 #include "device/errors.hpp"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
     sub->add_option("deck", common.deck, "input deck (TOML)")->required();
     sub->add_option("--set", common.sets, "override a deck value or parameter: KEY=VALUE")
         ->allow_extra_args(false);
+    sub->add_flag("--strict", common.strict, "refuse the deck for its warnings too");
   };
   CLI::App* check = cli.add_subcommand("check", "validate a deck");
   add_common(check);
@@ -57,12 +59,18 @@ int main(int argc, char** argv) {
     return code == 0 ? kDone : kBadInput;
   }
   try {
-    if (*check) return check_command(common);
+    if (*check) return check_command(common, argc, argv);
     if (*mesh) return mesh_command(common, out_dir, mesh_format, export_plc, overwrite);
     if (*inspect) return inspect_command(inspect_args);
     if (*run) return run_command(common, out_dir, overwrite, resume, argc, argv);
   } catch (const tessera::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
+    return kBadInput;
+  } catch (const std::bad_alloc&) {
+    // Too big for this machine is the input's size, not a bug.
+    std::fprintf(stderr,
+                 "tessera: out of memory: the problem is too large for this machine; coarsen the "
+                 "mesh (mesh.max_nodes and the size limits) or use a machine with more memory\n");
     return kBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tessera: internal error: %s\n", e.what());

@@ -45,7 +45,33 @@ bool is_result(const fs::path& p) {
 
 }  // namespace
 
+Deck load_deck_for(const std::string& path, const std::vector<std::string>& sets, bool strict) {
+  Deck deck = load_deck(path, sets);
+  if (strict && !deck.warnings.empty()) {
+    std::vector<std::string> problems = deck.warnings;
+    problems.push_back("(--strict refuses a deck with warnings)");
+    throw DeckError(problems);
+  }
+  for (const std::string& w : deck.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+  return deck;
+}
+
+void check_mesh_size(const Deck& deck) {
+  const double limit = deck.mesh.max_nodes > 0 ? deck.mesh.max_nodes : default_max_nodes();
+  const double estimate = estimate_nodes(deck.device, deck.mesh);
+  if (estimate <= limit) return;
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "%s: [mesh]: its sizes make about %.3g nodes (estimated from the size limits, "
+                "gradings and layers), more than mesh.max_nodes = %.3g%s; coarsen the sizes, or "
+                "raise mesh.max_nodes deliberately",
+                deck.path.c_str(), estimate, limit,
+                deck.mesh.max_nodes > 0 ? "" : " (the default for this machine's memory)");
+  throw InputError(text);
+}
+
 MeshedDevice mesh_device(const Deck& deck) {
+  check_mesh_size(deck);
   MeshedDevice out;
   auto t0 = std::chrono::steady_clock::now();
   BoundaryFirstLog log;

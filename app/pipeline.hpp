@@ -13,7 +13,16 @@ struct MeshedDevice {
   MeshReport report;
 };
 
-/// Meshes the deck's device and verifies the mesh, timing each stage.
+/// load_deck, then its warnings on stderr; with `strict` they refuse the
+/// deck (DeckError) instead.
+Deck load_deck_for(const std::string& path, const std::vector<std::string>& sets, bool strict);
+
+/// Refuses (InputError) a deck whose estimated node count exceeds
+/// mesh.max_nodes, before any time is spent meshing it.
+void check_mesh_size(const Deck& deck);
+
+/// Meshes the deck's device and verifies the mesh, timing each stage;
+/// check_mesh_size first.
 MeshedDevice mesh_device(const Deck& deck);
 
 /// The mesh of a deck with `[mesh] type = "file"`: read, its regions mapped

@@ -73,7 +73,7 @@ void check_same_mesh(const fs::path& dir, const ResumeState& saved, const std::s
 
 int run_command(const CommonArgs& args, const std::string& out_dir, bool overwrite, bool resume,
                 int argc, char** argv) {
-  Deck deck = load_deck(args.deck, args.sets);
+  Deck deck = load_deck_for(args.deck, args.sets, args.strict);
   // Per-iteration Newton output for diagnosing convergence.
   if (const char* v = std::getenv("TESSERA_NEWTON_VERBOSE"); v && *v && *v != '0')
     deck.solver.newton.verbose = true;
@@ -110,6 +110,7 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   PetscSession petsc(&argc, &argv, deck.solver.petsc_options);
+  check_linear_solver_options();
   std::vector<double> equilibrium;
   std::vector<SweepSummary> summaries;
   auto write_report = [&] {

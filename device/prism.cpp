@@ -23,12 +23,18 @@ std::string edge_name(size_t k, size_t n) {
          std::to_string((k + 1) % n + 1) + ")";
 }
 
+/// Sorted, so that a polygon of 1e5 vertices is checked in n log n.
 std::string repeated_vertex(const std::vector<Point2>& polygon) {
-  for (size_t i = 0; i < polygon.size(); ++i)
-    for (size_t j = i + 1; j < polygon.size(); ++j)
-      if (polygon[i] == polygon[j])
-        return "vertices " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
-               " are the same point " + describe_point(polygon[i]);
+  std::vector<size_t> order(polygon.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return polygon[a] != polygon[b] ? polygon[a] < polygon[b] : a < b;
+  });
+  for (size_t k = 1; k < order.size(); ++k)
+    if (polygon[order[k - 1]] == polygon[order[k]])
+      return "vertices " + std::to_string(order[k - 1] + 1) + " and " +
+             std::to_string(order[k] + 1) + " are the same point " +
+             describe_point(polygon[order[k]]);
   return "";
 }
 
@@ -46,16 +52,35 @@ std::string fold(const std::vector<Point2>& polygon, double tol) {
   return "";
 }
 
+bool adjacent_edges(size_t i, size_t j, size_t n) { return (i + 1) % n == j || (j + 1) % n == i; }
+
+/// A sweep along u: edges sorted by their smallest u, each tested only
+/// against the edges whose u-range it overlaps (within tol), so a polygon
+/// of many short edges is checked in about n log n, not n^2.
 std::string crossing(const std::vector<Point2>& polygon, double tol) {
   const size_t n = polygon.size();
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
-      if (detail::segments_touch(polygon[i], polygon[(i + 1) % n], polygon[j], polygon[(j + 1) % n],
+  auto lo = [&](size_t e) { return std::min(polygon[e][0], polygon[(e + 1) % n][0]); };
+  auto hi = [&](size_t e) { return std::max(polygon[e][0], polygon[(e + 1) % n][0]); };
+  std::vector<size_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return lo(a) != lo(b) ? lo(a) < lo(b) : a < b;
+  });
+  std::vector<size_t> active;
+  for (size_t e : order) {
+    const double start = lo(e) - tol;
+    active.erase(std::remove_if(active.begin(), active.end(),
+                                [&](size_t a) { return hi(a) < start; }),
+                 active.end());
+    for (size_t a : active) {
+      if (adjacent_edges(a, e, n)) continue;
+      if (detail::segments_touch(polygon[a], polygon[(a + 1) % n], polygon[e], polygon[(e + 1) % n],
                                  tol))
-        return "intersects itself: " + edge_name(i, n) + " and " + edge_name(j, n) +
-               " touch or cross";
+        return "intersects itself: " + edge_name(std::min(a, e), n) + " and " +
+               edge_name(std::max(a, e), n) + " touch or cross";
     }
+    active.push_back(e);
+  }
   return "";
 }
 

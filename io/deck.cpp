@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // load_deck: parse, apply --set overrides, resolve parameters, then read and
 // check every section, collecting all problems before throwing them at once.
+#include <filesystem>
 #include <fstream>
 #include <optional>
 
@@ -8,6 +9,7 @@
 
 #include "io/detail/deck_overrides.hpp"
 #include "io/detail/deck_parameters.hpp"
+#include "io/detail/deck_plausibility.hpp"
 #include "io/detail/deck_problems.hpp"
 #include "io/detail/deck_sections.hpp"
 #include "io/io.hpp"
@@ -25,6 +27,20 @@ std::string join_lines(const std::vector<std::string>& lines) {
 /// The deck's TOML tree, or nullopt after reporting why it cannot be read.
 std::optional<toml::table> parse_deck_file(const std::string& path,
                                            io_detail::DeckProblems& problems) {
+  // Checked before opening: opening a FIFO would wait for a writer forever.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    problems.add(io_detail::Location{},
+                 "not a regular file (a directory, FIFO or device); give the deck's file");
+    return std::nullopt;
+  }
+  constexpr std::uintmax_t kMaxDeckBytes = 16u << 20;
+  if (!ec && std::filesystem::exists(status) &&
+      std::filesystem::file_size(path, ec) > kMaxDeckBytes) {
+    problems.add(io_detail::Location{}, "larger than 16 MiB; a deck is a text file of a few kB");
+    return std::nullopt;
+  }
   if (!std::ifstream(path)) {
     problems.add(io_detail::Location{}, "cannot open the deck file for reading");
     return std::nullopt;
@@ -82,7 +98,9 @@ Deck load_deck(const std::string& path, const std::vector<std::string>& override
   const io_detail::ValueReader values(problems, parameters);
   Deck deck = read_sections(*root, values, path);
   deck.device.parameters = parameters.values;
+  if (problems.empty()) io_detail::check_plausibility(*root, deck, problems);
   if (!problems.empty()) throw DeckError(problems.formatted());
+  deck.warnings = problems.formatted_warnings();
   return deck;
 }
 

@@ -42,6 +42,9 @@ struct Deck {
   SolverOptions solver;
   std::vector<SweepSpec> sweeps;
   OutputOptions output;
+  /// Legal but suspicious values, "DECK:LINE:COL: warning: ..." each; the
+  /// command line prints them, and `--strict` refuses the deck for them.
+  std::vector<std::string> warnings;
 };
 
 /// Parses and validates a TOML deck. `overrides` are "KEY=VALUE" strings

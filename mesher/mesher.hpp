@@ -140,7 +140,24 @@ struct MesherOptions {
   CellOptions cells;                ///< boundary_first
   std::string file;                 ///< file: a Gmsh .msh or TetGen mesh, read by io/
   double file_scale = 1;            ///< file: µm per length unit of the file
+  /// Meshes whose estimated (estimate_nodes) or actual node count exceeds
+  /// this are refused; 0: sized to this machine's memory (default_max_nodes).
+  double max_nodes = 0;
+  /// file: run on a mesh that fails the topology checks (MeshTopology)
+  /// instead of refusing it; a warning gives the counts.
+  bool allow_violations = false;
 };
+
+/// The nodes a mesh of these options will have, estimated from the sizes
+/// alone (an overestimate for uniform sizes, no account of doping
+/// refinement), without meshing: for refusing an absurd mesh up front.
+/// 0 for a mesh file.
+double estimate_nodes(const DeviceSpec& device, const MesherOptions& options);
+
+/// The node limit when the deck sets none: this machine's memory at 4 KiB a
+/// node (mesher, box mesh and model; the solver's factors are estimated
+/// apart), at least 1e5.
+double default_max_nodes();
 
 /// Grid lines along one axis: region bounds, explicit lines, graded spacing.
 std::vector<double> axis_lines(double lo, double hi, const std::vector<double>& region_bounds,

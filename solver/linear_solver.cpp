@@ -107,8 +107,16 @@ struct LinearSolver::Impl {
     check(KSPGetPC(ksp, &pc), "KSPGetPC");
     check(PCSetType(pc, PCLU), "PCSetType");
     check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), "PCFactorSetMatSolverType");
-    // The deck's petsc_options and PETSC_OPTIONS override the defaults.
-    check(KSPSetFromOptions(ksp), "KSPSetFromOptions");
+    // The deck's petsc_options and PETSC_OPTIONS override the defaults; an
+    // option PETSc rejects is the user's to fix, not a bug.
+    if (const PetscErrorCode code = KSPSetFromOptions(ksp)) {
+      const char* text = nullptr;
+      PetscErrorMessage(code, &text, nullptr);
+      throw InputError(std::string("solver.petsc_options: PETSc cannot set up the linear solver "
+                                   "from the options given (") +
+                       (text ? text : "error " + std::to_string(code)) +
+                       "); see the PETSc manual pages for KSP and PC");
+    }
   }
 };
 

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "solver/detail/linear_solver.hpp"
 #include "solver/solver.hpp"
 
 namespace tessera {
@@ -15,6 +16,10 @@ PetscSession::PetscSession(int* argc, char*** argv, const std::string& options) 
   PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
   if (!options.empty() && PetscOptionsInsertString(nullptr, options.c_str()))
     throw InputError("solver.petsc_options: PETSc rejected '" + options + "'");
+}
+
+void check_linear_solver_options() {
+  detail::LinearSolver trial(1);
 }
 
 PetscSession::~PetscSession() {

@@ -42,6 +42,9 @@ struct SolverOptions {
   /// process: on the short nMOS (5678 nodes) about 2.5x faster per Newton
   /// step than UMFPACK, and 3x at 49640 nodes.
   std::string petsc_options;
+  /// A bias point whose continuation has run this long (s) is given up
+  /// like one whose step fell below min_step; 0: no limit.
+  double max_seconds_per_point = 3600;
 };
 
 /// PETSc's lifetime: PetscInitialize on construction, finalize on
@@ -53,6 +56,11 @@ class PetscSession {
   PetscSession(const PetscSession&) = delete;
   PetscSession& operator=(const PetscSession&) = delete;
 };
+
+/// Sets up one linear solver from the session's options (the deck's
+/// petsc_options), so that options PETSc rejects are an InputError up
+/// front rather than a failure in the middle of a run.
+void check_linear_solver_options();
 
 /// Solves F(x) = 0 from the initial guess x (updated in place).
 NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
@@ -130,7 +138,12 @@ using PointCallback = std::function<void(const BiasPoint&, const std::vector<dou
 /// Called after each converged requested point with the cursor after it.
 using CursorCallback = std::function<void(const BiasPoint&, const SweepCursor&)>;
 
-/// The requested bias values of a sweep; throws InputError if malformed.
+/// The most requested points one sweep may have (nested: in all), so that
+/// a mistyped step cannot ask for billions of points.
+inline constexpr double kMaxSweepPoints = 100000;
+
+/// The requested bias values of a sweep; throws InputError if malformed or
+/// longer than kMaxSweepPoints.
 std::vector<double> sweep_values(const SweepSpec& sweep);
 
 /// Runs a sweep from `cursor` (from start_cursor, or a saved one to
@@ -140,6 +153,11 @@ std::vector<double> sweep_values(const SweepSpec& sweep);
 /// non-convergence: the result says what converged.
 SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, SweepCursor& cursor,
                       const SolverOptions& options, const CursorCallback& on_point);
+
+/// Throws InputError if run_sweep would refuse the sweep on this model
+/// (unknown contacts, biases an equilibrium sweep cannot take, too many
+/// points), without solving anything.
+void check_sweep(const DeviceModel& model, const SweepSpec& sweep);
 
 /// As above from the converged `state` at the model's present biases, which
 /// it leaves at the last converged point.

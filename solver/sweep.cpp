@@ -19,7 +19,12 @@ std::vector<double> sweep_values(const SweepSpec& s) {
     throw InputError("sweep '" + s.name + "': step has the wrong sign to go from start to stop");
   std::vector<double> v;
   const double span = s.stop - s.start;
-  const int n = static_cast<int>(std::floor(span / s.step + 1e-9));
+  const double count = std::floor(span / s.step + 1e-9);
+  if (!(count + 1 <= kMaxSweepPoints))
+    throw InputError("sweep '" + s.name + "': step " + std::to_string(s.step) +
+                     " makes more than " + std::to_string(static_cast<long>(kMaxSweepPoints)) +
+                     " points");
+  const int n = static_cast<int>(count);
   for (int k = 0; k <= n; ++k) v.push_back(s.start + k * s.step);
   if (std::abs(v.back() - s.stop) > 1e-9 * std::max(1.0, std::abs(s.stop))) v.push_back(s.stop);
   return v;
@@ -74,7 +79,12 @@ class Continuation {
     double t = 0, h = 1;
     bool failed_last = false;
     point.continuation_steps = 0;
+    const auto started = std::chrono::steady_clock::now();
     while (t < 1) {
+      if (out_of_time(started)) {
+        give_up(from, target, t);
+        return false;
+      }
       const double t_try = std::min(1.0, t + h);
       for (size_t c = 0; c < target.size(); ++c)
         model_.contact_voltage[c] = from[c] + t_try * (target[c] - from[c]);
@@ -100,8 +110,7 @@ class Continuation {
       std::fprintf(stderr, "  step to%s failed after %d Newton iterations; halving the step\n",
                    format_voltages(model_, model_.contact_voltage).c_str(), r.iterations);
       if (h * span < min_step_) {
-        for (size_t c = 0; c < target.size(); ++c)
-          model_.contact_voltage[c] = from[c] + t * (target[c] - from[c]);
+        give_up(from, target, t);
         return false;
       }
     }
@@ -112,6 +121,24 @@ class Continuation {
   long total_iterations = 0;
 
  private:
+  bool out_of_time(std::chrono::steady_clock::time_point started) const {
+    const double limit = options_.max_seconds_per_point;
+    if (limit <= 0) return false;
+    const double spent =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (spent <= limit) return false;
+    std::fprintf(stderr,
+                 "  giving up this point after %.0f s (solver.max_seconds_per_point = %g s)\n",
+                 spent, limit);
+    return true;
+  }
+
+  /// Leaves the contacts at the last converged step toward `target`.
+  void give_up(const std::vector<double>& from, const std::vector<double>& target, double t) {
+    for (size_t c = 0; c < target.size(); ++c)
+      model_.contact_voltage[c] = from[c] + t * (target[c] - from[c]);
+  }
+
   /// One Newton solve from x (a full drift-diffusion state). An equilibrium
   /// sweep solves Poisson with Boltzmann carriers at the common Fermi
   /// level, and rebuilds the densities from ψ; no current flows.
@@ -210,6 +237,13 @@ void check_equilibrium_biases(const DeviceModel& model, const SweepSpec& sweep,
 }
 
 }  // namespace
+
+void check_sweep(const DeviceModel& model, const SweepSpec& sweep) {
+  const int swept = model.contact_index(sweep.contact);
+  if (swept < 0)
+    throw InputError("sweep '" + sweep.name + "': unknown contact '" + sweep.contact + "'");
+  check_equilibrium_biases(model, sweep, plan_points(model, sweep, swept));
+}
 
 SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, SweepCursor& cursor,
                       const SolverOptions& options, const CursorCallback& on_point) {

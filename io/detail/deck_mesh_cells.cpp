@@ -107,14 +107,14 @@ std::optional<std::vector<double>> read_layer_distances(TableReader& reader) {
   const std::optional<double> first = reader.number("first", Bound::positive);
   double ratio = 1.5;
   reader.number_into("ratio", ratio, Bound::at_least_one);
-  const std::optional<long> count = reader.integer("count", Bound::positive);
+  const std::optional<int> count = reader.integer_in("count", 1, 1000);
   if (!first) return std::nullopt;
   if (!count) {
     reader.problems().add(*reader.find("first"),
                           reader.describe("first") + " needs 'count' (the number of layers)");
     return std::nullopt;
   }
-  return geometric_layers(*first, ratio, static_cast<int>(*count));
+  return geometric_layers(*first, ratio, *count);
 }
 
 /// [[mesh.layer]] tables; `layers = false` keeps them read (checked) but

@@ -9,10 +9,10 @@ SolverOptions read_solver(TableReader& root) {
   const toml::table* table = root.subtable("solver");
   if (table == nullptr) return options;
   TableReader solver(root.values(), *table, root.child_name("solver"));
-  if (std::optional<long> iterations = solver.integer("max_newton_iterations", Bound::positive)) {
-    options.newton.max_iterations = static_cast<int>(*iterations);
-  }
+  if (std::optional<int> iterations = solver.integer_in("max_newton_iterations", 1, 10000))
+    options.newton.max_iterations = *iterations;
   solver.number_into("current_tolerance", options.newton.current_relative, Bound::positive);
+  solver.number_into("max_seconds_per_point", options.max_seconds_per_point, Bound::non_negative);
   if (std::optional<std::string> petsc = solver.string("petsc_options")) {
     options.petsc_options = *petsc;
   }

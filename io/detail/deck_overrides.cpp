@@ -16,6 +16,7 @@ struct Override {
   std::string key;                ///< as written, for messages
   std::vector<std::string> path;  ///< the key's segments
   std::string value;              ///< as written
+  bool bare_parameter = false;    ///< "--set NAME=V": must name a parameter of the deck
 };
 
 std::string trimmed(std::string_view text) {
@@ -48,7 +49,10 @@ std::optional<Override> parse_override(const std::string& text, DeckProblems& pr
                   trimmed(std::string_view(text).substr(equals + 1))};
   result.path = split_path(result.key);
   // A bare name is a parameter: "--set Na=1e17".
-  if (result.path.size() == 1) result.path.insert(result.path.begin(), "parameters");
+  if (result.path.size() == 1) {
+    result.path.insert(result.path.begin(), "parameters");
+    result.bare_parameter = true;
+  }
   if (std::any_of(result.path.begin(), result.path.end(),
                   [](const std::string& segment) { return segment.empty(); })) {
     problems.add_for_override(result.key,
@@ -110,6 +114,7 @@ class OverrideApplier {
       : override_(override), problems_(problems) {}
 
   void apply(toml::table& deck) {
+    if (override_.bare_parameter && !names_a_parameter(deck)) return;
     toml::node* container = &deck;
     const std::vector<std::string>& path = override_.path;
     for (std::size_t i = 0; i + 1 < path.size() && container != nullptr; ++i) {
@@ -126,6 +131,22 @@ class OverrideApplier {
   }
 
   void fail(const std::string& message) { problems_.add_for_override(override_.key, message); }
+
+  /// A misspelt parameter would otherwise define a new one that nothing
+  /// uses, and the run (or every variant of a study) would silently ignore it.
+  bool names_a_parameter(const toml::table& deck) {
+    const std::string& name = override_.path[1];
+    const toml::table* parameters = deck["parameters"].as_table();
+    if (parameters != nullptr && parameters->contains(name)) return true;
+    std::vector<std::string> names;
+    if (parameters != nullptr)
+      for (auto&& [key, node] : *parameters) names.emplace_back(key.str());
+    fail("the deck has no parameter '" + name + "'" + did_you_mean(name, names) +
+         (names.empty() ? std::string(" (it defines none)")
+                        : " (parameters: " + quoted_list(names) + ")") +
+         "; to add one, write --set parameters." + name + "=VALUE");
+    return false;
+  }
 
   /// The child `path[i]` of `container`, made an empty table if absent.
   toml::node* step_into(toml::node& container, std::size_t i) {

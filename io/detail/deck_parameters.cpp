@@ -39,7 +39,9 @@ struct RawParameter {
 };
 
 /// Resolves parameters depth first, so each is evaluated after the ones it
-/// uses; a parameter met again while it is still being resolved closes a cycle.
+/// uses; a parameter met again while it is still being resolved closes a
+/// cycle. The walk keeps its own stack, so a chain of any length (each
+/// parameter defined by the next) cannot overflow the call stack.
 class ParameterResolver {
  public:
   ParameterResolver(std::map<std::string, RawParameter> raw, ParameterValues& out,
@@ -53,23 +55,39 @@ class ParameterResolver {
  private:
   enum class State { pending, in_progress, done };
 
-  void resolve(const std::string& name) {
-    State& state = state_[name];
-    if (state == State::done) return;
-    if (state == State::in_progress) {
-      report_cycle(name);
-      return;
+  /// A parameter being resolved and the next of its dependencies to visit.
+  struct Frame {
+    const std::string* name;
+    std::size_t next = 0;
+  };
+
+  void resolve(const std::string& root) {
+    if (state_[root] != State::pending) return;
+    std::vector<Frame> frames;
+    enter(root, frames);
+    while (!frames.empty()) {
+      const std::string& name = *frames.back().name;
+      const RawParameter& parameter = raw_.at(name);
+      if (frames.back().next < parameter.depends.size()) {
+        const std::string& dependency = parameter.depends[frames.back().next++];
+        // Names without a raw entry were already reported as unknown or bad.
+        if (raw_.count(dependency) == 0) continue;
+        const State state = state_[dependency];
+        if (state == State::in_progress) report_cycle(dependency);
+        if (state == State::pending) enter(dependency, frames);
+        continue;
+      }
+      frames.pop_back();
+      stack_.pop_back();
+      state_[name] = State::done;
+      if (out_.failed.count(name) == 0) evaluate(name, parameter);
     }
-    state = State::in_progress;
+  }
+
+  void enter(const std::string& name, std::vector<Frame>& frames) {
+    state_[name] = State::in_progress;
     stack_.push_back(name);
-    const RawParameter& parameter = raw_.at(name);
-    for (const std::string& dependency : parameter.depends) {
-      // Names without a raw entry were already reported as unknown or bad.
-      if (raw_.count(dependency) != 0) resolve(dependency);
-    }
-    stack_.pop_back();
-    state_[name] = State::done;
-    if (out_.failed.count(name) == 0) evaluate(name, parameter);
+    frames.push_back({&raw_.find(name)->first});
   }
 
   void evaluate(const std::string& name, const RawParameter& parameter) {
@@ -180,11 +198,11 @@ ParameterValues resolve_parameters(const toml::node* node, DeckProblems& problem
   }
   // Unknown names are checked once every name is known, so that the order
   // of the table does not matter.
+  std::vector<std::string> names;
+  for (const auto& [known, unused] : raw) names.push_back(known);
   for (auto& [name, parameter] : raw) {
     for (const std::string& dependency : parameter.depends) {
       if (raw.count(dependency) != 0 || out.failed.count(dependency) != 0) continue;
-      std::vector<std::string> names;
-      for (const auto& [known, unused] : raw) names.push_back(known);
       problems.add(*parameter.node,
                    "parameter '" + name +
                        "': " + unknown_parameter_message(dependency, parameter.expression, names));

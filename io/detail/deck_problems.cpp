@@ -55,6 +55,16 @@ std::string DeckProblems::format(const Problem& problem) const {
          problem.message;
 }
 
+void DeckProblems::warn(const toml::node& where, std::string message) {
+  warnings_.push_back({locate(where), "warning: " + std::move(message)});
+}
+
+std::vector<std::string> DeckProblems::formatted_warnings() const {
+  std::vector<std::string> lines;
+  for (const Problem& warning : warnings_) lines.push_back(format(warning));
+  return lines;
+}
+
 std::vector<std::string> DeckProblems::formatted() const {
   std::vector<const Problem*> order;
   for (const Problem& problem : problems_) order.push_back(&problem);

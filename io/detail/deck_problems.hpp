@@ -33,6 +33,8 @@ class DeckProblems {
   void add(const Location& where, std::string message);
   void add(const toml::node& where, std::string message) { add(locate(where), std::move(message)); }
   void add_for_override(const std::string& key, std::string message);
+  /// Legal but suspicious input: reported, not refused (`--strict` refuses it).
+  void warn(const toml::node& where, std::string message);
 
   const std::string& deck_path() const { return deck_path_; }
   bool empty() const { return problems_.empty(); }
@@ -41,6 +43,8 @@ class DeckProblems {
   /// One line per problem, "DECK:LINE:COL: message" or "--set KEY: message":
   /// overrides first, in the order given, then in the order of the file.
   std::vector<std::string> formatted() const;
+  /// The warnings, formatted alike with "warning: " before the message.
+  std::vector<std::string> formatted_warnings() const;
 
  private:
   struct Problem {
@@ -52,6 +56,7 @@ class DeckProblems {
   std::string deck_path_;
   std::unordered_map<const toml::node*, std::string> override_keys_;
   std::vector<Problem> problems_;
+  std::vector<Problem> warnings_;
 };
 
 }  // namespace tessera::io_detail

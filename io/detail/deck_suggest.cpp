@@ -78,11 +78,14 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
 
 std::string quoted_list(const std::vector<std::string>& words) {
   if (words.empty()) return "none";
+  // A message stays readable however many names a deck defines.
+  constexpr std::size_t kShown = 24;
   std::string list;
-  for (const std::string& word : words) {
+  for (std::size_t i = 0; i < words.size() && i < kShown; ++i) {
     if (!list.empty()) list += ", ";
-    list += "'" + word + "'";
+    list += "'" + words[i] + "'";
   }
+  if (words.size() > kShown) list += " and " + std::to_string(words.size() - kShown) + " more";
   return list;
 }
 

@@ -3,6 +3,7 @@
 #include "io/detail/deck_sweeps.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "io/detail/deck_suggest.hpp"
 #include "io/io.hpp"
@@ -31,6 +32,16 @@ bool check_step(TableReader& reader, double start, double stop, double step) {
                                     ", which leads away from stop: from start " +
                                     format_number(start) + " to stop " + format_number(stop) +
                                     " the step must be " + (step > 0 ? "negative" : "positive"));
+    return false;
+  }
+  // Counted in double, before anything allocates or an int can overflow.
+  const double points = std::floor(std::abs((stop - start) / step) + 1e-9) + 1;
+  if (!(points <= kMaxSweepPoints)) {
+    reader.problems().add(node, reader.describe("step") + " is " + format_number(step) +
+                                    ", which makes " + format_number(points) +
+                                    " points from start " + format_number(start) + " to stop " +
+                                    format_number(stop) + "; a sweep has at most " +
+                                    std::to_string(static_cast<long>(kMaxSweepPoints)));
     return false;
   }
   return true;
@@ -93,7 +104,20 @@ std::vector<SweepSpec> read_sweeps(TableReader& root, const DeviceSpec& device) 
     if (const auto solve = sweep.choice("solve", {"drift_diffusion", "equilibrium"}, 0))
       spec.equilibrium = *solve == 1;
     sweep.report_key_problems();
-    if (start && stop && step) check_step(sweep, *start, *stop, *step);
+    if (start && stop && step && check_step(sweep, *start, *stop, *step) &&
+        !spec.outer_values.empty()) {
+      SweepSpec inner;
+      inner.start = *start;
+      inner.stop = *stop;
+      inner.step = *step;
+      const double total = static_cast<double>(sweep_values(inner).size()) *
+                           static_cast<double>(spec.outer_values.size());
+      if (total > kMaxSweepPoints)
+        sweep.problems().add(sweep.table(), sweep.name() + ": " + format_number(total) +
+                                                " points in all (outer values times inner "
+                                                "points); a sweep has at most " +
+                                                std::to_string(static_cast<long>(kMaxSweepPoints)));
+    }
     if (name && check_file_name(sweep, *name))
       check_unique_name(seen, "sweep", *name, *sweep.find("name"), root.problems());
     spec.name = name.value_or("");

@@ -66,6 +66,15 @@ std::optional<long> TableReader::integer(std::string_view key, Bound bound) {
   return node ? values_.integer(*node, describe(key), bound) : std::nullopt;
 }
 
+std::optional<int> TableReader::integer_in(std::string_view key, int lo, int hi) {
+  const std::optional<long> value = integer(key);
+  if (!value) return std::nullopt;
+  if (*value >= lo && *value <= hi) return static_cast<int>(*value);
+  problems().add(*find(key), describe(key) + " must lie in [" + std::to_string(lo) + ", " +
+                                 std::to_string(hi) + "], got " + std::to_string(*value));
+  return std::nullopt;
+}
+
 std::optional<std::string> TableReader::string(std::string_view key) {
   const toml::node* node = find(key);
   return node ? values_.string(*node, describe(key)) : std::nullopt;

@@ -47,6 +47,9 @@ class TableReader {
   /// Sets `target` if the key is present and valid; leaves the default otherwise.
   void number_into(std::string_view key, double& target, Bound bound = Bound::any);
   std::optional<long> integer(std::string_view key, Bound bound = Bound::any);
+  /// An integer in [lo, hi]; anything outside is reported with the range,
+  /// never truncated to fit an int.
+  std::optional<int> integer_in(std::string_view key, int lo, int hi);
   std::optional<std::string> string(std::string_view key);
   std::optional<std::string> required_string(std::string_view key);
   std::optional<bool> boolean(std::string_view key);

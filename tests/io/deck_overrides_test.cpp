@@ -30,9 +30,24 @@ TEST(DeckOverrides, ValueThatIsNotTomlIsAnExpression) {
 }
 
 TEST(DeckOverrides, NewParameterCanBeUsedByAnotherOverride) {
-  const Deck deck = load_deck(kPnDiode, {"W=3", "A=W/3"});
+  const Deck deck = load_deck(kPnDiode, {"parameters.W=3", "A=W/3"});
   EXPECT_DOUBLE_EQ(deck.device.parameters.at("W"), 3.0);
   EXPECT_DOUBLE_EQ(deck.device.regions[0].box.hi[1], 1.0);
+}
+
+// A bare name must be a parameter of the deck: a misspelt one would define
+// a new parameter that nothing uses and be silently ignored.
+TEST(DeckOverrides, BareNameThatIsNoParameterIsRefusedWithASuggestion) {
+  try {
+    load_deck(kPnDiode, {"tua=2e-5"});
+    FAIL() << "expected DeckError";
+  } catch (const DeckError& e) {
+    ASSERT_EQ(e.problems.size(), 1u);
+    EXPECT_EQ(
+        e.problems[0].rfind("--set tua: the deck has no parameter 'tua'; did you mean 'tau'?", 0),
+        0u)
+        << e.problems[0];
+  }
 }
 
 TEST(DeckOverrides, DottedPath) {
