@@ -8,11 +8,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mesher/detail/labelled_grid.hpp"
 #include "mesher/mesher.hpp"
 
 namespace tessera {
 
 namespace {
+
+/// Up to this many lines per axis the tensor count is exact.
+constexpr double kExactLineLimit = 1e6;
 
 double extent(const Box& box, int axis) {
   return std::max(box.hi[axis] - box.lo[axis], 0.0);
@@ -27,11 +31,16 @@ double graded_intervals(double h, double ratio, double max) {
 
 /// Grid lines along one axis of `length` µm for tensor-style options.
 double axis_line_count(double length, const AxisOptions& axis) {
-  double n = 1 + length / std::max(axis.max_spacing, 1e-300);
+  // A zone replaces the axis' spacing over its interval.
+  double zoned = 0, n = 1;
+  for (const AxisZone& z : axis.zones) {
+    const double span = std::max(z.to - z.from, 0.0);
+    zoned += span;
+    n += span / std::max(z.max_spacing, 1e-300);
+  }
+  n += std::max(length - zoned, 0.0) / std::max(axis.max_spacing, 1e-300);
   for (const AxisGrading& g : axis.grading)
     n += graded_intervals(g.h, g.ratio, std::max(axis.max_spacing, g.h));
-  for (const AxisZone& z : axis.zones)
-    n += std::max(z.to - z.from, 0.0) / std::max(z.max_spacing, 1e-300);
   return n + static_cast<double>(axis.lines.size());
 }
 
@@ -71,9 +80,18 @@ double boundary_first_nodes(const DeviceSpec& device, const CellOptions& cells) 
 double estimate_nodes(const DeviceSpec& device, const MesherOptions& options) {
   if (options.type == MeshType::file) return 0;
   if (options.type == MeshType::boundary_first) return boundary_first_nodes(device, options.cells);
+  // A tensor grid's lines are cheap to list exactly unless the estimate
+  // says there would be absurdly many.
   const Box all = device.bounds();
   double n = 1;
-  for (int a = 0; a < 3; ++a) n *= axis_line_count(extent(all, a), options.axes[a]);
+  for (int a = 0; a < 3; ++a) {
+    const double estimate = axis_line_count(extent(all, a), options.axes[a]);
+    n *= estimate > kExactLineLimit
+             ? estimate
+             : static_cast<double>(axis_lines(all.lo[a], all.hi[a],
+                                              detail::region_bounds(device, a), options.axes[a])
+                                       .size());
+  }
   return n;
 }
 
