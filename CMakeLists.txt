@@ -25,6 +25,10 @@ add_subdirectory(solver)
 add_subdirectory(io)
 add_subdirectory(app)
 
+if(TESSERA_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 if(TESSERA_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
