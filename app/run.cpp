@@ -78,6 +78,9 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
   if (const char* v = std::getenv("TESSERA_NEWTON_VERBOSE"); v && *v && *v != '0')
     deck.solver.newton.verbose = true;
   const fs::path dir(out_dir);
+  // From the start: a signal during meshing stops the run at the first
+  // point rather than killing it with nothing saved.
+  handle_stop_signals();
   const OutputLock lock(dir);
   const std::string fingerprint = deck_fingerprint(args.deck, args.sets);
   ResumeState saved;
@@ -110,6 +113,7 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   PetscSession petsc(&argc, &argv, deck.solver.petsc_options);
+  handle_stop_signals();  // again: PetscInitialize installs handlers of its own (SIGHUP, ...)
   check_linear_solver_options();
   std::vector<double> equilibrium;
   std::vector<SweepSummary> summaries;
@@ -123,7 +127,6 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
     return kNotConverged;
   }
 
-  handle_stop_signals();
   const fs::path state_path = path_under(dir, "state");
   ResumeState progress{fingerprint, mesh_hash, 0, false, {}, {}};
   std::vector<StoredSweep> stored;

@@ -4,6 +4,7 @@
 #include <petscksp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -57,10 +58,18 @@ void check(PetscErrorCode code, const char* what) {
   if (code) throw std::runtime_error(std::string("PETSc failed in ") + what);
 }
 
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 }  // namespace
 
 struct LinearSolver::Impl {
   int n = 0;
+  bool reuse = false;
+  int max_krylov = 20;
+  bool factored = false;  ///< the PC holds the LU of an earlier matrix
+  LinearStats stats;
   Mat A = nullptr;
   KSP ksp = nullptr;
   Vec b = nullptr, x = nullptr;
@@ -100,9 +109,50 @@ struct LinearSolver::Impl {
   }
   static constexpr int kRefinementSteps = 2;
 
+  /// One solve of A x = b; `refactor`: a new LU of A first, else the
+  /// last one preconditions GMRES. Times the factorization apart.
+  bool solve_with(bool refactor) {
+    check(KSPSetOperators(ksp, A, A), "KSPSetOperators");
+    check(KSPSetReusePreconditioner(ksp, refactor ? PETSC_FALSE : PETSC_TRUE),
+          "KSPSetReusePreconditioner");
+    auto t0 = std::chrono::steady_clock::now();
+    if (refactor) {
+      if (KSPSetUp(ksp)) return false;
+      PC pc;
+      check(KSPGetPC(ksp, &pc), "KSPGetPC");
+      if (PCSetUp(pc)) return false;  // the factorization, timed on its own
+      ++stats.factorizations;
+      factored = true;
+      stats.seconds_factorization += seconds_since(t0);
+      t0 = std::chrono::steady_clock::now();
+    }
+    const bool ok = krylov_solve();
+    stats.seconds_solve += seconds_since(t0);
+    return ok;
+  }
+
+  bool krylov_solve() {
+    if (KSPSolve(ksp, b, x)) return false;
+    KSPConvergedReason reason;
+    KSPGetConvergedReason(ksp, &reason);
+    if (reason < 0) return false;
+    if (!reuse) return refine();
+    PetscInt its = 0;
+    KSPGetIterationNumber(ksp, &its);
+    stats.krylov_iterations += its;
+    return true;
+  }
+
   void create_ksp() {
     check(KSPCreate(PETSC_COMM_SELF, &ksp), "KSPCreate");
-    check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
+    check(KSPSetType(ksp, reuse ? KSPGMRES : KSPPREONLY), "KSPSetType");
+    if (reuse) {
+      // Right preconditioning: GMRES minimizes the true residual, which an
+      // old factorization alone would leave as large as the Jacobian's change.
+      check(KSPSetPCSide(ksp, PC_RIGHT), "KSPSetPCSide");
+      check(KSPSetTolerances(ksp, 1e-10, 0.0, PETSC_DEFAULT, max_krylov), "KSPSetTolerances");
+      check(KSPGMRESSetRestart(ksp, max_krylov), "KSPGMRESSetRestart");
+    }
     PC pc;
     check(KSPGetPC(ksp, &pc), "KSPGetPC");
     check(PCSetType(pc, PCLU), "PCSetType");
@@ -120,8 +170,10 @@ struct LinearSolver::Impl {
   }
 };
 
-LinearSolver::LinearSolver(int n) : impl_(std::make_unique<Impl>()) {
+LinearSolver::LinearSolver(int n, bool reuse, int max_krylov) : impl_(std::make_unique<Impl>()) {
   impl_->n = n;
+  impl_->reuse = reuse;
+  impl_->max_krylov = max_krylov;
   check(VecCreateSeq(PETSC_COMM_SELF, n, &impl_->b), "VecCreateSeq");
   check(VecDuplicate(impl_->b, &impl_->x), "VecDuplicate");
   impl_->create_ksp();
@@ -134,7 +186,12 @@ LinearSolver::~LinearSolver() {
   if (impl_->x) VecDestroy(&impl_->x);
 }
 
+const LinearStats& LinearSolver::stats() const {
+  return impl_->stats;
+}
+
 bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {
+  auto t0 = std::chrono::steady_clock::now();
   const Csr m = compress(assembly, impl_->n);
   const bool same_pattern =
       impl_->A && m.row_start == impl_->pattern_rows && m.cols == impl_->pattern_cols;
@@ -144,16 +201,15 @@ bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {
     impl_->create_matrix(m);
   check(MatAssemblyBegin(impl_->A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   check(MatAssemblyEnd(impl_->A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-  check(KSPSetOperators(impl_->ksp, impl_->A, impl_->A), "KSPSetOperators");
   PetscScalar* b = nullptr;
   check(VecGetArray(impl_->b, &b), "VecGetArray");
   std::copy(m.rhs.begin(), m.rhs.end(), b);
   check(VecRestoreArray(impl_->b, &b), "VecRestoreArray");
-  if (KSPSolve(impl_->ksp, impl_->b, impl_->x)) return false;
-  KSPConvergedReason reason;
-  KSPGetConvergedReason(impl_->ksp, &reason);
-  if (reason < 0) return false;
-  if (!impl_->refine()) return false;
+  impl_->stats.seconds_matrix += seconds_since(t0);
+  ++impl_->stats.solves;
+  bool ok = impl_->reuse && impl_->factored && same_pattern && impl_->solve_with(false);
+  if (!ok) ok = impl_->solve_with(true);
+  if (!ok) return false;
   const PetscScalar* x = nullptr;
   check(VecGetArrayRead(impl_->x, &x), "VecGetArrayRead");
   dx.assign(x, x + impl_->n);

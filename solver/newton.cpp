@@ -30,11 +30,22 @@ bool all_finite(const std::vector<double>& v) {
 
 }  // namespace
 
+void LinearStats::add(const LinearStats& o) {
+  solves += o.solves;
+  factorizations += o.factorizations;
+  krylov_iterations += o.krylov_iterations;
+  seconds_assembly += o.seconds_assembly;
+  seconds_matrix += o.seconds_matrix;
+  seconds_factorization += o.seconds_factorization;
+  seconds_solve += o.seconds_solve;
+}
+
 NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
                           const NewtonOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   NewtonResult result;
-  detail::LinearSolver linear(system.n_unknowns());
+  detail::LinearSolver linear(system.n_unknowns(), options.reuse_factorization,
+                              options.reuse_max_iterations);
   Assembly assembly;
   std::vector<double> dx, trial = x;
   std::vector<double> currents = system.terminal_currents(trial).amperes;
@@ -43,6 +54,7 @@ NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
     const auto ta = std::chrono::steady_clock::now();
     system.assemble(trial, assembly);
     const auto tb = std::chrono::steady_clock::now();
+    result.linear.seconds_assembly += std::chrono::duration<double>(tb - ta).count();
     if (!all_finite(assembly.residual)) {
       if (options.verbose) std::fprintf(stderr, "    newton %2d  residual not finite\n", it);
       break;
@@ -87,6 +99,9 @@ NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
       break;
     }
   }
+  const double assembly_seconds = result.linear.seconds_assembly;
+  result.linear = linear.stats();
+  result.linear.seconds_assembly = assembly_seconds;
   if (result.converged) {
     x = trial;
     result.currents = currents;

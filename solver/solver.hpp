@@ -14,6 +14,18 @@
 
 namespace tessera {
 
+/// Where the linear solves' time goes, summed over solves.
+struct LinearStats {
+  long solves = 0;
+  long factorizations = 0;           ///< numeric LU factorizations
+  long krylov_iterations = 0;        ///< GMRES iterations (reused factorization); 0 when direct
+  double seconds_assembly = 0;       ///< residual and Jacobian entries (physics)
+  double seconds_matrix = 0;         ///< entries to the solver's matrix (sort, scale, copy)
+  double seconds_factorization = 0;  ///< symbolic and numeric LU
+  double seconds_solve = 0;          ///< triangular solves, refinement, GMRES
+  void add(const LinearStats& other);
+};
+
 struct NewtonOptions {
   int max_iterations = 40;
   /// Currents converge when successive iterates differ by less than
@@ -25,6 +37,12 @@ struct NewtonOptions {
   /// settled, seconds so far), so a long run never sits silent while a hard
   /// bias step fails; 0: never.
   double progress_after_seconds = 30;
+  /// Within one Newton solve, precondition GMRES (right) with the LU of an
+  /// earlier Jacobian, refactoring only when GMRES needs more than
+  /// reuse_max_iterations or fails. Off: a fresh LU every iteration. A
+  /// factorization never crosses solves, so a resumed run stays exact.
+  bool reuse_factorization = false;
+  int reuse_max_iterations = 20;
 };
 
 struct NewtonResult {
@@ -33,6 +51,7 @@ struct NewtonResult {
   double last_update = 0;  ///< in tolerance units
   std::vector<double> currents;
   double seconds = 0;
+  LinearStats linear;
 };
 
 struct SolverOptions {
@@ -102,6 +121,7 @@ struct SweepResult {
   long newton_iterations_total = 0;
   double seconds = 0;
   bool completed = false;
+  LinearStats linear;  ///< over every Newton solve of the sweep
 };
 
 /// A converged state and the swept voltage (V) it belongs to.

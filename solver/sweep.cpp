@@ -93,6 +93,7 @@ class Continuation {
       const NewtonResult r = solve(x);
       ++point.continuation_steps;
       total_iterations += r.iterations;
+      linear.add(r.linear);
       if (r.converged) {
         t = t_try;
         history.push_back({v, std::move(x)});
@@ -119,6 +120,7 @@ class Continuation {
   }
 
   long total_iterations = 0;
+  LinearStats linear;
 
  private:
   bool out_of_time(std::chrono::steady_clock::time_point started) const {
@@ -300,6 +302,7 @@ SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, SweepCursor& c
     if (on_point) on_point(point, cursor);
   }
   result.newton_iterations_total = continuation.total_iterations;
+  result.linear = continuation.linear;
   result.completed = result.points_failed == 0;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

@@ -12,6 +12,10 @@ SolverOptions read_solver(TableReader& root) {
   if (std::optional<int> iterations = solver.integer_in("max_newton_iterations", 1, 10000))
     options.newton.max_iterations = *iterations;
   solver.number_into("current_tolerance", options.newton.current_relative, Bound::positive);
+  if (std::optional<bool> reuse = solver.boolean("reuse_factorization"))
+    options.newton.reuse_factorization = *reuse;
+  if (std::optional<int> its = solver.integer_in("reuse_max_iterations", 1, 500))
+    options.newton.reuse_max_iterations = *its;
   solver.number_into("max_seconds_per_point", options.max_seconds_per_point, Bound::non_negative);
   if (std::optional<std::string> petsc = solver.string("petsc_options")) {
     options.petsc_options = *petsc;

@@ -129,6 +129,16 @@ Json sweep_object(const SweepSummary& summary, const SweepSpec* spec) {
   for (const auto& p : r.points) steps += p.continuation_steps;
   out["continuation_steps_total"] = steps;
   out["seconds"] = r.seconds;
+  // Where the Newton iterations' time went (issue: measure before making
+  // solves fast): per sweep, over all its linear solves.
+  const LinearStats& l = r.linear;
+  out["linear"] = {{"solves", l.solves},
+                   {"factorizations", l.factorizations},
+                   {"krylov_iterations", l.krylov_iterations},
+                   {"seconds_assembly", l.seconds_assembly},
+                   {"seconds_matrix", l.seconds_matrix},
+                   {"seconds_factorization", l.seconds_factorization},
+                   {"seconds_solve", l.seconds_solve}};
   out["figures"] = Json::object();
   for (const auto& [name, value] : summary.figures) out["figures"][name] = value;
   return out;

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <fcntl.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -169,9 +170,19 @@ TEST_F(KillResume, TerminateSavesResultsLikeInterrupt) {
   for (int signal : {SIGTERM, SIGHUP, SIGINT}) {
     SCOPED_TRACE(signal);
     const fs::path dir = root_ / ("signal" + std::to_string(signal));
-    const int status = run_and_signal(run_args(dir, false), 0.6 * seconds_, signal);
-    if (status == 0) continue;  // finished first; nothing to see
-    EXPECT_EQ(status, 130);
+    const pid_t pid = spawn(run_args(dir, false));
+    // Once the first sweep has rows, the signal lands inside the sweeps.
+    for (int i = 0; i < 20000; ++i) {
+      const std::string csv = test::read_text(dir / "forward.csv");
+      if (std::count(csv.begin(), csv.end(), '\n') >= 3) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    kill(pid, signal);
+    int raw = 0;
+    waitpid(pid, &raw, 0);
+    ASSERT_TRUE(WIFEXITED(raw)) << "the signal killed the run instead of stopping it";
+    if (WEXITSTATUS(raw) == 0) continue;  // finished first; nothing to see
+    EXPECT_EQ(WEXITSTATUS(raw), 130);
     EXPECT_TRUE(fs::exists(dir / "results.h5"));
     EXPECT_EQ(run_and_signal(run_args(dir, true), -1, 0), 0);
     expect_same_results(root_ / "reference", dir);
