@@ -21,27 +21,57 @@ struct Csr {
   std::vector<PetscScalar> values, rhs;
 };
 
-Csr compress(const Assembly& a, int n) {
-  std::vector<size_t> order(a.rows.size());
-  std::iota(order.begin(), order.end(), size_t{0});
-  std::sort(order.begin(), order.end(), [&](size_t i, size_t j) {
-    return a.rows[i] != a.rows[j] ? a.rows[i] < a.rows[j] : a.cols[i] < a.cols[j];
-  });
-  Csr m;
-  m.row_start.assign(n + 1, 0);
-  int last_row = -1, last_col = -1;
-  for (size_t k : order) {
-    if (a.rows[k] == last_row && a.cols[k] == last_col) {
-      m.values.back() += a.values[k];
-      continue;
+/// How an Assembly's triplets map onto its CSR matrix: found once by a
+/// sort, then reused while the assembly lists the same (row, col) pairs in
+/// the same order, as every Newton iteration on one mesh does. The values
+/// are summed in the same order either way, so the matrix is the same to
+/// the bit; only the sort (a third of a Newton step's time on the short
+/// nMOS) is saved.
+struct CsrPlan {
+  std::vector<int> rows, cols;  ///< the triplets' positions the plan is for
+  std::vector<size_t> order;    ///< triplets sorted by (row, col)
+  std::vector<PetscInt> slot;   ///< per entry of `order`: its CSR value index
+  std::vector<PetscInt> row_start, csr_cols;
+
+  bool fits(const Assembly& a) const { return a.rows == rows && a.cols == cols; }
+
+  void build(const Assembly& a, int n) {
+    rows = a.rows;
+    cols = a.cols;
+    order.resize(a.rows.size());
+    std::iota(order.begin(), order.end(), size_t{0});
+    std::sort(order.begin(), order.end(), [&](size_t i, size_t j) {
+      return a.rows[i] != a.rows[j] ? a.rows[i] < a.rows[j] : a.cols[i] < a.cols[j];
+    });
+    row_start.assign(n + 1, 0);
+    csr_cols.clear();
+    slot.clear();
+    int last_row = -1, last_col = -1;
+    for (size_t k : order) {
+      if (a.rows[k] != last_row || a.cols[k] != last_col) {
+        last_row = a.rows[k];
+        last_col = a.cols[k];
+        csr_cols.push_back(last_col);
+        ++row_start[last_row + 1];
+      }
+      slot.push_back(static_cast<PetscInt>(csr_cols.size()) - 1);
     }
-    last_row = a.rows[k];
-    last_col = a.cols[k];
-    m.cols.push_back(last_col);
-    m.values.push_back(a.values[k]);
-    ++m.row_start[last_row + 1];
+    for (int r = 0; r < n; ++r) row_start[r + 1] += row_start[r];
   }
-  for (int r = 0; r < n; ++r) m.row_start[r + 1] += m.row_start[r];
+};
+
+Csr compress(const Assembly& a, int n, CsrPlan& plan) {
+  if (!plan.fits(a)) plan.build(a, n);
+  Csr m;
+  m.row_start = plan.row_start;
+  m.cols = plan.csr_cols;
+  m.values.resize(m.cols.size());
+  // The first triplet of a slot sets it and the others add, as a sort would.
+  for (size_t i = 0; i < plan.order.size(); ++i) {
+    const double v = a.values[plan.order[i]];
+    double& entry = m.values[plan.slot[i]];
+    entry = i > 0 && plan.slot[i] == plan.slot[i - 1] ? entry + v : v;
+  }
   m.rhs.resize(n);
   for (int r = 0; r < n; ++r) {
     double scale = 0;
@@ -69,6 +99,7 @@ struct LinearSolver::Impl {
   bool reuse = false;
   int max_krylov = 20;
   bool factored = false;  ///< the PC holds the LU of an earlier matrix
+  CsrPlan plan;
   LinearStats stats;
   Mat A = nullptr;
   KSP ksp = nullptr;
@@ -192,7 +223,7 @@ const LinearStats& LinearSolver::stats() const {
 
 bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {
   auto t0 = std::chrono::steady_clock::now();
-  const Csr m = compress(assembly, impl_->n);
+  const Csr m = compress(assembly, impl_->n, impl_->plan);
   const bool same_pattern =
       impl_->A && m.row_start == impl_->pattern_rows && m.cols == impl_->pattern_cols;
   if (same_pattern)
