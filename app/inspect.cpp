@@ -19,6 +19,18 @@ void print_count(const char* name, const std::optional<long>& count) {
     std::printf("  %-34s n/a (needs the structure's PLC)\n", name);
 }
 
+/// Whether the tetrahedra form a mesh at all: any mesh, no PLC needed.
+void print_topology(const MeshTopology& t) {
+  print_count("coincident_nodes", t.coincident_nodes);
+  print_count("flat_tetrahedra", t.flat_tetrahedra);
+  print_count("inverted_tetrahedra", t.inverted_tetrahedra);
+  print_count("non_manifold_faces", t.non_manifold_faces);
+  print_count("folded_faces", t.folded_faces);
+  print_count("non_manifold_boundary_edges", t.non_manifold_boundary_edges);
+  print_count("overlapping_edges", t.overlapping_edges);
+  print_count("internal_boundary_faces", t.internal_boundary_faces);
+}
+
 void print_report(const std::string& file, const Mesh& mesh, const MeshReport& report) {
   std::printf("%s: %ld nodes, %ld tetrahedra, %ld boundary triangles\n", file.c_str(), report.nodes,
               report.tetrahedra, report.boundary_triangles);
@@ -37,9 +49,16 @@ void print_report(const std::string& file, const Mesh& mesh, const MeshReport& r
   print_count("face_circumcenters_outside_region", q.face_circumcenters_outside_region);
   print_count("negative_couplings", q.negative_couplings);
   print_count("isolated_boundary_nodes", q.isolated_boundary_nodes);
+  print_topology(q.topology);
   std::printf("  %-34s %.4g\n", "min_dihedral_deg", q.min_dihedral_deg);
   std::printf("  %-34s %.4g\n", "max_radius_edge_ratio", q.max_radius_edge_ratio);
   std::printf("violations: %ld\n", q.violations());
+  if (!q.topology.first_problems.empty())
+    std::printf(
+        "not a valid mesh (the first offending object of each check; indices 0-based, "
+        "nodes numbered as read, unused ones dropped):\n");
+  for (const std::string& problem : q.topology.first_problems)
+    std::printf("  %s\n", problem.c_str());
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {

@@ -119,11 +119,34 @@ void warn_if_off_the_device(const DeviceSpec& device, const std::string& file, c
                  bounds.hi[2]);
 }
 
+/// A file whose tetrahedra do not form a mesh (a crack, overlapping or flat
+/// tetrahedra, an open boundary) gives meaningless currents: refused,
+/// naming the first offending object, unless the deck allows it.
+void check_mesh_topology(const std::string& file, const Mesh& mesh, bool allow_violations) {
+  const MeshTopology t = check_topology(mesh);
+  if (t.violations() == 0) return;
+  char counts[512];
+  std::snprintf(counts, sizeof counts,
+                "%ld coincident_nodes, %ld flat_tetrahedra, %ld inverted_tetrahedra, %ld "
+                "non_manifold_faces, %ld folded_faces, %ld non_manifold_boundary_edges, %ld "
+                "overlapping_edges, %ld internal_boundary_faces",
+                t.coincident_nodes, t.flat_tetrahedra, t.inverted_tetrahedra, t.non_manifold_faces,
+                t.folded_faces, t.non_manifold_boundary_edges, t.overlapping_edges,
+                t.internal_boundary_faces);
+  if (!allow_violations)
+    throw MeshError(file + ": not a valid mesh: " + t.first_problems.front() + " (" + counts +
+                    "; `tessera inspect " + file +
+                    "` lists them; set [mesh] allow_violations = true to run on it anyway)");
+  std::fprintf(stderr, "warning: %s: not a valid mesh (%s), used as mesh.allow_violations says\n",
+               file.c_str(), counts);
+}
+
 }  // namespace
 
 Mesh read_deck_mesh(const DeviceSpec& device, const MesherOptions& options) {
   device.validate();
   Mesh mesh = read_mesh_file(options.file, options.file_scale);
+  check_mesh_topology(options.file, mesh, options.allow_violations);
   warn_if_off_the_device(device, options.file, mesh);
   map_regions(device, options.file, mesh);
   map_contacts(device, options.file, mesh);

@@ -31,6 +31,22 @@ Json quality_object(const MeshQuality& q) {
   return out;
 }
 
+/// Whether the tetrahedra form a mesh at all (MeshTopology), beside the
+/// six guarantees' "quality" so that object keeps its documented keys.
+Json topology_object(const MeshTopology& t) {
+  Json out = Json::object();
+  out["coincident_nodes"] = t.coincident_nodes;
+  out["flat_tetrahedra"] = t.flat_tetrahedra;
+  out["inverted_tetrahedra"] = t.inverted_tetrahedra;
+  out["non_manifold_faces"] = t.non_manifold_faces;
+  out["folded_faces"] = t.folded_faces;
+  out["non_manifold_boundary_edges"] = t.non_manifold_boundary_edges;
+  out["overlapping_edges"] = t.overlapping_edges;
+  out["internal_boundary_faces"] = t.internal_boundary_faces;
+  out["problems"] = t.first_problems;
+  return out;
+}
+
 Json regions_object(const std::vector<RegionStats>& regions) {
   Json out = Json::object();
   for (const auto& r : regions) {
@@ -49,6 +65,7 @@ Json mesh_report_object(const MeshReport& report) {
   out["boundary_triangles"] = report.boundary_triangles;
   out["regions"] = regions_object(report.regions);
   out["quality"] = quality_object(report.quality);
+  out["topology"] = topology_object(report.quality.topology);
   Json sites = Json::array();
   for (const ViolationSite& v : report.violation_sites)
     sites.push_back({{"check", v.check},

@@ -169,8 +169,70 @@ Mesh build_tensor_mesh(const DeviceSpec& device, const MesherOptions& options);
 
 // ---- quality: what verify_mesh (below) measures -------------------------
 
-/// The six guarantees of DESIGN.md plus shape statistics. A check that needs
-/// the PLC is std::nullopt ("n/a") for a foreign mesh.
+/// Whether the tetrahedra form a valid mesh at all, before any question of
+/// fitness for the box method: a mesh with a crack, overlapping or flat
+/// tetrahedra passes the six guarantees yet is no mesh of the device. Every
+/// check works for any mesh (ours or foreign) and needs no PLC; each count
+/// is 0 for a valid mesh. Orientation is decided by CGAL's exact predicate.
+struct MeshTopology {
+  /// Nodes at the place of an earlier node: equal coordinates, or within
+  /// kCoincidentTolerance times the mesh's bounding-box extent on every
+  /// axis (a file's printing may round the copies of a node differently).
+  /// A crack or a tetrahedron soup: tetrahedra that should share the node
+  /// each have a copy of it.
+  long coincident_nodes = 0;
+  /// Tetrahedra whose four nodes are exactly coplanar: no volume, no
+  /// circumcentre. A sliver whose exact orientation is positive is valid.
+  long flat_tetrahedra = 0;
+  /// Tetrahedra of negative exact orientation (a Mesh promises positive
+  /// ones; an imported mesh has its inverted tetrahedra turned around).
+  long inverted_tetrahedra = 0;
+  /// Triangles shared by three or more tetrahedra: tetrahedra that overlap.
+  long non_manifold_faces = 0;
+  /// Triangles shared by two tetrahedra that lie on the same side of it
+  /// (a tetrahedron folded over its neighbour, e.g. a node moved through
+  /// the opposite face), by exact orientation.
+  long folded_faces = 0;
+  /// Edges of the boundary surface (the triangles of exactly one
+  /// tetrahedron) that are not shared by exactly two of its triangles:
+  /// a hole in the surface (one, three) or a pinch where two parts touch
+  /// along an edge (four or more). A valid mesh's boundary is a closed
+  /// 2-manifold.
+  long non_manifold_boundary_edges = 0;
+  /// Edges around which the tetrahedra's dihedral angles do not add up to
+  /// one turn (2π at an interior edge, at most 2π on the boundary, to
+  /// kWindingTolerance radians): tetrahedra that overlap around the edge
+  /// although each face is shared properly (the sum of the tetrahedra's
+  /// volumes equals the volume the boundary encloses by the divergence
+  /// theorem whenever faces pair properly, so that test sees no more).
+  long overlapping_edges = 0;
+  /// Boundary triangles (of one tetrahedron) with the mesh on their outer
+  /// side too: a point just outside them (1e-5 of their longest edge along
+  /// the normal) lies strictly inside another tetrahedron. A crack (also
+  /// one whose copies of the nodes are farther apart than coincidence), a
+  /// non-conforming interface (hanging nodes), tetrahedra that overlap
+  /// without sharing a node.
+  long internal_boundary_faces = 0;
+  /// For each check with a nonzero count, its first offending object with
+  /// index and coordinates ("coincident_nodes: node 57 at (2, 0, 0) um ...").
+  std::vector<std::string> first_problems;
+  long violations() const;
+  static constexpr double kCoincidentTolerance = 1e-12;
+  static constexpr double kWindingTolerance = 1e-6;
+};
+
+/// Runs the topology checks: O(n log n) in the number of tetrahedra.
+MeshTopology check_topology(const Mesh& mesh);
+
+/// The sign of det[b-a, c-a, d-a] by CGAL's exact predicate: +1, -1, or 0
+/// only when the four points are exactly coplanar.
+int exact_orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+/// The six guarantees of DESIGN.md, the topology checks and shape
+/// statistics. A check that needs the PLC is std::nullopt ("n/a") for a
+/// foreign mesh. On a mesh with flat tetrahedra or non-manifold faces the
+/// six are computed on the other tetrahedra (those beyond the second at a
+/// non-manifold face left out), since they are undefined there.
 struct MeshQuality {
   std::optional<long> missing_boundary_faces;
   long non_delaunay_faces = 0;
@@ -180,6 +242,8 @@ struct MeshQuality {
   std::optional<long> isolated_boundary_nodes;
   double min_dihedral_deg = 0;
   double max_radius_edge_ratio = 0;
+  MeshTopology topology;
+  /// The six guarantees' counts plus topology.violations().
   long violations() const;
 };
 

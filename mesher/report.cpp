@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "mesher/detail/topology.hpp"
+#include "mesher/detail/verify_topology.hpp"
 #include "mesher/mesher.hpp"
 
 namespace tessera {
@@ -33,11 +34,8 @@ MeshReport make_mesh_report(const Mesh& mesh, const MeshQuality& quality, const 
   r.nodes = static_cast<long>(mesh.points.size());
   r.tetrahedra = static_cast<long>(mesh.tets.size());
   r.quality = quality;
-  const auto faces = detail::build_face_table(mesh.tets);
-  for (size_t f = 0; f < faces.faces.size(); ++f) {
-    const int t0 = faces.tets[f][0], t1 = faces.tets[f][1];
-    if (t1 < 0 || mesh.tet_region[t0] != mesh.tet_region[t1]) ++r.boundary_triangles;
-  }
+  // Not build_face_table: a broken mesh (a triangle in three tetrahedra) is reported too.
+  r.boundary_triangles = detail::count_region_boundary_triangles(mesh);
   for (size_t reg = 0; reg < mesh.regions.size(); ++reg) {
     RegionStats s;
     s.name = mesh.regions[reg].name;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// verify_mesh: the six guarantees of DESIGN.md, computed for any mesh.
+// verify_mesh: the six guarantees of DESIGN.md and the topology checks
+// (verify_topology.cpp), computed for any mesh.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include "mesher/detail/exact_sphere.hpp"
 #include "mesher/detail/point_locator.hpp"
 #include "mesher/detail/vec.hpp"
+#include "mesher/detail/verify_topology.hpp"
 
 namespace tessera {
 
@@ -16,7 +18,7 @@ using namespace vec;
 long MeshQuality::violations() const {
   return missing_boundary_faces.value_or(0) + non_delaunay_faces + circumcenters_outside_region +
          face_circumcenters_outside_region + negative_couplings +
-         isolated_boundary_nodes.value_or(0);
+         isolated_boundary_nodes.value_or(0) + topology.violations();
 }
 
 namespace detail {
@@ -202,14 +204,19 @@ void shape_statistics(const Mesh& mesh, MeshQuality& q, MeshFlags* flags) {
 
 }  // namespace detail
 
-MeshQuality verify_mesh(const Mesh& mesh, MeshFlags* flags) {
+namespace {
+
+MeshFlags cleared_flags(size_t n) {
+  return MeshFlags{std::vector<unsigned char>(n, 0), std::vector<unsigned char>(n, 0),
+                   std::vector<unsigned char>(n, 0), std::vector<unsigned char>(n, 0),
+                   std::vector<double>(n, 0),        std::vector<double>(n, 0)};
+}
+
+/// The six guarantees and shape statistics, on a mesh whose topology lets
+/// them be defined (no flat tetrahedron, no triangle in three).
+MeshQuality verify_guarantees(const Mesh& mesh, MeshFlags* flags) {
   using namespace detail;
-  if (flags) {
-    const size_t n = mesh.tets.size();
-    *flags = MeshFlags{std::vector<unsigned char>(n, 0), std::vector<unsigned char>(n, 0),
-                       std::vector<unsigned char>(n, 0), std::vector<unsigned char>(n, 0),
-                       std::vector<double>(n, 0),        std::vector<double>(n, 0)};
-  }
+  if (flags) *flags = cleared_flags(mesh.tets.size());
   MeshQuality q;
   const FaceTable faces = build_face_table(mesh.tets);
   const RegionCouplings couplings = region_couplings(mesh);
@@ -223,6 +230,43 @@ MeshQuality verify_mesh(const Mesh& mesh, MeshFlags* flags) {
         count_missing_boundary_faces(mesh, *mesh.plc, faces, couplings.edges);
     q.isolated_boundary_nodes = count_isolated_boundary_nodes(mesh, *mesh.plc, couplings);
   }
+  return q;
+}
+
+/// The guarantees on the tetrahedra `kept` only, their flags put back at
+/// the tetrahedra's places in `mesh`.
+MeshQuality verify_guarantees_on(const Mesh& mesh, const std::vector<int>& kept, MeshFlags* flags) {
+  Mesh part = mesh;
+  part.tets.clear();
+  part.tet_region.clear();
+  for (int t : kept) {
+    part.tets.push_back(mesh.tets[t]);
+    part.tet_region.push_back(mesh.tet_region[t]);
+  }
+  MeshFlags part_flags;
+  const MeshQuality q = verify_guarantees(part, flags ? &part_flags : nullptr);
+  if (flags) {
+    *flags = cleared_flags(mesh.tets.size());
+    for (size_t i = 0; i < kept.size(); ++i) {
+      flags->non_delaunay[kept[i]] = part_flags.non_delaunay[i];
+      flags->circumcenter_outside[kept[i]] = part_flags.circumcenter_outside[i];
+      flags->face_circumcenter_outside[kept[i]] = part_flags.face_circumcenter_outside[i];
+      flags->negative_coupling[kept[i]] = part_flags.negative_coupling[i];
+      flags->radius_edge_ratio[kept[i]] = part_flags.radius_edge_ratio[i];
+      flags->min_dihedral_deg[kept[i]] = part_flags.min_dihedral_deg[i];
+    }
+  }
+  return q;
+}
+
+}  // namespace
+
+MeshQuality verify_mesh(const Mesh& mesh, MeshFlags* flags) {
+  MeshTopology topology = check_topology(mesh);
+  const std::vector<int> kept = detail::checkable_tetrahedra(mesh, topology);
+  MeshQuality q = kept.size() == mesh.tets.size() ? verify_guarantees(mesh, flags)
+                                                  : verify_guarantees_on(mesh, kept, flags);
+  q.topology = std::move(topology);
   return q;
 }
 

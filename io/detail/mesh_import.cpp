@@ -20,28 +20,15 @@ std::string where(const RawMesh& raw, std::size_t t) {
          ": tetrahedron " + std::to_string(raw.tet_origin[t].id);
 }
 
-double longest_edge(const RawMesh& raw, const Tet& t) {
-  double longest = 0;
-  for (const auto& e : kTetEdges) {
-    const Vec3& a = raw.points[t[e[0]]];
-    const Vec3& b = raw.points[t[e[1]]];
-    longest = std::max(longest, std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]));
-  }
-  return longest;
-}
-
-/// Positive orientation, as the Mesh promises; a volume lost in rounding
-/// (relative to the cube of the longest edge) has no circumcenter.
+/// Positive orientation, as the Mesh promises, decided exactly: a sliver
+/// whose volume is lost in rounding (tessera's own boundary-first meshes
+/// hold some) keeps its orientation. An exactly flat tetrahedron is kept
+/// as it is, for verification to count and name (flat_tetrahedra).
 void orient(RawMesh& raw) {
-  for (std::size_t t = 0; t < raw.tets.size(); ++t) {
-    Tet& k = raw.tets[t];
-    const double v =
-        signed_volume(raw.points[k[0]], raw.points[k[1]], raw.points[k[2]], raw.points[k[3]]);
-    const double edge = longest_edge(raw, k);
-    if (!(std::abs(v) > 1e-12 * edge * edge * edge))
-      throw IoError(where(raw, t) + " has zero volume (its four nodes are coplanar or repeated)");
-    if (v < 0) std::swap(k[1], k[2]);
-  }
+  for (Tet& k : raw.tets)
+    if (exact_orientation(raw.points[k[0]], raw.points[k[1]], raw.points[k[2]], raw.points[k[3]]) <
+        0)
+      std::swap(k[1], k[2]);
 }
 
 template <std::size_t N>
@@ -63,29 +50,6 @@ void reject_repeated(const RawMesh& raw) {
       throw IoError(where(raw, order[i]) + " repeats the nodes of tetrahedron " +
                     std::to_string(raw.tet_origin[order[i - 1]].id) +
                     " (a tetrahedron in two physical groups?)");
-}
-
-/// A triangle shared by three tetrahedra means they overlap: no volume
-/// mesh, and nothing a check could make sense of.
-void reject_overlapping(const RawMesh& raw) {
-  struct Entry {
-    Tri key;
-    std::size_t tet;
-  };
-  std::vector<Entry> entries;
-  entries.reserve(raw.tets.size() * 4);
-  for (std::size_t t = 0; t < raw.tets.size(); ++t)
-    for (const auto& f : kFaces)
-      entries.push_back({sorted(Tri{raw.tets[t][f[0]], raw.tets[t][f[1]], raw.tets[t][f[2]]}), t});
-  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    return a.key != b.key ? a.key < b.key : a.tet < b.tet;
-  });
-  for (std::size_t i = 2; i < entries.size(); ++i)
-    if (entries[i].key == entries[i - 2].key)
-      throw IoError(where(raw, entries[i].tet) + " shares a triangle with tetrahedra " +
-                    std::to_string(raw.tet_origin[entries[i - 2].tet].id) + " and " +
-                    std::to_string(raw.tet_origin[entries[i - 1].tet].id) +
-                    ": the tetrahedra overlap");
 }
 
 /// Regions in the order of region_names, without the empty ones.
@@ -136,8 +100,10 @@ void collect_contacts(const RawMesh& raw, const std::vector<int>& remap, Mesh& m
 Mesh finish_import(RawMesh raw) {
   if (raw.tets.empty()) throw IoError(raw.element_file.string() + ": holds no tetrahedra");
   orient(raw);
+  // A triangle in three tetrahedra, a crack or a fold is no reason to stop
+  // reading: verify_mesh counts and names them (MeshTopology), so that
+  // `tessera inspect` can report them; a deck refuses such a mesh later.
   reject_repeated(raw);
-  reject_overlapping(raw);
   Mesh mesh;
   collect_regions(raw, mesh);
   const std::vector<int> remap = compact_points(raw, mesh);

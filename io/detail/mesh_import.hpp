@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What the mesh readers share: a mesh as a file gave it, and the checks
-// that turn it into a tessera::Mesh (positive orientation, no degenerate,
-// repeated or overlapping tetrahedra, only nodes the tetrahedra use).
+// that turn it into a tessera::Mesh (positive orientation, no repeated
+// tetrahedra, only nodes the tetrahedra use). Whether the tetrahedra form a
+// valid mesh (flat or overlapping ones, cracks) is verify_mesh's to count.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -27,9 +28,9 @@ struct RawMesh {
   std::vector<MeshContact> contacts;      ///< nodes indexed as points, any order, repeats allowed
 };
 
-/// Flips inverted tetrahedra; rejects degenerate, repeated and overlapping
-/// ones (a triangle in more than two), naming the file and line; drops the
-/// nodes no tetrahedron uses and renumbers the rest. Throws IoError.
+/// Flips inverted tetrahedra (exact orientation; flat ones stay as they
+/// are); rejects repeated ones, naming the file and line; drops the nodes
+/// no tetrahedron uses and renumbers the rest. Throws IoError.
 Mesh finish_import(RawMesh raw);
 
 /// Faces that bound a region (on the hull, or between two regions), each

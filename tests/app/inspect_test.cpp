@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `tessera inspect` on meshes written by `tessera mesh --format`, on
-// hand-made meshes that break the guarantees, and on malformed files.
+// `tessera inspect` on meshes written by `tessera mesh --format` (tensor and
+// boundary-first), on hand-made meshes that break the guarantees, and on
+// malformed files.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -32,6 +33,11 @@ long reported(const std::string& output, const std::string& check) {
   return std::stol(m[1]);
 }
 
+const char* const kTopologyChecks[] = {"coincident_nodes",    "flat_tetrahedra",
+                                       "inverted_tetrahedra", "non_manifold_faces",
+                                       "folded_faces",        "non_manifold_boundary_edges",
+                                       "overlapping_edges",   "internal_boundary_faces"};
+
 class InspectWritten : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -55,6 +61,7 @@ TEST_F(InspectWritten, WellFormedTensorMeshesPassInEveryFormat) {
     EXPECT_NE(r.output.find("missing_boundary_faces             n/a"), std::string::npos);
     EXPECT_NE(r.output.find("isolated_boundary_nodes            n/a"), std::string::npos);
     EXPECT_EQ(reported(r.output, "non_delaunay_faces"), 0) << r.output;
+    for (const char* check : kTopologyChecks) EXPECT_EQ(reported(r.output, check), 0) << check;
     EXPECT_NE(r.output.find("min_dihedral_deg"), std::string::npos);
     EXPECT_NE(r.output.find("max_radius_edge_ratio"), std::string::npos);
     EXPECT_NE(r.output.find("484 nodes, 720 tetrahedra"), std::string::npos) << r.output;
@@ -81,6 +88,36 @@ TEST_F(InspectWritten, OutputDirectoryGetsReportAndFlaggedVtu) {
   EXPECT_EQ(report["quality"]["non_delaunay_faces"], 0);
   EXPECT_TRUE(report["regions"].contains("silicon"));
   EXPECT_NE(test::read_text(out / "mesh.vtu").find("non_delaunay"), std::string::npos);
+}
+
+// tessera reads back its own boundary-first meshes, slivers and all
+// (volumes down to ~1e-17 of the edge's cube, positive by the exact
+// predicate), and finds what the mesher reported.
+TEST(Inspect, BoundaryFirstMeshReadsBackWithItsOwnCounts) {
+  const fs::path dir = test::fresh_dir("inspect_oblique");
+  for (const auto& [format, file] :
+       {std::pair<std::string, std::string>{"msh", "mesh.msh"}, {"tetgen", "mesh"}}) {
+    SCOPED_TRACE(format);
+    const fs::path d = dir / format;
+    const auto m = test::run_tessera("mesh " + test::deck_path("nmos_oblique.toml") + " -o " +
+                                     d.string() + " --format " + format);
+    ASSERT_EQ(m.status, 0) << m.output;
+    const fs::path out = d / "inspected";
+    const auto r = test::run_tessera("inspect " + (d / file).string() + " -o " + out.string());
+    const json made = json::parse(test::read_text(d / "mesh_report.json"));
+    const json read = json::parse(test::read_text(out / "mesh_report.json"));
+    EXPECT_EQ(r.status, made["quality"]["non_delaunay_faces"] == 0 ? 0 : 4) << r.output;
+    EXPECT_EQ(read["nodes"], made["nodes"]);
+    EXPECT_EQ(read["tetrahedra"], made["tetrahedra"]);
+    for (const char* check : {"non_delaunay_faces", "circumcenters_outside_region",
+                              "face_circumcenters_outside_region", "negative_couplings"})
+      EXPECT_EQ(read["quality"][check], made["quality"][check]) << check;
+    EXPECT_EQ(read["quality"]["missing_boundary_faces"], "n/a");
+    for (const char* check : kTopologyChecks) {
+      EXPECT_EQ(made["topology"][check], 0) << check;
+      EXPECT_EQ(read["topology"][check], 0) << check;
+    }
+  }
 }
 
 TEST(Inspect, NonDelaunayMeshExitsFourWithTheCount) {

@@ -176,22 +176,53 @@ TEST(MeshFormats, TetgenZeroBasedAttributesAndMarkers) {
   EXPECT_EQ(mesh.contacts[0].nodes, (std::vector<int>{0, 1, 3}));
 }
 
-TEST(MeshFormats, OverlappingTetrahedraAreRejected) {
+TEST(MeshFormats, OverlappingTetrahedraAreReadAndCountedByVerification) {
   const fs::path dir = fresh_directory();
-  // Three tetrahedra on the triangle 1 2 3.
+  // Three tetrahedra on the triangle 1 2 3: read, so that `inspect` can
+  // name the overlap (non_manifold_faces) instead of stopping at it.
   const fs::path path =
       write_text(dir / "m.msh", std::string("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n") +
                                     "$Nodes\n6\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n5 0 0 -1\n"
                                     "6 0.1 0.1 2\n$EndNodes\n$Elements\n3\n"
                                     "1 4 0 1 2 3 4\n2 4 0 1 2 3 5\n3 4 0 1 2 3 6\n$EndElements\n");
-  try {
-    read_msh(path);
-    FAIL() << "no error";
-  } catch (const IoError& e) {
-    EXPECT_NE(std::string(e.what()).find("m.msh:17: tetrahedron 3 shares a triangle"),
-              std::string::npos)
-        << e.what();
-  }
+  const Mesh mesh = read_msh(path);
+  ASSERT_EQ(mesh.tets.size(), 3u);
+  const MeshQuality q = verify_mesh(mesh);
+  EXPECT_EQ(q.topology.non_manifold_faces, 1);
+  ASSERT_FALSE(q.topology.first_problems.empty());
+  EXPECT_EQ(q.topology.first_problems[0],
+            "non_manifold_faces: the triangle of nodes 0 1 2 at (0.333333333, 0.333333333, 0) um "
+            "is shared by 3 tetrahedra (0, 1, 2): they overlap");
+  EXPECT_GT(q.violations(), 0);
+}
+
+TEST(MeshFormats, ExactlyFlatTetrahedronIsReadAndCountedByVerification) {
+  // degenerate.msh: its tetrahedron 2 has four nodes in the plane z = 0.
+  const Mesh mesh =
+      read_mesh_file(fs::path(TESSERA_SOURCE_DIR) / "tests/io/bad_meshes/degenerate.msh");
+  const MeshTopology t = check_topology(mesh);
+  EXPECT_EQ(t.flat_tetrahedra, 1);
+  ASSERT_FALSE(t.first_problems.empty());
+  EXPECT_EQ(t.first_problems[0].rfind("flat_tetrahedra: tetrahedron 1 (nodes 0 1 2 4", 0), 0u)
+      << t.first_problems[0];
+}
+
+TEST(MeshFormats, SliverKeepsItsOrientationAndNegativeOnesAreTurned) {
+  const fs::path dir = fresh_directory();
+  // Volume 1e-20 of the edge's cube: the old threshold (1e-12) refused it.
+  const fs::path path = write_text(
+      dir / "m.msh", std::string("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n") +
+                         "$Nodes\n5\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0.3 0.3 1e-20\n5 0 0 -1\n"
+                         "$EndNodes\n$Elements\n2\n1 4 0 1 2 3 4\n2 4 0 1 2 3 5\n$EndElements\n");
+  const Mesh mesh = read_msh(path);
+  ASSERT_EQ(mesh.tets.size(), 2u);
+  for (const Tet& t : mesh.tets)
+    EXPECT_EQ(exact_orientation(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]],
+                                mesh.points[t[3]]),
+              1);
+  EXPECT_EQ(mesh.tets[0], (Tet{0, 1, 2, 3}));  // positive as written: unchanged
+  EXPECT_EQ(mesh.tets[1], (Tet{0, 2, 1, 4}));  // negative: turned around
+  EXPECT_EQ(check_topology(mesh).violations(), 0);
 }
 
 struct BadMesh {
@@ -212,7 +243,6 @@ const BadMesh kBadMeshes[] = {
     {"unknown_node.msh", 13, "unknown node 9"},
     {"non_numeric.msh", 8, "'abc' is not a finite number"},
     {"hexahedron.msh", 17, "type 5 (8-node hexahedron)"},
-    {"degenerate.msh", 15, "tetrahedron 2 has zero volume"},
     {"repeated_tetrahedron.msh", 19, "repeats the nodes of tetrahedron 1"},
     {"unterminated_section.msh", 4, "$NodeData section opened here never ends"},
     {"v4_block_total.msh", 14, "hold 4 nodes, the section header says 5"},
@@ -239,11 +269,13 @@ TEST(MeshFormats, MalformedFilesNameFileAndLine) {
     }
     ++covered;
   }
-  // Each bad file is listed above (TetGen pairs once, by the file that is wrong).
+  // Each bad file is listed above (TetGen pairs once, by the file that is
+  // wrong), but for degenerate.msh: read, its flat tetrahedron counted by
+  // verification (ExactlyFlatTetrahedronIsReadAndCountedByVerification).
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(bad))
     files += e.path().extension() == ".msh" || e.path().stem().string().rfind("tet_", 0) == 0;
-  EXPECT_EQ(files, covered + 3);  // the three TetGen files that are fine
+  EXPECT_EQ(files, covered + 3 + 1);  // the three TetGen files that are fine, degenerate.msh
 }
 
 TEST(MeshFormats, MissingFilesAreIoErrors) {
