@@ -62,6 +62,10 @@ MeshText::MeshText(const std::filesystem::path& path, char comment)
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw IoError(path.string() + ": is a directory, not a mesh file");
+  // Checked before opening: opening a FIFO would wait for a writer forever.
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw IoError(path.string() + ": not a regular file (a FIFO or device), not a mesh file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path.string() + ": cannot open: " + std::strerror(errno));
   std::ostringstream content;

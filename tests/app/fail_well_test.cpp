@@ -16,7 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string pn_diode_text() { return test::read_text(test::deck_path("pn_diode.toml")); }
+std::string pn_diode_text() {
+  return test::read_text(test::deck_path("pn_diode.toml"));
+}
 
 TEST(FailWell, AFifoOrAFolderAsTheDeckIsRefusedAtOnce) {
   const fs::path dir = test::fresh_dir("fifo_deck");
@@ -29,6 +31,12 @@ TEST(FailWell, AFifoOrAFolderAsTheDeckIsRefusedAtOnce) {
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("not a regular file"), std::string::npos) << r.output;
   }
+  // A FIFO as a mesh file, for inspect and for a deck's mesh.file, likewise.
+  const fs::path mesh = dir / "mesh.msh";
+  ASSERT_EQ(mkfifo(mesh.c_str(), 0600), 0);
+  const test::CommandResult inspect = test::run_tessera("inspect " + mesh.string());
+  EXPECT_EQ(inspect.status, 2) << inspect.output;
+  EXPECT_NE(inspect.output.find("not a regular file"), std::string::npos) << inspect.output;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30);
   fs::remove_all(dir);
 }
@@ -77,9 +85,9 @@ TEST(FailWell, ADopingWindowOutsideEveryRegionIsWarnedAbout) {
 TEST(FailWell, CheckRefusesWhatRunWouldRefuseAfterMeshing) {
   // A contact face inside the bulk, away from every region's boundary: the
   // deck reads fine, but no mesh node lies on it.
-  const std::string inside = test::write_deck(test::with(
-      pn_diode_text(), "box = { x = [\"L\", \"L\"], y = [0, \"A\"], z = [0, \"A\"] }",
-      "box = { x = [5.03, 5.03], y = [0.3, 0.6], z = [0.3, 0.6] }"));
+  const std::string inside = test::write_deck(
+      test::with(pn_diode_text(), "box = { x = [\"L\", \"L\"], y = [0, \"A\"], z = [0, \"A\"] }",
+                 "box = { x = [5.03, 5.03], y = [0.3, 0.6], z = [0.3, 0.6] }"));
   const test::CommandResult r = test::run_tessera("check " + inside);
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("cathode"), std::string::npos) << r.output;
@@ -105,7 +113,8 @@ TEST(FailWell, ASweepThatCannotReachItsBiasGivesUpWithinItsBudget) {
       "run " + test::deck_path("pn_diode.toml") + " -o " + dir.string() +
       " --set sweep.forward.start=0 --set sweep.forward.stop=1e6 --set sweep.forward.step=5e5 "
       "--set solver.max_seconds_per_point=3 --set output.fields=false");
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.status, 3) << r.output;
   EXPECT_NE(r.output.find("giving up this point after"), std::string::npos) << r.output;
   EXPECT_LT(seconds, 60);
