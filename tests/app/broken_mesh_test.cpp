@@ -11,6 +11,7 @@
 #include <regex>
 
 #include "io/io.hpp"
+#include "tests/common/inspect_output.hpp"
 #include "tests/common/run_tessera.hpp"
 
 namespace tessera {
@@ -23,17 +24,8 @@ std::string broken(const std::string& name) {
   return std::string(TESSERA_SOURCE_DIR) + "/tests/app/data/broken/" + name;
 }
 
-/// The count a report line "  NAME   N" gives, or -1.
-long reported(const std::string& output, const std::string& check) {
-  std::smatch m;
-  if (!std::regex_search(output, m, std::regex("\\n  " + check + " +(\\d+)\\n"))) return -1;
-  return std::stol(m[1]);
-}
-
-const char* const kTopologyChecks[] = {"coincident_nodes",    "flat_tetrahedra",
-                                       "inverted_tetrahedra", "non_manifold_faces",
-                                       "folded_faces",        "non_manifold_boundary_edges",
-                                       "overlapping_edges",   "internal_boundary_faces"};
+using test::kTopologyChecks;
+using test::reported;
 
 struct BrokenMesh {
   const char* file;

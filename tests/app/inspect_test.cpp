@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "tests/common/inspect_output.hpp"
 #include "tests/common/run_tessera.hpp"
 
 namespace tessera {
@@ -26,17 +27,8 @@ std::vector<std::string> listing(const fs::path& dir) {
   return names;
 }
 
-/// The count a report line "  NAME   N" gives, or -1.
-long reported(const std::string& output, const std::string& check) {
-  std::smatch m;
-  if (!std::regex_search(output, m, std::regex("\\n  " + check + " +(\\d+)\\n"))) return -1;
-  return std::stol(m[1]);
-}
-
-const char* const kTopologyChecks[] = {"coincident_nodes",    "flat_tetrahedra",
-                                       "inverted_tetrahedra", "non_manifold_faces",
-                                       "folded_faces",        "non_manifold_boundary_edges",
-                                       "overlapping_edges",   "internal_boundary_faces"};
+using test::kTopologyChecks;
+using test::reported;
 
 class InspectWritten : public ::testing::Test {
  protected:
