@@ -40,11 +40,11 @@ void handle_stop_signals() {
 
 struct Interrupted {};
 
-SweepSummary summary_from_stored(const StoredSweep& s, const SweepRecorder& recorder) {
+SweepSummary summary_from_stored(const SweepRecorder& recorder) {
   SweepSummary summary;
-  summary.result.name = s.name;
-  for (const StoredPoint& p : s.points) summary.result.points.push_back(p.point);
-  summary.result.points_requested = static_cast<int>(s.points.size());
+  summary.result.name = recorder.stored().name;
+  summary.result.points = recorder.points();
+  summary.result.points_requested = static_cast<int>(summary.result.points.size());
   summary.result.completed = true;
   summary.figures = recorder.figures(summary.result);
   return summary;
@@ -142,7 +142,7 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
     progress.sweep = index;
     progress.rows.push_back(recorder.rows());
     if (done_before) {
-      summaries.push_back(summary_from_stored(recorder.stored(), recorder));
+      summaries.push_back(summary_from_stored(recorder));
       stored.push_back(std::move(recorder.stored()));
       continue;
     }
@@ -167,8 +167,7 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
       interrupted = true;
       summary.result.name = sweep.name;
     }
-    summary.result.points.clear();
-    for (const StoredPoint& p : recorder.stored().points) summary.result.points.push_back(p.point);
+    summary.result.points = recorder.points();
     if (!interrupted) {
       progress.sweep = index + 1;
       progress.cursor = {};

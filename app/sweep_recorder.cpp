@@ -60,6 +60,12 @@ void SweepRecorder::record(const BiasPoint& point, const std::vector<double>& st
   stored_.points.push_back({point, std::move(fields)});
 }
 
+std::vector<BiasPoint> SweepRecorder::points() const {
+  std::vector<BiasPoint> out;
+  for (const StoredPoint& p : stored_.points) out.push_back(p.point);
+  return out;
+}
+
 double SweepRecorder::pvd_value(const BiasPoint& point) const {
   if (!sweep_.outer_contact.empty()) return point.index;
   return point.voltages[model_.contact_index(sweep_.contact)];

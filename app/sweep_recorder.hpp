@@ -20,6 +20,9 @@ class SweepRecorder {
   /// the PVD. The point is committed once the caller saves the state.
   void record(const BiasPoint& point, const std::vector<double>& state);
   StoredSweep& stored() { return stored_; }
+  const StoredSweep& stored() const { return stored_; }
+  /// The recorded points, earlier sessions' included, without their fields.
+  std::vector<BiasPoint> points() const;
   /// The points recorded so far, earlier sessions' included.
   long rows() const { return static_cast<long>(stored_.points.size()); }
   /// Figures extracted from the curve so far (threshold, swing, ...).
