@@ -105,14 +105,17 @@ TEST(FailWell, ABadPetscOptionIsTheUsersErrorNotABug) {
 }
 
 TEST(FailWell, ASweepThatCannotReachItsBiasGivesUpWithinItsBudget) {
-  // A contact at 1e6 V: continuation halves its step for ever; the time
-  // budget per point stops it with what converged kept (exit 3).
+  // A contact at 5e5 V in one step: continuation halves its step some twenty
+  // times and needs about 70 steps (3 s here, 2.9 s on CI) to get there. A
+  // budget of 0.3 s per point, ten times shorter, stops it with what
+  // converged kept (exit 3). A budget of 3 s was too close: CI's machine made
+  // it in time.
   const fs::path dir = test::fresh_dir("budget");
   const auto t0 = std::chrono::steady_clock::now();
   const test::CommandResult r = test::run_tessera(
       "run " + test::deck_path("pn_diode.toml") + " -o " + dir.string() +
       " --set sweep.forward.start=0 --set sweep.forward.stop=1e6 --set sweep.forward.step=5e5 "
-      "--set solver.max_seconds_per_point=3 --set output.fields=false");
+      "--set solver.max_seconds_per_point=0.3 --set output.fields=false");
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.status, 3) << r.output;
