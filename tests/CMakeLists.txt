@@ -20,8 +20,16 @@ function(tessera_test_folder folder)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The structure families the mesher is tested on (tests/common/structures.hpp),
+# shared by the mesher tests and the stress run (scripts/stress).
+add_library(tessera_test_structures STATIC ${CMAKE_CURRENT_SOURCE_DIR}/common/structures.cpp)
+target_link_libraries(tessera_test_structures PUBLIC tessera_mesher)
+target_include_directories(tessera_test_structures PUBLIC ${PROJECT_SOURCE_DIR})
+add_executable(tessera_stress ${CMAKE_CURRENT_SOURCE_DIR}/stress/stress_structures.cpp)
+target_link_libraries(tessera_stress PRIVATE tessera_test_structures)
+
 tessera_test_folder(device tessera_device)
-tessera_test_folder(mesher tessera_mesher)
+tessera_test_folder(mesher tessera_mesher tessera_test_structures)
 tessera_test_folder(discretization tessera_discretization Eigen3::Eigen)
 tessera_test_folder(physics tessera_physics)
 tessera_test_folder(solver tessera_solver PkgConfig::PETSC MPI::MPI_CXX)
