@@ -237,16 +237,20 @@ namespace tessera {
 // (build_plc lifts them from one arrangement, so they are equal exactly).
 // Written atomically; throws IoError.
 
-/// A point inside region `region` (index into device.regions), away from
-/// its boundary: the first cell centre, on ever finer grids over the
-/// region's box, whose cell lies in the region by device.region_at.
-/// Throws GeometryError if none is found.
-Vec3 region_interior_point(const DeviceSpec& device, int region);
+/// Points strictly inside region `region` (index into device.regions),
+/// one for each shell of its polygons in `plc` (polygons connected through
+/// shared vertices: one per piece of the region, and one per cavity
+/// boundary), each as far from every polygon as it is from the polygon it
+/// was found on. Found from the region's own faces, so a region of any
+/// nonzero volume has them, however thin or oblique (a 0.3 nm film on
+/// tilted silicon). Throws GeometryError for a region with no polygon.
+std::vector<Vec3> region_interior_points(const Plc& plc, const DeviceSpec& device, int region);
 
 /// TetGen .poly: the merged vertices, one facet per polygon (its outer ring,
 /// its holes as further rings, a hole point inside each), boundary marker 1
-/// on the outer boundary and 0 inside, no volume holes, and one region point
-/// per region with attribute region index + 1 (read with tetgen -A).
+/// on the outer boundary and 0 inside, no volume holes, and the region
+/// points of region_interior_points, each with attribute region index + 1
+/// (read with tetgen -A).
 void write_plc_poly(const std::filesystem::path& path, const Plc& plc, const DeviceSpec& device);
 
 /// Gmsh .geo (built-in kernel): Points, Lines, Curve Loops, Plane Surfaces

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "io/detail/mesh_text.hpp"
+#include "io/detail/plc_interior.hpp"
 #include "io/io.hpp"
 
 namespace tessera {
@@ -51,60 +52,6 @@ class VertexNumbering {
   std::map<Vec3, int> index_;
   std::vector<Vec3> points_;
 };
-
-/// Newell normal of a ring (not normalized; its length is twice the area).
-Vec3 newell_normal(const std::vector<Vec3>& ring) {
-  Vec3 n{0, 0, 0};
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Vec3& a = ring[i];
-    const Vec3& b = ring[(i + 1) % ring.size()];
-    n[0] += (a[1] - b[1]) * (a[2] + b[2]);
-    n[1] += (a[2] - b[2]) * (a[0] + b[0]);
-    n[2] += (a[0] - b[0]) * (a[1] + b[1]);
-  }
-  return n;
-}
-
-/// A point inside a simple planar ring: projected on the plane of the two
-/// axes the normal leans on least, cut by the line halfway across the
-/// widest gap between vertex heights; the middle of the widest inside span.
-Vec3 ring_interior_point(const std::vector<Vec3>& ring) {
-  const Vec3 n = newell_normal(ring);
-  int drop = 0;
-  for (int a = 1; a < 3; ++a)
-    if (std::abs(n[a]) > std::abs(n[drop])) drop = a;
-  const int u = (drop + 1) % 3, v = (drop + 2) % 3;
-  std::vector<double> heights;
-  for (const Vec3& p : ring) heights.push_back(p[v]);
-  std::sort(heights.begin(), heights.end());
-  double cut = heights.front(), gap = -1;
-  for (std::size_t i = 1; i < heights.size(); ++i)
-    if (heights[i] - heights[i - 1] > gap) {
-      gap = heights[i] - heights[i - 1];
-      cut = 0.5 * (heights[i] + heights[i - 1]);
-    }
-  std::vector<double> crossings;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Vec3& a = ring[i];
-    const Vec3& b = ring[(i + 1) % ring.size()];
-    if ((a[v] - cut) * (b[v] - cut) >= 0) continue;
-    const double t = (cut - a[v]) / (b[v] - a[v]);
-    crossings.push_back(a[u] + t * (b[u] - a[u]));
-  }
-  std::sort(crossings.begin(), crossings.end());
-  double at = 0, width = -1;
-  for (std::size_t i = 0; i + 1 < crossings.size(); i += 2)
-    if (crossings[i + 1] - crossings[i] > width) {
-      width = crossings[i + 1] - crossings[i];
-      at = 0.5 * (crossings[i] + crossings[i + 1]);
-    }
-  Vec3 p{};
-  p[u] = at;
-  p[v] = cut;
-  // On the ring's plane: n . (p - ring[0]) = 0.
-  p[drop] = ring[0][drop] - (n[u] * (at - ring[0][u]) + n[v] * (cut - ring[0][v])) / n[drop];
-  return p;
-}
 
 // ---- TetGen .poly -------------------------------------------------------------
 
@@ -210,30 +157,6 @@ std::string id_list(const std::vector<int>& ids) {
 
 }  // namespace
 
-Vec3 region_interior_point(const DeviceSpec& device, int region) {
-  const Box& box = device.regions.at(region).box;
-  for (int n = 2; n <= 128; n *= 2) {
-    Vec3 h{};
-    for (int a = 0; a < 3; ++a) h[a] = (box.hi[a] - box.lo[a]) / n;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        for (int k = 0; k < n; ++k) {
-          const Vec3 c{box.lo[0] + (i + 0.5) * h[0], box.lo[1] + (j + 0.5) * h[1],
-                       box.lo[2] + (k + 0.5) * h[2]};
-          bool inside = true;
-          for (int corner = 0; corner < 27 && inside; ++corner) {
-            const int d[3] = {corner % 3 - 1, corner / 3 % 3 - 1, corner / 9 - 1};
-            const Vec3 p{c[0] + 0.45 * d[0] * h[0], c[1] + 0.45 * d[1] * h[1],
-                         c[2] + 0.45 * d[2] * h[2]};
-            inside = device.region_at(p) == region;
-          }
-          if (inside) return c;
-        }
-  }
-  throw GeometryError("region '" + device.regions[region].name +
-                      "': no interior point found to label it in the exported PLC");
-}
-
 void write_plc_poly(const std::filesystem::path& path, const Plc& plc, const DeviceSpec& device) {
   VertexNumbering numbering(plc);
   std::string out = "# tessera PLC of '" + one_line(device.name) +
@@ -256,16 +179,20 @@ void write_plc_poly(const std::filesystem::path& path, const Plc& plc, const Dev
     for (const auto& hole : polygon.holes) append_ring(out, hole, numbering);
     for (std::size_t h = 0; h < polygon.holes.size(); ++h) {
       out += std::to_string(h + 1) + ' ';
-      append_point(out, ring_interior_point(polygon.holes[h]), " ");
+      append_point(out, io_detail::polygon_interior_point(polygon.holes[h], {}), " ");
       out += '\n';
     }
   }
+  std::vector<std::pair<Vec3, int>> region_points;  // point, region index
+  for (std::size_t r = 0; r < device.regions.size(); ++r)
+    for (const Vec3& p : region_interior_points(plc, device, static_cast<int>(r)))
+      region_points.push_back({p, static_cast<int>(r)});
   out += "# volume holes\n0\n# regions: point, attribute, no volume bound\n" +
-         std::to_string(device.regions.size()) + '\n';
-  for (std::size_t r = 0; r < device.regions.size(); ++r) {
-    out += std::to_string(r + 1) + ' ';
-    append_point(out, region_interior_point(device, static_cast<int>(r)), " ");
-    out += ' ' + std::to_string(r + 1) + " -1\n";
+         std::to_string(region_points.size()) + '\n';
+  for (std::size_t i = 0; i < region_points.size(); ++i) {
+    out += std::to_string(i + 1) + ' ';
+    append_point(out, region_points[i].first, " ");
+    out += ' ' + std::to_string(region_points[i].second + 1) + " -1\n";
   }
   write_file_atomically(path, out);
 }
