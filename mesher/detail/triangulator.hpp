@@ -97,6 +97,14 @@ class Triangulator {
     std::array<int, 2> faces{};
     std::array<Vec3, 2> into{};
     std::vector<double> rows;
+    /// Per face, a coplanar polygon of the wedge's region that continues
+    /// it across an edge (the beak's upper face past a gate oxide's end),
+    /// which takes the face's rows beyond that edge; -1 for none.
+    std::array<int, 2> beyond{-1, -1};
+    /// A row the tip must have (that edge's distance from it), or 0.
+    double forced_row = 0;
+    /// A film's end on an oblique face: its one row's exact offset.
+    std::optional<Vec3> exact_offset;
     std::array<double, 2> depth{};  ///< how far each face reaches from the edge
     double longest = 0;             ///< a tip's longest subsegment
     double radians = 0;             ///< a tip's angle
@@ -114,6 +122,32 @@ class Triangulator {
     double distance = 0;
     Vec3 offset{};
   };
+
+  /// A thin film ending on an oblique face of another region: its top
+  /// face meets that face (`slope`) at an acute angle along `edge`, and
+  /// its bottom face leaves the slope's far edge (`foot`), where the
+  /// region across the slope has its own wedge (a gate oxide ending on a
+  /// bird's beak: silicon, field oxide and gate oxide meet at the foot).
+  struct SliverEnd {
+    int edge = -1, top = -1, slope = -1, bottom = -1, foot = -1;
+    int film = -1;    ///< the film's region
+    int across = -1;  ///< the region across the slope
+    int beyond = -1;  ///< the polygon continuing the slope past `edge` (across's), or -1
+    double slope_length = 0;
+    Vec3 offset{};  ///< from the edge's front to the foot's point dropped onto the top
+  };
+
+  /// Thin films that end on an oblique face. Meshed as wedges, the
+  /// slope (as short as the film is thin) left the film's sliver and the
+  /// wedge across it no room for rows: both edges were split as finely as
+  /// the slope is short along their whole length, the long faces beside
+  /// them kept only two rows, and repair cascaded along the film (seed 1 of
+  /// locos_gate_oxide: 3792 repair points on a one-cell slice, 11000
+  /// violations). Instead the film's end is a right prism: the top face
+  /// takes the foot's points dropped onto it (a film-end row), and the
+  /// wedge across has its rows run on along the slope's continuation, with
+  /// one row at the film's edge, whose chain it is.
+  void find_sliver_ends();
 
   /// The edges where two faces of one region meet at a sharp angle (any
   /// pair of the edge's faces: a wedge tip that ends on a third face too).
@@ -409,6 +443,7 @@ class Triangulator {
   bool films_placed_ = false;
   std::vector<ThinFilm> films_;
   std::vector<Wedge> wedges_;
+  std::vector<SliverEnd> slivers_;
   std::set<std::pair<int, int>> banded_;   ///< (wedge, tip chain point) with rows
   std::set<Vec3> wedge_points_;            ///< the rows' points: never dropped
   std::optional<WallLines> lines_;         ///< once the polygons' frames exist

@@ -11,7 +11,79 @@ namespace tessera::detail {
 
 using namespace vec;
 
+void Triangulator::find_sliver_ends() {
+  const double max_thickness =
+      kThinFilm * std::min({options_.max_size[0], options_.max_size[1], options_.max_size[2]});
+  const auto direction = [&](int e) {
+    return normalized(registry_.at(edges_[e].chain.back()) - registry_.at(edges_[e].chain.front()));
+  };
+  const auto bounds_region = [&](int q, int r) {
+    return plc_.polygons[q].regions[0] == r || plc_.polygons[q].regions[1] == r;
+  };
+  for (size_t e = 0; e < edges_.size(); ++e) {
+    if (follower_edge_[e]) continue;
+    const std::vector<int>& on = edges_[e].polygons;
+    for (int top : on)
+      for (int slope : on) {
+        if (top == slope || follower_[top] || follower_[slope]) continue;
+        const int edge = static_cast<int>(e);
+        const auto angle =
+            sharp_wedge(plc_.polygons[top], work_[top].frame, into_polygon(top, edge),
+                        plc_.polygons[slope], work_[slope].frame, into_polygon(slope, edge));
+        if (!angle) continue;
+        const int film = angle->region;
+        const PlcPolygon& s = plc_.polygons[slope];
+        const int across = s.regions[0] == film ? s.regions[1] : s.regions[0];
+        if (across < 0) continue;
+        // The slope's far edge, parallel to this one, and the film's
+        // bottom face leaving it, parallel to the top and thin.
+        for (const auto& loop : work_[slope].loops)
+          for (const LoopEdge& le : loop) {
+            if (le.edge == edge || norm(cross(direction(le.edge), direction(edge))) > 1e-9)
+              continue;
+            for (int bottom : edges_[le.edge].polygons) {
+              if (bottom == slope || follower_[bottom] || !bounds_region(bottom, film)) continue;
+              if (std::abs(dot(work_[bottom].frame.normal, work_[top].frame.normal)) < 1 - 1e-9)
+                continue;
+              const Vec3 from = registry_.at(edges_[edge].chain.front());
+              const std::vector<int>& foot_chain = edges_[le.edge].chain;
+              const Vec3 a = registry_.at(foot_chain.front()), b = registry_.at(foot_chain.back());
+              const Vec3 foot = norm(a - from) < norm(b - from) ? a : b;
+              const double thickness = std::abs(work_[top].frame.height(foot));
+              if (!(thickness > 0 && thickness < max_thickness)) continue;
+              SliverEnd end;
+              end.edge = edge;
+              end.top = top;
+              end.slope = slope;
+              end.bottom = bottom;
+              end.foot = le.edge;
+              end.film = film;
+              end.across = across;
+              end.slope_length =
+                  distance_to_segment(foot, from, registry_.at(edges_[edge].chain.back()));
+              const Vec3 dropped = quantized(
+                  foot - work_[top].frame.height(foot) * work_[top].frame.normal, cells_.quantum());
+              end.offset = dropped - from;
+              for (int q : on)
+                if (q != slope && q != top && bounds_region(q, across) &&
+                    std::abs(dot(work_[q].frame.normal, work_[slope].frame.normal)) > 1 - 1e-9 &&
+                    std::abs(work_[slope].frame.height(plc_.polygons[q].vertices.front())) <=
+                        1e-9 * cells_.local_size(from))
+                  end.beyond = q;
+              slivers_.push_back(end);
+            }
+          }
+      }
+  }
+  for (const SliverEnd& end : slivers_) {
+    Wedge band = one_face_band(Wedge::Kind::film_end, end.edge, end.top, {norm(end.offset)});
+    band.exact_offset = end.offset;
+    wedges_.push_back(std::move(band));
+  }
+}
+
 void Triangulator::find_wedges() {
+  find_sliver_ends();
   for (size_t e = 0; e < edges_.size(); ++e) {
     const PlcEdge& edge = edges_[e];
     if (follower_edge_[e]) continue;
@@ -151,6 +223,12 @@ void Triangulator::add_wedge(int e, int a, int b) {
   const auto angle = sharp_wedge(plc_.polygons[a], work_[a].frame, into_a, plc_.polygons[b],
                                  work_[b].frame, into_b);
   if (!angle) return;
+  const SliverEnd* sliver = nullptr;
+  for (const SliverEnd& s : slivers_)
+    if (s.slope == a || s.slope == b) sliver = &s;
+  // The film's own wedge at its end is the film-end row; the wedge across
+  // the slope runs on past the film's edge.
+  if (sliver && (angle->region == sliver->film || e != sliver->foot)) return;
   const double longest = longest_subsegment(e);
   const Vec3& end = registry_.at(edge.chain.front());
   const Vec3 mid = midpoint(end, registry_.at(edge.chain.back()));
@@ -161,6 +239,13 @@ void Triangulator::add_wedge(int e, int a, int b) {
   w.faces = {a, b};
   w.into = {into_a, into_b};
   w.depth = {depth(a, end, into_a), depth(b, end, into_b)};
+  if (sliver) {
+    const int f = sliver->slope == a ? 0 : 1;
+    w.beyond[f] = sliver->beyond;
+    if (sliver->beyond >= 0)
+      w.depth[f] = std::max(w.depth[f], depth(sliver->beyond, end, w.into[f]));
+    w.forced_row = sliver->slope_length;
+  }
   w.longest = longest;
   w.radians = angle->radians;
   w.cell = cells_.local_size(mid);
@@ -181,6 +266,14 @@ void Triangulator::fit_wedge_rows() {
                          wedges_on[w.faces[f]] > 1 ? 0.45 * w.depth[f] : w.depth[f] - 0.5 * w.cell);
     if (w.kind == Wedge::Kind::tip) w.rows = wedge_rows(w.longest, w.radians, w.cell, reach);
     while (!w.rows.empty() && w.rows.back() > reach) w.rows.pop_back();
+    if (w.forced_row > 0) {
+      // The film's edge is a row: rows within half of it either way give way.
+      std::vector<double> rows{w.forced_row};
+      for (double r : w.rows)
+        if (r < w.forced_row / 1.5 || r > 1.5 * w.forced_row) rows.push_back(r);
+      std::sort(rows.begin(), rows.end());
+      w.rows = std::move(rows);
+    }
     // Faces too short for a row beyond the tip chain's spacing: the
     // chain is split as finely as a first row at a quarter of the reach,
     // and two rows go in (a film's end keeps its own rows).
@@ -193,10 +286,12 @@ void Triangulator::fit_wedge_rows() {
     // A film's end, a layered wall, or a wedge alone on both its faces
     // (where two wedges share a face, their rows already meet there).
     const bool alone = wedges_on[w.faces[0]] == 1 && (w.faces[1] < 0 || wedges_on[w.faces[1]] == 1);
-    const std::vector<CapSplit> splits =
-        w.kind != Wedge::Kind::tip || alone ? cap_splits(w) : std::vector<CapSplit>{};
+    const std::vector<CapSplit> splits = (w.kind != Wedge::Kind::tip || alone) && !w.exact_offset
+                                             ? cap_splits(w)
+                                             : std::vector<CapSplit>{};
     if (!splits.empty()) add_cap_splits_as_rows(w, splits);
     set_row_offsets(w, splits);
+    if (w.exact_offset) w.offsets = {{*w.exact_offset, Vec3{0, 0, 0}}};
     kept.push_back(std::move(w));
     if (kept.back().faces[1] >= 0) mirror_end_chains(kept.back());
   }
@@ -266,13 +361,23 @@ bool Triangulator::add_wedge_bands() {
       const Vec3& base = registry_.at(v);
       for (const auto& offset : w.offsets) {
         std::vector<std::pair<Vec3, int>> row;
+        std::vector<int> beyond;
         for (int f = 0; f < 2; ++f)
-          if (w.faces[f] >= 0) row.push_back({base + offset[f], w.faces[f]});
-        if (!std::all_of(row.begin(), row.end(),
-                         [&](const auto& x) { return lies_on(x.second, x.first); }))
-          break;  // a face ends
-        for (const auto& [p, face] : row)
-          if (const auto where = place_on_boundary(p, {face}, walls)) wedge_points_.insert(*where);
+          if (w.faces[f] >= 0) {
+            row.push_back({base + offset[f], w.faces[f]});
+            beyond.push_back(w.beyond[f]);
+          }
+        bool on_faces = true;
+        for (size_t i = 0; i < row.size(); ++i)
+          on_faces = on_faces && (lies_on(row[i].second, row[i].first) ||
+                                  (beyond[i] >= 0 && lies_on(beyond[i], row[i].first)));
+        if (!on_faces) break;  // a face ends
+        for (size_t i = 0; i < row.size(); ++i) {
+          std::vector<int> targets{row[i].second};
+          if (beyond[i] >= 0) targets.push_back(beyond[i]);
+          if (const auto where = place_on_boundary(row[i].first, targets, walls))
+            wedge_points_.insert(*where);
+        }
         added = true;
       }
     }
@@ -340,15 +445,21 @@ void Triangulator::clear_wedge_bands() {
     const double reach = 1.5 * w.rows.back();
     for (size_t p = 0; p < work_.size(); ++p) {
       const PlcPolygon& poly = plc_.polygons[p];
-      const bool face = static_cast<int>(p) == w.faces[0] || static_cast<int>(p) == w.faces[1];
+      const bool face = static_cast<int>(p) == w.faces[0] || static_cast<int>(p) == w.faces[1] ||
+                        static_cast<int>(p) == w.beyond[0] || static_cast<int>(p) == w.beyond[1];
       const bool cap = w.region >= 0 &&
                        (poly.regions[0] == w.region || poly.regions[1] == w.region) &&
                        std::any_of(poly.vertices.begin(), poly.vertices.end(),
                                    [&](const Vec3& v) { return v == a || v == b; });
       if (!face && !cap) continue;
       drop_interior(work_[p], [&](const Vec3& x) {
+        // A film's end on a slope: its top keeps no cell point that its
+        // bottom drops as too close to the foot (the film's prisms pair them).
+        const double band =
+            w.exact_offset ? norm(*w.exact_offset) + options_.edge_clearance * cells_.local_size(x)
+                           : reach;
         return !wedge_points_.count(x) && !placed_at_.count(x) &&
-               distance_to_segment(x, a, b) < reach;
+               distance_to_segment(x, a, b) < band;
       });
     }
   }
