@@ -17,6 +17,7 @@ BoundaryTriangulation Triangulator::run() {
   collect_edges();
   lines_.emplace(plc_, frames(), cells_.quantum());
   extrude_thin_films();
+  find_sliver_ends();
   split_edges();
   find_wedges();
   repair_budget_ =
@@ -65,10 +66,43 @@ void Triangulator::extrude_thin_films() {
 }
 
 void Triangulator::split_edges() {
-  for (size_t e = 0; e < edges_.size(); ++e)
-    if (!follower_edge_[e])
-      edges_[e].chain = split_edge(edges_[e].chain.front(), edges_[e].chain.back(), cells_, grid_,
-                                   options_.edge_clearance, registry_, *lines_);
+  // At a film's end on a slope (find_sliver_ends), no cell splits on the
+  // slope's other edges, nor, near their ends, on the edges that leave the
+  // film's end edge along its top or the foot along the face across: their
+  // faces' only points there are the film-end row and the tip's row at
+  // the film's edge.
+  std::map<int, std::pair<int, double>> keep_out;  // edge -> (end, distance)
+  for (const SliverEnd& s : slivers_) {
+    const auto leaving = [&](int polygon, int from_edge, double distance) {
+      const std::vector<int>& from = edges_[from_edge].chain;
+      for (const auto& loop : work_[polygon].loops)
+        for (const LoopEdge& le : loop) {
+          if (le.edge == from_edge) continue;
+          const std::vector<int>& c = edges_[le.edge].chain;
+          for (int end : {from.front(), from.back()})
+            if (c.front() == end || c.back() == end) keep_out[le.edge] = {end, distance};
+        }
+    };
+    leaving(s.slope, s.edge, 1e300);
+    leaving(s.top, s.edge, norm(s.offset));
+    for (int q : edges_[s.foot].polygons)
+      if (q != s.slope &&
+          (plc_.polygons[q].regions[0] == s.across || plc_.polygons[q].regions[1] == s.across))
+        leaving(q, s.foot, s.slope_length);
+  }
+  for (size_t e = 0; e < edges_.size(); ++e) {
+    if (follower_edge_[e]) continue;
+    int a = edges_[e].chain.front(), b = edges_[e].chain.back();
+    double out = 0;
+    if (const auto k = keep_out.find(static_cast<int>(e)); k != keep_out.end()) {
+      out = k->second.second;
+      if (k->second.first == b) std::swap(a, b);
+    }
+    std::vector<int> chain =
+        split_edge(a, b, cells_, grid_, options_.edge_clearance, registry_, *lines_, out);
+    if (a != edges_[e].chain.front()) std::reverse(chain.begin(), chain.end());
+    edges_[e].chain = std::move(chain);
+  }
 }
 
 void Triangulator::make_conforming() {

@@ -170,13 +170,14 @@ GridCoordinates grid_coordinates(const CellTree& cells) {
 }
 
 std::vector<int> split_edge(int ia, int ib, const CellTree& cells, const GridCoordinates& grid,
-                            double clearance, PointRegistry& registry, WallLines& lines) {
+                            double clearance, PointRegistry& registry, WallLines& lines,
+                            double keep_out) {
   const int line = lines.of_edge(registry.at(ia), registry.at(ib));
   const Vec3 a = registry.at(ia), b = registry.at(ib);
   const double length = norm(b - a);
   std::vector<Crossing> crossings = cell_crossings(a, b, cells);
   std::vector<int> chain{ia};
-  double last_t = 0, last_size = cells.local_size(a);
+  double last_t = std::min(1.0, keep_out / length), last_size = cells.local_size(a);
   const double end_size = cells.local_size(b);
   for (size_t i = 0; i < crossings.size(); ++i) {
     // Crossings at one parameter (a cell edge or corner, several faces):
@@ -192,6 +193,7 @@ std::vector<int> split_edge(int ia, int ib, const CellTree& cells, const GridCoo
         p[k] = snap_to_grid(p[k], grid[k], 1e-12 * (1 + std::abs(p[k])));
     for (size_t j = i; j > 0 && c.t - crossings[j - 1].t < 1e-12; --j)
       p[crossings[j - 1].axis] = crossings[j - 1].coordinate;
+    if (c.t <= last_t && chain.size() == 1) continue;  // kept out
     const double gap = (c.t - last_t) * length;
     const double to_end = (1 - c.t) * length;
     if (gap < clearance * std::min(c.size, last_size)) continue;

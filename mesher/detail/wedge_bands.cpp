@@ -83,7 +83,6 @@ void Triangulator::find_sliver_ends() {
 }
 
 void Triangulator::find_wedges() {
-  find_sliver_ends();
   for (size_t e = 0; e < edges_.size(); ++e) {
     const PlcEdge& edge = edges_[e];
     if (follower_edge_[e]) continue;
@@ -267,10 +266,12 @@ void Triangulator::fit_wedge_rows() {
     if (w.kind == Wedge::Kind::tip) w.rows = wedge_rows(w.longest, w.radians, w.cell, reach);
     while (!w.rows.empty() && w.rows.back() > reach) w.rows.pop_back();
     if (w.forced_row > 0) {
-      // The film's edge is a row: rows within half of it either way give way.
+      // The film's edge is the first row (a row nearer the tip would be a
+      // point on the slope inside the film's right prism); rows within half
+      // of it give way.
       std::vector<double> rows{w.forced_row};
       for (double r : w.rows)
-        if (r < w.forced_row / 1.5 || r > 1.5 * w.forced_row) rows.push_back(r);
+        if (r > 1.5 * w.forced_row) rows.push_back(r);
       std::sort(rows.begin(), rows.end());
       w.rows = std::move(rows);
     }
