@@ -20,6 +20,7 @@ void Triangulator::add_layers() {
     const auto at = polygons_at_points(snap.points.size(), snap.triangles, snap.polygon);
     std::vector<LayerStack> stacks =
         plan_stacks(plc_, frames(), snap.points, at, all_layers_, cells_.quantum());
+    give_up_at_sliver_feet(stacks, registry_.points());
     add_wedge_shells(at, stacks);
     std::set<int> walls;
     bool added = false;
@@ -176,12 +177,23 @@ void Triangulator::clear_layer_bands(const std::vector<LayerStack>& stacks,
   }
 }
 
+void Triangulator::give_up_at_sliver_feet(std::vector<LayerStack>& stacks,
+                                          const std::vector<Vec3>& points) const {
+  if (slivers_.empty()) return;
+  std::set<Vec3> feet;
+  for (const SliverEnd& end : slivers_)
+    for (int c : edges_[end.foot].chain) feet.insert(points[c]);
+  for (LayerStack& s : stacks)
+    if (feet.count(s.base)) s.points.clear();
+}
+
 void Triangulator::finish_stacks() {
   if (all_layers_.empty()) return;
   std::vector<LayerStack> stacks = plan_stacks(
       plc_, frames(), result_.points,
       polygons_at_points(result_.points.size(), result_.triangles, result_.triangle_polygon),
       all_layers_, cells_.quantum());
+  give_up_at_sliver_feet(stacks, result_.points);
   const std::set<Vec3> on_boundary(result_.points.begin(), result_.points.end());
   const ForbiddenRegion spheres(result_.points, result_.triangles);
   std::set<Vec3> inside;

@@ -319,6 +319,14 @@ class Triangulator {
     w.dirty = true;
   }
 
+  /// At a sliver's foot (find_sliver_ends) the stacks are given up: they
+  /// would run down the face across, inside the tip's first row, whose
+  /// points there would have to be mirrored onto the slope, inside the
+  /// film's right prism (stress seed 2 of locos_gate_oxide: 2500 repair
+  /// points on two cells' width).
+  void give_up_at_sliver_feet(std::vector<LayerStack>& stacks,
+                              const std::vector<Vec3>& points) const;
+
   /// The final stacks, each cut at its first point that is not in the
   /// boundary triangulation (for a wall point) or that lies outside the
   /// growth side or inside a boundary triangle's diametral sphere (for an
