@@ -38,6 +38,26 @@ void expect_well_fitted(const std::string& family, unsigned seeds) {
 TEST(Structures, BirdsBeaksAloneAreWellFitted) {
   expect_well_fitted("locos_beak", 3);
 }
+/// A gate oxide ending on the beak's upper face (silicon, field oxide and
+/// gate oxide at one edge, the oxide's end a sliver of 1-42 degrees): odd
+/// seeds without layers, even seeds with layers into the silicon, whose
+/// stacks are given up only at the sliver's foot. Each case takes about a
+/// second (there were timeouts at 120 s before the sliver's end became a
+/// right prism).
+TEST(Structures, GateOxidesEndingOnBirdsBeaksAreWellFitted) {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const test::Structure s = test::make_structure("locos_gate_oxide", seed);
+    const test::StructureResult r = test::mesh_structure(s);
+    EXPECT_TRUE(r.well_fitted()) << "seed " << seed << ": " << s.what << ": "
+                                 << r.quality.violations() << " violations, volume error "
+                                 << r.worst_volume_error;
+    EXPECT_LT(r.seconds, 10) << "seed " << seed << ": " << s.what;
+    for (const LayerReport& l : r.layers) {
+      EXPECT_EQ(l.achieved_max, l.requested) << "seed " << seed << ": " << s.what;
+      EXPECT_GT(2 * l.triangles_stacked, l.triangles) << "seed " << seed << ": " << s.what;
+    }
+  }
+}
 TEST(Structures, FlushAndRaisedStiMesasAreWellFitted) {
   expect_well_fitted("sti_flush", 3);
   expect_well_fitted("sti_raised", 3);
