@@ -20,6 +20,7 @@ void Triangulator::add_layers() {
     const auto at = polygons_at_points(snap.points.size(), snap.triangles, snap.polygon);
     std::vector<LayerStack> stacks =
         plan_stacks(plc_, frames(), snap.points, at, all_layers_, cells_.quantum());
+    give_up_leaning_stacks(stacks);
     add_wedge_shells(at, stacks);
     std::set<int> walls;
     bool added = false;
@@ -182,6 +183,7 @@ void Triangulator::finish_stacks() {
       plc_, frames(), result_.points,
       polygons_at_points(result_.points.size(), result_.triangles, result_.triangle_polygon),
       all_layers_, cells_.quantum());
+  give_up_leaning_stacks(stacks);
   const std::set<Vec3> on_boundary(result_.points.begin(), result_.points.end());
   const ForbiddenRegion spheres(result_.points, result_.triangles);
   std::set<Vec3> inside;
@@ -228,6 +230,22 @@ bool Triangulator::refine_under_free_stacks(const Snapshot& snap,
     }
   }
   return refine_triangles(snap, encroached) > 0;
+}
+
+void Triangulator::give_up_leaning_stacks(std::vector<LayerStack>& stacks) const {
+  for (LayerStack& s : stacks) {
+    if (s.constraints.empty() || s.points.empty()) continue;
+    if (s.interface >= static_cast<int>(layers_.size())) continue;  // a film's
+    const Vec3 lean = s.direction - dot(s.direction, s.normal) * s.normal;
+    if (norm(lean) < 1e-6 * norm(s.direction)) continue;  // along the normal
+    const Vec3 over = s.base + 1e-3 * cells_.local_size(s.base) * normalized(lean);
+    for (int p : layers_[s.interface].polygons)
+      if (std::abs(work_[p].frame.height(s.base)) <= 1e-9 * cells_.local_size(s.base) &&
+          contains_point(p, over)) {
+        s.points.clear();
+        break;
+      }
+  }
 }
 
 bool Triangulator::runs_inside(const LayerStack& s) const {

@@ -330,6 +330,18 @@ class Triangulator {
   /// that a boundary point encroaches. Returns whether anything was added.
   bool refine_under_free_stacks(const Snapshot& snap, const std::vector<LayerStack>& stacks);
 
+  /// Gives up (empties) the user's stacks that a wall slides over one of
+  /// their own layered faces: where a wall of the growth side meets a
+  /// layered face at an acute angle inside it (the silicon's end face under
+  /// a surface tilted towards it), the stack of an edge vertex, running down
+  /// the wall, leans over the face by d tan(90 - angle) and lies in the
+  /// diametral spheres of the face's triangles along the edge. Repair then
+  /// refines them to the layers' thickness along the whole edge, each new
+  /// edge vertex bringing a stack of its own (a 56-degree tilt with one
+  /// 0.66 nm layer: 1000 of 1006 interface triangles unstacked, 1200 faces
+  /// outside, 28 s, against 0.3 s and all six zero without layers).
+  void give_up_leaning_stacks(std::vector<LayerStack>& stacks) const;
+
   /// Whether the stack runs inside its region, on no wall and towards no
   /// film's far face (its points are placed after the boundary).
   bool runs_inside(const LayerStack& s) const;
