@@ -212,9 +212,25 @@ bool Triangulator::refine_under_free_stacks(const Snapshot& snap,
   // Only a triangle of a face without layers, away from the stack's own
   // vertex: where layered faces meet at an edge, the stacks that cross
   // their neighbours' are cut by design (layers stopped or merged).
+  // Nor a triangle in a band of rows (a wedge's tip, a film's end): its
+  // points encroach the band's faces, whose repair then puts points
+  // between the rows, and the film's prisms over them leave the film (a
+  // 22.7-degree tilt, 2.1 nm film: the fourth layer's stacks 3.9 nm from
+  // the end, 1.8 nm from the silicon's end face, had 8 triangles of that
+  // face refined; 56 tetrahedra and 176 faces outside, all in the film).
+  // The stack is cut there instead.
+  const auto in_band = [&](const Vec3& p) {
+    return std::any_of(wedges_.begin(), wedges_.end(), [&](const Wedge& w) {
+      const std::vector<int>& chain = edges_[w.edge].chain;
+      return !w.rows.empty() &&
+             distance_to_segment(p, registry_.at(chain.front()), registry_.at(chain.back())) <
+                 1.5 * w.rows.back();
+    });
+  };
   const auto refinable = [&](int t, const LayerStack& s) {
     const Tri& tri = snap.triangles[t];
-    return !layered[snap.polygon[t]] && std::count(tri.begin(), tri.end(), s.vertex) == 0;
+    return !layered[snap.polygon[t]] && std::count(tri.begin(), tri.end(), s.vertex) == 0 &&
+           std::none_of(tri.begin(), tri.end(), [&](int v) { return in_band(snap.points[v]); });
   };
   const ForbiddenRegion spheres(snap.points, snap.triangles);
   std::set<int> encroached;
@@ -239,9 +255,10 @@ void Triangulator::give_up_leaning_stacks(std::vector<LayerStack>& stacks) const
     const Vec3 lean = s.direction - dot(s.direction, s.normal) * s.normal;
     if (norm(lean) < 1e-6 * norm(s.direction)) continue;  // along the normal
     const Vec3 over = s.base + 1e-3 * cells_.local_size(s.base) * normalized(lean);
+    // On the face or on its edges (a corner vertex's lean runs along the
+    // face's edge with the side wall).
     for (int p : layers_[s.interface].polygons)
-      if (std::abs(work_[p].frame.height(s.base)) <= 1e-9 * cells_.local_size(s.base) &&
-          contains_point(p, over)) {
+      if (lies_on(p, s.base) && lies_on(p, over)) {
         s.points.clear();
         break;
       }
