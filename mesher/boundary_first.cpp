@@ -318,12 +318,22 @@ Mesh build_boundary_first_mesh(const DeviceSpec& spec, const CellOptions& cell_o
         mesh_from_boundary(device, plc, cells, options, layers, semiconductor, requested, clock);
     const std::vector<detail::PolygonPoint> more =
         a.violations() > 0 ? detail::centre_repair_points(a.mesh, a.boundary)
-                         : std::vector<detail::PolygonPoint>{};
+                           : std::vector<detail::PolygonPoint>{};
     if (std::getenv("TESSERA_MESH_DEBUG"))
       std::fprintf(stderr, "centre repair round %d: %ld violations, %zu points asked for\n", round,
                    a.violations(), more.size());
     if (!best || a.violations() < best->violations()) best = std::move(a);
-    if (more.empty()) break;
+    // Points asked for before and asked for again did not change the mesh
+    // (the triangulator dropped or could not place them: a point between
+    // a film's end rows); another round would make the same mesh again.
+    // Tilted layered films with 4 faces left outside took 20-30 s of six
+    // identical rounds.
+    const bool repeated = std::all_of(more.begin(), more.end(), [&](const auto& m) {
+      return std::any_of(requested.begin(), requested.end(), [&](const auto& r) {
+        return r.polygon == m.polygon && r.point == m.point;
+      });
+    });
+    if (more.empty() || repeated) break;
     requested.insert(requested.end(), more.begin(), more.end());
   }
   if (log) {
