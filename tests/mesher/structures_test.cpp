@@ -45,6 +45,22 @@ TEST(Structures, FlushAndRaisedStiMesasAreWellFitted) {
 TEST(Structures, TiltedFilmsWithoutLayersAreWellFitted) {
   expect_well_fitted("tilted_film", 3);
 }
+// Layered films on silicon tilted 2-77 degrees (seeds 3, 7, 18, 2, 10, 20:
+// 2.0, 22.7, 42.3, 56.0, 67.3 and 76.7 degrees, each about a second): the
+// stacks that the silicon's end faces would slide over the film's face are
+// given up, the rest kept (over half the interface's triangles stacked).
+TEST(Structures, TiltedFilmsWithLayersAreWellFitted) {
+  for (unsigned seed : {3u, 7u, 18u, 2u, 10u, 20u}) {
+    const test::Structure s = test::make_structure("tilted_film_layers", seed);
+    const test::StructureResult r = test::mesh_structure(s);
+    EXPECT_TRUE(r.well_fitted()) << "seed " << seed << ": " << s.what << ": "
+                                 << r.quality.violations() << " violations, volume error "
+                                 << r.worst_volume_error;
+    EXPECT_LT(r.seconds, 10) << "seed " << seed;
+    ASSERT_EQ(r.layers.size(), 1u);
+    EXPECT_GT(2 * r.layers[0].triangles_stacked, r.layers[0].triangles) << "seed " << seed;
+  }
+}
 
 }  // namespace
 }  // namespace tessera
