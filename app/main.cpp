@@ -6,11 +6,17 @@
 #include <new>
 
 #include "app/commands.hpp"
+#include "device/build_info.hpp"
 #include "device/errors.hpp"
+#include "solver/solver.hpp"
 
 int main(int argc, char** argv) {
   using namespace tessera::app;
   CLI::App cli{"tessera: 3D semiconductor device simulation with well-fitted meshes"};
+  const tessera::BuildInfo& build = tessera::build_info();
+  cli.set_version_flag("--version", "tessera " + build.version + " (commit " + build.commit + ", " +
+                                        build.build_type + " build; " +
+                                        tessera::solver_libraries() + ")");
   cli.require_subcommand(1);
   CommonArgs common;
   std::string out_dir;

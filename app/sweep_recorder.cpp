@@ -139,8 +139,15 @@ std::map<std::string, double> SweepRecorder::figures(const SweepResult& result) 
   for (const auto& [vd, c] : curves) {
     char suffix[64];
     std::snprintf(suffix, sizeof suffix, "@V(%s)=%g", model_.contact_names[out_c].c_str(), vd);
-    const auto vth = threshold_max_gm(c.first, c.second, vd);
-    put(out, std::string("vth_max_gm_V") + suffix, vth);
+    // At a high drain bias the device is saturated where gm peaks: the
+    // threshold then comes from sqrt(Id) and says so in its name.
+    const auto max_gm = threshold_max_gm_for_bias(c.first, c.second, vd);
+    std::optional<double> vth;
+    if (max_gm) vth = max_gm->vth;
+    put(out,
+        std::string(max_gm && max_gm->saturation ? "vth_max_gm_saturation_V" : "vth_max_gm_V") +
+            suffix,
+        vth);
     std::optional<double> vth_cc;
     if (sweep_.threshold_current > 0) {
       vth_cc = threshold_constant_current(c.first, c.second, sweep_.threshold_current);

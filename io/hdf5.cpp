@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // results.h5, written serially by one process:
-//   /                        attribute format_version (int)
+//   /                        attributes format_version (int); tessera_version,
+//                            tessera_commit, tessera_libraries (strings)
 //   /mesh/points             n x 3 double, µm
 //   /mesh/tetrahedra         m x 4 int, node indices
 //   /mesh/tet_region         m int, index into region_names
@@ -14,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "device/build_info.hpp"
 #include "io/detail/atomic.hpp"
 #include "io/detail/curve_columns.hpp"
 #include "io/detail/hdf5_file.hpp"
@@ -122,6 +124,10 @@ void write_results_h5(const std::filesystem::path& path, const Mesh& mesh,
   {
     H5Writer h5(temporary.path(), path.string());
     h5.attribute_int(h5.root(), "format_version", kResultsFormatVersion);
+    const BuildInfo& build = build_info();
+    h5.attribute_string(h5.root(), "tessera_version", build.version);
+    h5.attribute_string(h5.root(), "tessera_commit", build.commit);
+    h5.attribute_string(h5.root(), "tessera_libraries", solver_libraries());
     write_mesh(h5, mesh, path);
     write_sweeps(h5, mesh, sweeps, path);
     h5.close();

@@ -77,22 +77,67 @@ std::optional<double> minimum_swing(std::span<const double> vg, std::span<const 
 
 }  // namespace
 
-std::optional<double> threshold_max_gm(std::span<const double> vg, std::span<const double> id,
-                                       double vd) {
-  if (!valid_curve(vg, id, 3) || !std::isfinite(vd)) return std::nullopt;
+namespace {
+
+/// The tangent at the sample of steepest f(|Id|) (first on ties), as the
+/// sample and the Vg where it meets f = 0; nullopt if the slope is 0.
+struct Tangent {
+  std::size_t k = 0;
+  double vg0 = 0;
+};
+
+template <class F>
+std::optional<Tangent> steepest_tangent(std::span<const double> vg, std::span<const double> id,
+                                        F f) {
   std::size_t k_best = 0;
-  double gm_best = 0;
+  double slope_best = 0;
   for (std::size_t k = 1; k + 1 < vg.size(); ++k) {
-    const double gm = parabola_slope(vg[k - 1], vg[k], vg[k + 1], std::abs(id[k - 1]),
-                                     std::abs(id[k]), std::abs(id[k + 1]));
-    if (std::abs(gm) > std::abs(gm_best)) {
-      gm_best = gm;
+    const double slope = parabola_slope(vg[k - 1], vg[k], vg[k + 1], f(std::abs(id[k - 1])),
+                                        f(std::abs(id[k])), f(std::abs(id[k + 1])));
+    if (std::abs(slope) > std::abs(slope_best)) {
+      slope_best = slope;
       k_best = k;
     }
   }
-  if (gm_best == 0) return std::nullopt;
-  const double vg0 = vg[k_best] - std::abs(id[k_best]) / gm_best;
-  return vg0 - vd / 2;
+  if (slope_best == 0) return std::nullopt;
+  return Tangent{k_best, vg[k_best] - f(std::abs(id[k_best])) / slope_best};
+}
+
+double identity(double x) {
+  return x;
+}
+double square_root(double x) {
+  return std::sqrt(x);
+}
+
+}  // namespace
+
+std::optional<double> threshold_max_gm(std::span<const double> vg, std::span<const double> id,
+                                       double vd) {
+  if (!valid_curve(vg, id, 3) || !std::isfinite(vd)) return std::nullopt;
+  const auto t = steepest_tangent(vg, id, identity);
+  if (!t) return std::nullopt;
+  return t->vg0 - vd / 2;
+}
+
+std::optional<double> threshold_max_gm_saturation(std::span<const double> vg,
+                                                  std::span<const double> id) {
+  if (!valid_curve(vg, id, 3)) return std::nullopt;
+  const auto t = steepest_tangent(vg, id, square_root);
+  if (!t) return std::nullopt;
+  return t->vg0;
+}
+
+std::optional<MaxGmThreshold> threshold_max_gm_for_bias(std::span<const double> vg,
+                                                        std::span<const double> id, double vd) {
+  if (!valid_curve(vg, id, 3) || !std::isfinite(vd)) return std::nullopt;
+  const auto t = steepest_tangent(vg, id, identity);
+  if (!t) return std::nullopt;
+  const double linear = t->vg0 - vd / 2;
+  if (std::abs(vd) < std::abs(vg[t->k] - linear)) return MaxGmThreshold{linear, false};
+  const auto saturated = threshold_max_gm_saturation(vg, id);
+  if (!saturated) return std::nullopt;
+  return MaxGmThreshold{*saturated, true};
 }
 
 std::optional<double> threshold_constant_current(std::span<const double> vg,

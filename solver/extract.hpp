@@ -33,6 +33,30 @@ namespace tessera {
 std::optional<double> threshold_max_gm(std::span<const double> vg, std::span<const double> id,
                                        double vd);
 
+/// Threshold voltage in saturation by maximum-transconductance
+/// extrapolation of sqrt|Id|: for Id = (k/2)(Vg - Vth)^2, sqrt|Id| is linear
+/// in Vg and meets 0 at Vth. The same tangent construction as
+/// threshold_max_gm (3-point parabola slopes, first maximum on ties) on
+/// sqrt|Id| instead of |Id|, with no Vd correction. Needs >= 3 samples.
+std::optional<double> threshold_max_gm_saturation(std::span<const double> vg,
+                                                  std::span<const double> id);
+
+/// Which max-gm construction a drain bias calls for, and what it gave.
+struct MaxGmThreshold {
+  double vth = 0;
+  bool saturation = false;  ///< from threshold_max_gm_saturation
+};
+
+/// The max-gm threshold of a curve at drain bias vd, by the region the
+/// device is in at its point of maximum transconductance: the linear
+/// construction (threshold_max_gm) holds while |vd| is below the overdrive
+/// |Vg_k - Vth| at that point (k: the sample of largest gm); otherwise the
+/// device is saturated there (the linear one would give a threshold Vd/2
+/// too low, 0.30 V instead of about 0.46 V on the short nMOS at Vd = 1 V)
+/// and the saturation construction is used. Nullopt as either function.
+std::optional<MaxGmThreshold> threshold_max_gm_for_bias(std::span<const double> vg,
+                                                        std::span<const double> id, double vd);
+
 /// Threshold voltage by the constant-current criterion: the gate voltage
 /// where |Id| = i_crit (A; callers scale it, e.g. 1e-7 A * W/L). The curve
 /// is walked from its off side to its on side and the first pair of

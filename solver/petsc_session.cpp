@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <dmumps_c.h>
 #include <petscsys.h>
 
 #include <stdexcept>
+#include <string>
 
 #include "solver/detail/linear_solver.hpp"
 #include "solver/solver.hpp"
@@ -20,6 +22,12 @@ PetscSession::PetscSession(int* argc, char*** argv, const std::string& options) 
 
 void check_linear_solver_options() {
   detail::LinearSolver trial(1);
+}
+
+std::string solver_libraries() {
+  return "PETSc " + std::to_string(PETSC_VERSION_MAJOR) + "." +
+         std::to_string(PETSC_VERSION_MINOR) + "." + std::to_string(PETSC_VERSION_SUBMINOR) +
+         ", MUMPS " + MUMPS_VERSION;
 }
 
 PetscSession::~PetscSession() {

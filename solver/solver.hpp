@@ -81,6 +81,11 @@ class PetscSession {
 /// front rather than a failure in the middle of a run.
 void check_linear_solver_options();
 
+/// The linear-algebra libraries this build solves with, for the record of
+/// a run: "PETSc 3.18.5, MUMPS 5.5.1" (the versions of the headers built
+/// against).
+std::string solver_libraries();
+
 /// Solves F(x) = 0 from the initial guess x (updated in place).
 NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
                           const NewtonOptions& options);

@@ -3,6 +3,7 @@
 // how each sweep went. Like mesh_report.json, a format other tools read.
 #include <string>
 
+#include "device/build_info.hpp"
 #include "io/detail/json_report.hpp"
 #include "io/io.hpp"
 
@@ -150,6 +151,11 @@ std::string run_report_json(const Deck& deck, const MeshReport& mesh_report,
                             const DeviceModel& model, const std::vector<SweepSummary>& sweeps) {
   Json out = Json::object();
   out["format_version"] = detail::kReportFormatVersion;
+  const BuildInfo& build = build_info();
+  out["tessera"] = {{"version", build.version},
+                    {"commit", build.commit},
+                    {"build_type", build.build_type},
+                    {"libraries", solver_libraries()}};
   out["deck"] = deck.path;
   out["device"] = {{"name", deck.device.name}, {"temperature_K", model.temperature}};
   out["mesh"] = detail::mesh_report_object(mesh_report);

@@ -136,6 +136,24 @@ TEST_F(PnDiodeRun, VtuReadsBackInVtkAndPvdListsEveryPoint) {
     EXPECT_NE(pvd.find("forward_" + std::to_string(k) + ".vtu"), std::string::npos) << k;
 }
 
+TEST_F(PnDiodeRun, ReportAndResultsNameTheBuildThatMadeThem) {
+  const json report = json::parse(test::read_text(dir_ / "run_report.json"));
+  ASSERT_TRUE(report.contains("tessera")) << report.dump(2);
+  EXPECT_EQ(report["tessera"]["version"], "0.1.0");
+  EXPECT_FALSE(report["tessera"]["commit"].get<std::string>().empty());
+  EXPECT_NE(report["tessera"]["libraries"].get<std::string>().find("PETSc 3."), std::string::npos);
+  const hid_t file = H5Fopen((dir_ / "results.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  for (const char* name : {"tessera_version", "tessera_commit", "tessera_libraries"})
+    EXPECT_GT(H5Aexists(file, name), 0) << name;
+  H5Fclose(file);
+  const test::CommandResult version = test::run_tessera("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_NE(version.output.find("tessera 0.1.0 (commit "), std::string::npos) << version.output;
+  EXPECT_NE(version.output.find(report["tessera"]["commit"].get<std::string>()), std::string::npos)
+      << version.output;
+}
+
 TEST_F(PnDiodeRun, ExistingResultsAreRefusedUnlessOverwritten) {
   const auto again = test::run_tessera("run " + test::deck_path("pn_diode.toml") + " -o " +
                                        dir_.string() + " --set sweep.forward.stop=0.1");

@@ -185,5 +185,41 @@ TEST(Extraction, NulloptWhereAFigureCannotBeExtracted) {
   EXPECT_FALSE(on_current(empty, empty));
 }
 
+// Saturation: Id = (k/2)(Vg - Vt)^2 while Vd >= Vg - Vt. sqrt(Id) is then a
+// straight line through Vt, so its tangent gives Vt exactly, where the
+// linear construction minus Vd/2 would be far off.
+TEST(ThresholdMaxGmSaturation, SquareLawGivesVtAndTheBiasPicksIt) {
+  const double vt = 0.45, vd = 1.0, k = 2e-4;
+  const Curve c = sample(
+      0.0, 1.2, 0.05, [&](double vg) { return vg > vt ? 0.5 * k * (vg - vt) * (vg - vt) : 0.0; });
+  const auto sat = threshold_max_gm_saturation(c.vg, c.id);
+  ASSERT_TRUE(sat);
+  EXPECT_NEAR(*sat, vt, 1e-12);
+  const auto linear = threshold_max_gm(c.vg, c.id, vd);
+  ASSERT_TRUE(linear);
+  EXPECT_NEAR(*linear, 0.30, 1e-12) << "(Vg_k + Vt)/2 - Vd/2 at Vg_k = 1.15: 0.15 V low";
+  const auto chosen = threshold_max_gm_for_bias(c.vg, c.id, vd);
+  ASSERT_TRUE(chosen);
+  EXPECT_TRUE(chosen->saturation);
+  EXPECT_NEAR(chosen->vth, vt, 1e-12);
+}
+
+TEST(ThresholdMaxGmSaturation, LinearRegionCurveKeepsTheLinearConstruction) {
+  const double vt = 0.45, vd = 0.05, k = 2e-4;
+  const Curve c =
+      sample(0.0, 1.5, 0.05, [&](double vg) { return std::max(0.0, k * (vg - vt - vd / 2) * vd); });
+  const auto chosen = threshold_max_gm_for_bias(c.vg, c.id, vd);
+  ASSERT_TRUE(chosen);
+  EXPECT_FALSE(chosen->saturation);
+  EXPECT_NEAR(chosen->vth, vt, 1e-12);
+}
+
+TEST(ThresholdMaxGmSaturation, TooShortOrFlatCurvesGiveNothing) {
+  const std::vector<double> two_vg{0, 1}, two_id{0, 1}, flat_vg{0, 0.5, 1}, flat_id{0, 0, 0};
+  EXPECT_FALSE(threshold_max_gm_saturation(two_vg, two_id));
+  EXPECT_FALSE(threshold_max_gm_saturation(flat_vg, flat_id));
+  EXPECT_FALSE(threshold_max_gm_for_bias(flat_vg, flat_id, 1.0));
+}
+
 }  // namespace
 }  // namespace tessera
