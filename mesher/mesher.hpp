@@ -321,9 +321,19 @@ struct VoronoiPieces {
   std::array<double, 4> vertex_volume{};
 };
 
+/// The centre of the sphere through a, b, c, d. Where rounding would move
+/// it (a sliver: |det| below 1e-6 of its permanent, as the Delaunay slivers
+/// of boundary-first meshes are, down to 1e-16 of the edges' cube) it is
+/// computed exactly and rounded once, so it is finite for any tetrahedron
+/// of nonzero orientation; NaN for four exactly coplanar points.
 Vec3 circumcenter(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 Vec3 circumcenter(const Vec3& a, const Vec3& b, const Vec3& c);
 double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+/// The pieces of any tetrahedron of nonzero orientation (by
+/// exact_orientation, so a sliver's sides are decided exactly), finite
+/// however flat it is: a Delaunay sliver's are tiny (its two faces at each
+/// edge nearly cancel). An exactly flat tetrahedron has only edge lengths:
+/// no area, no volume.
 VoronoiPieces voronoi_pieces(const std::array<Vec3, 4>& v);
 
 // ---- verification --------------------------------------------------------

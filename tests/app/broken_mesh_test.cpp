@@ -31,16 +31,17 @@ struct BrokenMesh {
   const char* file;
   const char* check;  ///< the first check it fails, named in the refusal
   long count;         ///< that check's count (-1: some)
-  /// Whether a run allowed to use it gets through; a flat tetrahedron has
-  /// no circumcentre (Newton fails) and discretization refuses a triangle
-  /// in three tetrahedra.
+  /// Whether a run allowed to use it gets through; a flat tetrahedron
+  /// contributes no volume and no coupling (voronoi_pieces), so the flat
+  /// diode gives the good one's currents, but discretization refuses a
+  /// triangle in three tetrahedra.
   bool runs;
 };
 
 const BrokenMesh kBroken[] = {
     {"cracked.msh", "coincident_nodes", 9, true},  // the 3 x 3 nodes of the junction plane
     {"soup.msh", "coincident_nodes", 1536 - 153, true},
-    {"flat.msh", "flat_tetrahedra", 1, false},
+    {"flat.msh", "flat_tetrahedra", 1, true},
     {"inverted.msh", "folded_faces", -1, true},
     {"overlapping.msh", "folded_faces", 1, true},
     {"non_manifold_face.msh", "non_manifold_faces", 1, false},
