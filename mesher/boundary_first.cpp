@@ -87,7 +87,9 @@ void label_tetrahedra(const DeviceSpec& device, const std::vector<Tet>& tets,
                &d = mesh.points[t[3]];
     const int region = device.region_at(0.25 * (a + b + c + d));
     if (region < 0) continue;
-    if (signed_volume(a, b, c, d) < 0) std::swap(t[1], t[2]);
+    // Positive as the Mesh promises, decided exactly: a sliver's volume in
+    // floating point may have either sign.
+    if (exact_orientation(a, b, c, d) < 0) std::swap(t[1], t[2]);
     mesh.tets.push_back(t);
     mesh.tet_region.push_back(region);
   }
