@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The subcommands of `tessera`. Each returns the process exit status
-// (DESIGN.md, "Exit status").
+// (docs/design.md, "Exit status").
 #include <string>
 #include <vector>
 

@@ -10,7 +10,7 @@ namespace tessera::detail {
 
 inline constexpr int kReportFormatVersion = 1;
 
-/// The mesh_report.json object (DESIGN.md, "Command line and files").
+/// The mesh_report.json object (docs/design.md, "mesh_report.json").
 nlohmann::ordered_json mesh_report_object(const MeshReport& report);
 
 }  // namespace tessera::detail

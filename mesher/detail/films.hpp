@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Thin oblique films (DESIGN.md, "Why it works"): a region between two
-// parallel oblique faces closer than its cells are wide, such as a gate
+// Thin oblique films (docs/design.md, "The mesher", step 3): a region between
+// two parallel oblique faces closer than its cells are wide, such as a gate
 // oxide on a tilted silicon surface. Triangulating each face from the cells
 // on its own gives two unrelated point sets a few nm apart, and each face's
-// triangles then hold the other face's points in their diametral spheres.
-// So the triangulation of one face (the leader) is extruded to the other
-// (the follower), as one layer as thick as the film: the follower and the
-// film's side faces (strips) take no points of their own.
+// triangles then hold the other face's points in their diametral spheres. So
+// the triangulation of one face (the leader) is extruded to the other (the
+// follower), as one layer as thick as the film: the follower and the film's
+// side faces (strips) take no points of their own.
 #include <vector>
 
 #include "mesher/detail/layers.hpp"

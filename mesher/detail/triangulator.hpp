@@ -348,13 +348,13 @@ class Triangulator {
 
   Snapshot snapshot() const;
 
-  /// Boundary repair (DESIGN.md, step 7): a boundary point strictly inside
-  /// the diametral sphere of another polygon's triangle (faces meeting at an
-  /// edge, an oblique wall beside an axis-aligned cap) can keep that
-  /// triangle out of the Delaunay tetrahedralization. The triangle's
-  /// circumcentre joins its polygon, or, where the centre would encroach a
-  /// subsegment, that subsegment is split (Ruppert's rule). Returns whether
-  /// anything was added.
+  /// Boundary repair (docs/design.md, "The mesher", step 7): a boundary point
+  /// strictly inside the diametral sphere of another polygon's triangle
+  /// (faces meeting at an edge, an oblique wall beside an axis-aligned cap)
+  /// can keep that triangle out of the Delaunay tetrahedralization. The
+  /// triangle's circumcentre joins its polygon, or, where the centre would
+  /// encroach a subsegment, that subsegment is split (Ruppert's rule).
+  /// Returns whether anything was added.
   bool repair_round();
 
   /// Places each triangle's circumcentre in its polygon (or splits the

@@ -1,17 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Wedge tips (DESIGN.md, step 7): an edge where two faces of one region
-// meet at a small dihedral angle inside it, such as a bird's-beak tip.
-// Points that each face takes from its own cells do not mirror the other
-// face's, and then each face's triangles near the tip hold the other
-// face's points in their diametral spheres: repair splits one face, which
-// encroaches the other, and the splitting cascades towards the tip.
-// Instead, both faces get the same rows of points, at power-of-two
-// distances from the tip edge beside every point of its chain (Ruppert's
-// concentric shells, carried along the edge). Mirrored rows do not
-// encroach each other at any angle, and the wedge's prisms between two
-// rows keep their circumcentres inside the wedge while the rows grow by
-// 2 and the angle is at most 60 degrees.
+// Wedge tips (docs/design.md, "The mesher", step 3): an edge where two faces
+// of one region meet at a small dihedral angle inside it, such as a
+// bird's-beak tip. Points that each face takes from its own cells do not
+// mirror the other face's, and then each face's triangles near the tip hold
+// the other face's points in their diametral spheres: repair splits one face,
+// which encroaches the other, and the splitting cascades towards the tip.
+// Instead, both faces get the same rows of points, at power-of-two distances
+// from the tip edge beside every point of its chain (Ruppert's concentric
+// shells, carried along the edge). Mirrored rows do not encroach each other
+// at any angle, and the wedge's prisms between two rows keep their
+// circumcentres inside the wedge while the rows grow by 2 and the angle is at
+// most 60 degrees.
 #include <optional>
 #include <vector>
 
