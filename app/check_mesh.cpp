@@ -60,9 +60,16 @@ int mesh_command(const CommonArgs& args, const std::string& out_dir, const std::
                      "this mesh, or choose another output directory");
   prepare_output_dir(out_dir, /*overwrite=*/true, /*resume=*/false);
   if (export_plc) export_plc_files(out_dir, deck);
-  const MeshedDevice meshed = mesh_device(deck);
+  const MeshedDevice meshed = mesh_device(deck, /*for_solving=*/false);
   write_mesh_outputs(out_dir, meshed);
   export_mesh(out_dir, meshed.mesh, format);
+  // A study tells a well-fitted mesh from one that is not by the status.
+  if (const long n = meshed.report.quality.violations(); n > 0) {
+    std::fprintf(stderr,
+                 "mesh: %ld violations; %s lists every one (exit status 4: not well fitted)\n", n,
+                 path_under(out_dir, "mesh_report.json").c_str());
+    return kViolations;
+  }
   return kDone;
 }
 

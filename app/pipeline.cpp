@@ -43,6 +43,43 @@ bool is_result(const fs::path& p) {
   return is_run_result(p) || name == "mesh_report.json" || name == "mesh.vtu";
 }
 
+/// "5 missing_boundary_faces, 661 circumcenters_outside_region, ...": the
+/// nonzero checks.
+std::string violation_counts(const MeshQuality& q) {
+  const std::pair<const char*, long> checks[] = {
+      {"missing_boundary_faces", q.missing_boundary_faces.value_or(0)},
+      {"non_delaunay_faces", q.non_delaunay_faces},
+      {"circumcenters_outside_region", q.circumcenters_outside_region},
+      {"face_circumcenters_outside_region", q.face_circumcenters_outside_region},
+      {"negative_couplings", q.negative_couplings},
+      {"isolated_boundary_nodes", q.isolated_boundary_nodes.value_or(0)},
+      {"topology violations", q.topology.violations()}};
+  std::string out;
+  for (const auto& [check, count] : checks)
+    if (count > 0) out += (out.empty() ? "" : ", ") + std::to_string(count) + " " + check;
+  return out;
+}
+
+/// A mesh tessera built must be well fitted for the box method to hold
+/// (docs/design.md, "The guarantees"); a file mesh is only refused for its
+/// topology (read_deck_mesh).
+void refuse_ill_fitted(const Deck& deck, const MeshQuality& q) {
+  if (deck.mesh.type == MeshType::file || q.violations() == 0) return;
+  const std::string what =
+      deck.path + ": the " +
+      (deck.mesh.type == MeshType::boundary_first ? "boundary-first" : "tensor") +
+      " mesh is not well fitted (" + violation_counts(q) + ")";
+  if (deck.mesh.allow_violations) {
+    std::fprintf(stderr, "warning: %s; used as mesh.allow_violations says\n", what.c_str());
+    return;
+  }
+  throw MeshError(what +
+                  ": its box-method equations would have negative couplings or control volumes "
+                  "that leak across interfaces; `tessera mesh` writes mesh_report.json with every "
+                  "violation's place and check; set [mesh] allow_violations = true to run on it "
+                  "anyway");
+}
+
 }  // namespace
 
 Deck load_deck_for(const std::string& path, const std::vector<std::string>& sets, bool strict) {
@@ -70,7 +107,7 @@ void check_mesh_size(const Deck& deck) {
   throw InputError(text);
 }
 
-MeshedDevice mesh_device(const Deck& deck) {
+MeshedDevice mesh_device(const Deck& deck, bool for_solving) {
   check_mesh_size(deck);
   MeshedDevice out;
   auto t0 = std::chrono::steady_clock::now();
@@ -100,16 +137,15 @@ MeshedDevice mesh_device(const Deck& deck) {
     out.report.layers = log.layers;
     out.report.repair_points = log.repair_points;
   }
-  for (const LayerReport& l : log.layers)
-    std::fprintf(stderr,
-                 "layers %s (into %s): %d requested, %d..%d achieved, %ld/%ld interface triangles "
-                 "stacked, first layer %.4g..%.4g µm\n",
-                 l.interface.c_str(), l.side.c_str(), l.requested, l.achieved_min, l.achieved_max,
-                 l.triangles_stacked, l.triangles, l.first_min_um, l.first_max_um);
+  for (const LayerReport& l : log.layers) std::fprintf(stderr, "%s\n", describe_layers(l).c_str());
   out.report.timings_s[stage_name(deck.mesh.type)] = t_mesh;
   out.report.timings_s["verify"] = t_verify;
   std::fprintf(stderr, "mesh: %ld nodes, %ld tetrahedra, %ld violations (%.2f s + %.2f s verify)\n",
                out.report.nodes, out.report.tetrahedra, quality.violations(), t_mesh, t_verify);
+  if (quality.violations() > 0)
+    std::fprintf(stderr, "mesh: not well fitted:\n%s\n",
+                 describe_violations(quality, out.report.violation_sites).c_str());
+  if (for_solving) refuse_ill_fitted(deck, quality);
   return out;
 }
 

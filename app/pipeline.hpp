@@ -22,8 +22,13 @@ Deck load_deck_for(const std::string& path, const std::vector<std::string>& sets
 void check_mesh_size(const Deck& deck);
 
 /// Meshes the deck's device and verifies the mesh, timing each stage;
-/// check_mesh_size first.
-MeshedDevice mesh_device(const Deck& deck);
+/// check_mesh_size first. Prints the layer stacks achieved and, for a mesh
+/// with violations, where they are. `for_solving` (run, check): a built
+/// mesh (tensor or boundary-first) with any violation is refused
+/// (MeshError naming the counts and how to allow it) unless
+/// mesh.allow_violations, which makes it a warning; `tessera mesh` passes
+/// false, writes the mesh and exits kViolations.
+MeshedDevice mesh_device(const Deck& deck, bool for_solving = true);
 
 /// The mesh of a deck with `[mesh] type = "file"`: read, its regions mapped
 /// to the deck's by name (materials from the deck; a region on one side

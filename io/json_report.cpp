@@ -55,6 +55,56 @@ Json regions_object(const std::vector<RegionStats>& regions) {
   return out;
 }
 
+Json point_json(const Vec3& p) {
+  return Json::array({p[0], p[1], p[2]});
+}
+
+/// One layered interface: the stacks achieved and, for the interface
+/// triangles short of a full stack, how many by cause, where (their
+/// bounding box, null when none) and the worst few places.
+Json layer_object(const LayerReport& l) {
+  Json by_cause = Json::object();
+  for (int c = 0; c < kStackCutCauses; ++c)
+    by_cause[cause_name(static_cast<StackCutCause>(c))] = l.short_by_cause[c];
+  Json worst = Json::array();
+  for (const ShortStack& s : l.worst)
+    worst.push_back(
+        {{"at_um", point_json(s.at)}, {"layers", s.layers}, {"cause", cause_name(s.cause)}});
+  return {{"side", l.side},
+          {"requested", l.requested},
+          {"achieved_min", l.achieved_min},
+          {"achieved_max", l.achieved_max},
+          {"stacks", l.stacks},
+          {"interface_triangles", l.triangles},
+          {"interface_triangles_stacked", l.triangles_stacked},
+          {"interface_triangles_cut_short", l.triangles_cut},
+          {"interface_triangles_given_up", l.triangles_given_up},
+          {"short_by_cause", by_cause},
+          {"short_box_um", l.triangles_short() > 0 ? Json{{"lo", point_json(l.short_box.lo)},
+                                                          {"hi", point_json(l.short_box.hi)}}
+                                                   : Json(nullptr)},
+          {"short_worst", worst},
+          {"first_layer_um",
+           {{"min", l.first_min_um}, {"mean", l.first_mean_um}, {"max", l.first_max_um}}}};
+}
+
+/// One violation: its check (the cause class), the object and where, the
+/// regions involved, and what the check measured there.
+Json site_object(const ViolationSite& v) {
+  Json out = {{"check", v.check}, {"object", v.object}, {"tetrahedron", v.tetrahedron},
+              {"nodes", v.nodes}, {"region", v.region}, {"centroid_um", point_json(v.centroid)}};
+  if (!v.other_regions.empty()) out["other_regions"] = v.other_regions;
+  if (v.centre) {
+    out["centre_um"] = point_json(*v.centre);
+    out["centre_region"] = v.centre_region;
+    out["outside_um"] = v.outside_um;
+  }
+  if (v.check == "non_delaunay_faces") out["inside_sphere_um"] = v.value;
+  if (v.check == "negative_couplings") out["coupling_um"] = v.value;
+  if (v.object == "polygon") out["covered_share"] = v.value;
+  return out;
+}
+
 }  // namespace
 
 Json mesh_report_object(const MeshReport& report) {
@@ -67,25 +117,12 @@ Json mesh_report_object(const MeshReport& report) {
   out["quality"] = quality_object(report.quality);
   out["topology"] = topology_object(report.quality.topology);
   Json sites = Json::array();
-  for (const ViolationSite& v : report.violation_sites)
-    sites.push_back({{"check", v.check},
-                     {"tetrahedron", v.tetrahedron},
-                     {"region", v.region},
-                     {"centroid_um", {v.centroid[0], v.centroid[1], v.centroid[2]}}});
+  for (const ViolationSite& v : report.violation_sites) sites.push_back(site_object(v));
   out["violation_sites"] = sites;
+  out["violation_sites_omitted"] = report.violation_sites_omitted;
   // Per layered interface, keyed "a/b" as the deck named it.
   out["layers"] = Json::object();
-  for (const LayerReport& l : report.layers)
-    out["layers"][l.interface] = {
-        {"side", l.side},
-        {"requested", l.requested},
-        {"achieved_min", l.achieved_min},
-        {"achieved_max", l.achieved_max},
-        {"stacks", l.stacks},
-        {"interface_triangles", l.triangles},
-        {"interface_triangles_stacked", l.triangles_stacked},
-        {"first_layer_um",
-         {{"min", l.first_min_um}, {"mean", l.first_mean_um}, {"max", l.first_max_um}}}};
+  for (const LayerReport& l : report.layers) out["layers"][l.interface] = layer_object(l);
   if (report.repair_points) out["repair_points"] = *report.repair_points;
   out["timings_s"] = Json::object();
   for (const auto& [stage, seconds] : report.timings_s) out["timings_s"][stage] = seconds;

@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The boundary-first mesher (DESIGN.md, "The mesher"; Tanaka, Notsu and
-// Furukawa): PLC, cells, boundary triangulation first, forbidden region,
+// The boundary-first mesher (docs/design.md, "The mesher"; Tanaka, Notsu
+// and Furukawa): PLC, cells, boundary triangulation first, forbidden region,
 // Delaunay of all points without adding any, labelling by region.
 #include <algorithm>
 #include <chrono>
-#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +16,7 @@
 #include "mesher/detail/centre_repair.hpp"
 #include "mesher/detail/delaunay_3.hpp"
 #include "mesher/detail/forbidden_region.hpp"
+#include "mesher/detail/layer_report.hpp"
 #include "mesher/detail/layers.hpp"
 #include "mesher/detail/plane_frame.hpp"
 #include "mesher/detail/topology.hpp"
@@ -145,51 +145,6 @@ std::vector<int> node_layers(const std::vector<Vec3>& points,
   std::vector<int> out(points.size(), 0);
   for (size_t v = 0; v < points.size(); ++v)
     if (const auto it = layer.find(points[v]); it != layer.end()) out[v] = it->second;
-  return out;
-}
-
-/// Per interface: layers requested and achieved, and the first layer's
-/// distance along the normal, measured on the points placed.
-std::vector<LayerReport> layer_reports(const std::vector<detail::LayeredInterface>& layers,
-                                       const detail::BoundaryTriangulation& boundary) {
-  std::vector<LayerReport> out;
-  for (const auto& li : layers)
-    out.push_back({li.name, li.side, static_cast<int>(li.distances.size()), INT32_MAX, 0});
-  std::vector<double> first_sum(layers.size(), 0);
-  std::map<std::pair<int, int>, int> depth;  // (vertex, interface) -> layers in its stack
-  for (const detail::LayerStack& s : boundary.stacks) {
-    if (s.interface >= static_cast<int>(out.size())) continue;  // a thin film's
-    LayerReport& r = out[s.interface];
-    const int n = static_cast<int>(s.points.size());
-    depth[{s.vertex, s.interface}] = n;
-    r.achieved_min = std::min(r.achieved_min, n);
-    r.achieved_max = std::max(r.achieved_max, n);
-    ++r.stacks;
-    if (n == 0) continue;
-    const double d = vec::dot(vec::operator-(s.points[0], s.base), s.normal);
-    r.first_min_um = first_sum[s.interface] == 0 ? d : std::min(r.first_min_um, d);
-    r.first_max_um = std::max(r.first_max_um, d);
-    first_sum[s.interface] += d;
-  }
-  std::map<int, int> interface_of;
-  for (size_t i = 0; i < layers.size(); ++i)
-    for (int p : layers[i].polygons) interface_of.emplace(p, static_cast<int>(i));
-  for (size_t t = 0; t < boundary.triangles.size(); ++t) {
-    const auto it = interface_of.find(boundary.triangle_polygon[t]);
-    if (it == interface_of.end()) continue;
-    LayerReport& r = out[it->second];
-    ++r.triangles;
-    bool full = true;
-    for (int v : boundary.triangles[t]) {
-      const auto d = depth.find({v, it->second});
-      full &= d != depth.end() && d->second == r.requested;
-    }
-    r.triangles_stacked += full;
-  }
-  for (size_t i = 0; i < out.size(); ++i) {
-    if (out[i].stacks == 0) out[i].achieved_min = 0;
-    if (out[i].stacks > 0) out[i].first_mean_um = first_sum[i] / out[i].stacks;
-  }
   return out;
 }
 
@@ -338,8 +293,10 @@ Mesh build_boundary_first_mesh(const DeviceSpec& spec, const CellOptions& cell_o
     if (more.empty() || repeated) break;
     requested.insert(requested.end(), more.begin(), more.end());
   }
+  std::vector<LayerReport> reports = detail::layer_reports(layers, best->boundary);
+  detail::require_full_stacks(options.layers, reports);
   if (log) {
-    log->layers = layer_reports(layers, best->boundary);
+    log->layers = std::move(reports);
     log->repair_points = best->boundary.repair_points;
     log->repair_unresolved = best->boundary.repair_unresolved;
     log->quality = best->quality;

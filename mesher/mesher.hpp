@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // mesher/ — from a DeviceSpec to a labelled tetrahedral Mesh, and the checks
-// that prove a mesh fit for the box method (DESIGN.md, "The guarantees").
+// that prove a mesh fit for the box method (docs/design.md, "The guarantees").
 //
 // Units: coordinates in µm. Tetrahedra are positively oriented
 // (det[b-a, c-a, d-a] > 0).
@@ -93,7 +93,7 @@ struct RefinementBox {
   Vec3 max_size{0, 0, 0};
 };
 
-/// Layered mesh along one interface (DESIGN.md, "The mesher", step 4):
+/// Layered mesh along one interface (docs/design.md, "The mesher", step 4):
 /// each boundary-triangulation vertex of the interface gets points at these
 /// distances along the surface normal into one side, so every interface
 /// triangle stands on a stack of prisms.
@@ -103,13 +103,18 @@ struct LayerOptions {
   /// The side the layers grow into: one of `between`.
   std::string side;
   std::vector<double> distances;  ///< µm from the interface, increasing, > 0
+  /// Whether every interface triangle must stand on its full stack: a
+  /// stack given up or cut short anywhere makes the mesher throw MeshError
+  /// (naming the interface, how many triangles fell short and where)
+  /// instead of returning the mesh.
+  bool require_full_stacks = false;
 };
 
 /// Distances of `count` layers, the first `first` thick, each next one
 /// `ratio` times the one before.
 std::vector<double> geometric_layers(double first, double ratio, int count);
 
-/// The boundary-first mesher (DESIGN.md, "The mesher"): recursive cell
+/// The boundary-first mesher (docs/design.md, "The mesher"): recursive cell
 /// subdivision, boundary triangulation first, forbidden region, Delaunay.
 struct CellOptions {
   Vec3 max_size{0.1, 0.1, 0.1};                 ///< µm per axis, everywhere
@@ -143,8 +148,10 @@ struct MesherOptions {
   /// Meshes whose estimated (estimate_nodes) or actual node count exceeds
   /// this are refused; 0: sized to this machine's memory (default_max_nodes).
   double max_nodes = 0;
-  /// file: run on a mesh that fails the topology checks (MeshTopology)
-  /// instead of refusing it; a warning gives the counts.
+  /// Run on a mesh that is not fit for the box method instead of refusing
+  /// it: a file mesh that fails the topology checks (MeshTopology), a built
+  /// mesh (tensor or boundary-first) with any violation (MeshQuality). A
+  /// warning gives the counts. The mesher itself ignores it.
   bool allow_violations = false;
 };
 
@@ -228,11 +235,12 @@ MeshTopology check_topology(const Mesh& mesh);
 /// only when the four points are exactly coplanar.
 int exact_orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
-/// The six guarantees of DESIGN.md, the topology checks and shape
-/// statistics. A check that needs the PLC is std::nullopt ("n/a") for a
-/// foreign mesh. On a mesh with flat tetrahedra or non-manifold faces the
-/// six are computed on the other tetrahedra (those beyond the second at a
-/// non-manifold face left out), since they are undefined there.
+/// The six guarantees (docs/design.md, "The guarantees"), the topology
+/// checks and shape statistics. A check that needs the PLC is std::nullopt
+/// ("n/a") for a foreign mesh. On a mesh with flat tetrahedra or
+/// non-manifold faces the six are computed on the other tetrahedra (those
+/// beyond the second at a non-manifold face left out), since they are
+/// undefined there.
 struct MeshQuality {
   std::optional<long> missing_boundary_faces;
   long non_delaunay_faces = 0;
@@ -268,17 +276,77 @@ Plc build_plc(const DeviceSpec& device);
 /// Stage timings (s) of one boundary-first run, for the mesh report.
 using MeshTimings = std::map<std::string, double>;
 
+/// Why a layer stack stopped short of the layers requested: at its first
+/// point that did not fit.
+enum class StackCutCause {
+  /// The faces at the vertex leave the stack no direction: a layered face
+  /// continues in the plane of an unlayered face of the growth side, or
+  /// more than three planes meet there. The vertex has no stack.
+  no_direction,
+  /// The stack runs down a wall (a face of the growth side beside the
+  /// interface) and its point is not on the wall: the wall ends first.
+  leaves_wall,
+  /// The stack's point was placed on its wall but is not in the wall's
+  /// final triangulation.
+  dropped_from_wall,
+  /// The point lies outside the growth side's regions.
+  leaves_region,
+  /// The point lies in the diametral sphere of a triangle of a
+  /// neighbouring face without layers (an end face, a wall).
+  neighbour_sphere,
+  /// The point lies only in diametral spheres of another layered face's
+  /// triangles: where layered faces meet (a concave corner), the stacks
+  /// run into each other.
+  meets_layers,
+  /// Given up at the foot of a sliver (a thin wedge of a region between a
+  /// face and the face across it): the stack would run down the face
+  /// across, inside the tip's first row of points.
+  sliver_foot,
+  /// Given up: the stack runs down a wall that meets its layered face at an
+  /// acute angle inside it, so it leans over the face, into the diametral
+  /// spheres of the face's own triangles along the edge.
+  leans_over_face,
+};
+inline constexpr int kStackCutCauses = 8;
+
+/// The cause's name in the mesh report ("no_direction", ...) and its words
+/// for a person ("the faces there leave it no direction", ...).
+const char* cause_name(StackCutCause cause);
+const char* cause_words(StackCutCause cause);
+
+/// An interface triangle whose stack is short: the layers its shallowest
+/// vertex has, and what stopped that vertex's stack.
+struct ShortStack {
+  Vec3 at{};  ///< the triangle's centroid, µm
+  int layers = 0;
+  StackCutCause cause = StackCutCause::no_direction;
+};
+
 /// Per layered interface, what the mesher achieved.
 struct LayerReport {
   std::string interface;  ///< "a/b" as the deck named it
   std::string side;
   int requested = 0;
-  int achieved_min = 0, achieved_max = 0;  ///< layers in the shallowest and deepest stacks
-  long stacks = 0;                         ///< vertices with a stack
-  long triangles = 0;                      ///< interface triangles
-  long triangles_stacked = 0;              ///< those whose three vertices have every layer
+  /// Layers in the shallowest and deepest stacks over the interface's
+  /// vertices; a vertex without a stack (no_direction) counts as 0. The
+  /// shallowest is also the shallowest interface triangle's.
+  int achieved_min = 0, achieved_max = 0;
+  long stacks = 0;              ///< vertices with a stack
+  long triangles = 0;           ///< interface triangles
+  long triangles_stacked = 0;   ///< those whose three vertices have every layer
+  long triangles_cut = 0;       ///< with at least one layer but fewer than requested
+  long triangles_given_up = 0;  ///< with no layer (some vertex has none)
+  /// Per StackCutCause, the triangles short of a full stack whose
+  /// shallowest vertex it stopped.
+  std::array<long, kStackCutCauses> short_by_cause{};
+  /// The bounding box of the short triangles (µm); meaningless when none.
+  Box short_box{};
+  /// A few of the shallowest short triangles, far apart: the worst places.
+  std::vector<ShortStack> worst;
+  static constexpr size_t kMaxWorst = 5;
   /// The first layer's distance from the interface along its normal (µm).
   double first_min_um = 0, first_mean_um = 0, first_max_um = 0;
+  long triangles_short() const { return triangles_cut + triangles_given_up; }
 };
 
 /// What one boundary-first run did, for the mesh report.
@@ -293,7 +361,13 @@ struct BoundaryFirstLog {
   MeshFlags flags;
 };
 
-/// Meshes the device by the boundary-first method. Throws MeshError.
+/// The layer report in words for the terminal: one line with the counts,
+/// and where stacks fell short a second with their causes, the bounding box
+/// of the short triangles and the worst place. No trailing newline.
+std::string describe_layers(const LayerReport& report);
+
+/// Meshes the device by the boundary-first method. Throws MeshError, also
+/// for an interface with require_full_stacks whose stacks fell short.
 Mesh build_boundary_first_mesh(const DeviceSpec& device, const CellOptions& options,
                                BoundaryFirstLog* log = nullptr);
 
@@ -345,18 +419,41 @@ struct RegionStats {
   double volume_um3 = 0;
 };
 
-/// One flagged tetrahedron, located, for the report.
+/// One violation of the six guarantees, located: which check (its cause
+/// class), the object, where, the regions involved and, for a
+/// circumcentre outside its region, where the centre is and how far out.
 struct ViolationSite {
-  std::string check;  ///< the MeshQuality field it counts toward
-  long tetrahedron = 0;
+  std::string check;       ///< the MeshQuality field it counts toward
+  std::string object;      ///< "tetrahedron", "face", "edge", "node", "polygon" or "plc_edge"
+  long tetrahedron = -1;   ///< the tetrahedron (of a face); -1 for another object
+  std::vector<int> nodes;  ///< the face's, edge's or node's nodes
+  /// The region the object belongs to: the tetrahedron's (where its, or
+  /// its face's, circumcentre should be), the edge's or node's; for a
+  /// polygon or PLC edge, the first of its sides.
   std::string region;
-  Vec3 centroid{};  ///< µm
+  /// Further regions involved: across a non-Delaunay face, a polygon's
+  /// other side.
+  std::vector<std::string> other_regions;
+  Vec3 centroid{};  ///< of the object (a polygon's vertices, a PLC edge's midpoint), µm
+  /// Circumcentres outside their region: the centre, the region holding it
+  /// ("" outside the device) and its distance from the tetrahedron's
+  /// region (µm).
+  std::optional<Vec3> centre;
+  std::string centre_region;
+  double outside_um = 0;
+  /// non_delaunay_faces: how far (µm) the opposite vertex lies inside the
+  /// circumsphere; negative_couplings: the coupling (Voronoi face area over
+  /// edge length, µm); missing_boundary_faces: the share of a polygon's
+  /// area the mesh covers between its two regions (0 for a PLC edge).
+  double value = 0;
 };
 
 struct MeshReport {
-  /// At most this many sites are listed; the counts are in `quality`.
-  static constexpr size_t kMaxSites = 200;
+  /// At most this many sites are listed (every violation of any mesh that
+  /// is nearly right); the counts are in `quality`.
+  static constexpr size_t kMaxSites = 100000;
   std::vector<ViolationSite> violation_sites;
+  long violation_sites_omitted = 0;  ///< violations beyond kMaxSites
   long nodes = 0;
   long tetrahedra = 0;
   long boundary_triangles = 0;
@@ -369,8 +466,22 @@ struct MeshReport {
 
 /// Runs every check. `flags` (optional) receives per-tetrahedron results.
 MeshQuality verify_mesh(const Mesh& mesh, MeshFlags* flags = nullptr);
-/// With `flags`, the report lists where the flagged tetrahedra are.
+
+/// Every violation of the six guarantees that `quality` counts, located
+/// (the checks with a nonzero count run again, collecting their objects),
+/// in the order of the checks in MeshQuality. The topology checks' objects
+/// are in quality.topology.first_problems.
+std::vector<ViolationSite> locate_violations(const Mesh& mesh, const MeshQuality& quality);
+
+/// With `flags` (the verification's), the report lists every violation
+/// (locate_violations, at most kMaxSites).
 MeshReport make_mesh_report(const Mesh& mesh, const MeshQuality& quality,
                             const MeshFlags* flags = nullptr);
+
+/// The violations in words for the terminal: per check with a nonzero
+/// count, one line with the count and its worst (a centre farthest out) or
+/// first site. Empty for a mesh without violations.
+std::string describe_violations(const MeshQuality& quality,
+                                const std::vector<ViolationSite>& sites);
 
 }  // namespace tessera

@@ -7,28 +7,6 @@
 
 namespace tessera {
 
-namespace {
-
-void list_sites(const Mesh& mesh, const MeshFlags& flags, MeshReport& r) {
-  const std::pair<const char*, const std::vector<unsigned char>*> checks[] = {
-      {"non_delaunay_faces", &flags.non_delaunay},
-      {"circumcenters_outside_region", &flags.circumcenter_outside},
-      {"face_circumcenters_outside_region", &flags.face_circumcenter_outside},
-      {"negative_couplings", &flags.negative_coupling}};
-  for (const auto& [name, flagged] : checks)
-    for (size_t t = 0; t < flagged->size() && r.violation_sites.size() < MeshReport::kMaxSites;
-         ++t) {
-      if (!(*flagged)[t]) continue;
-      Vec3 c{0, 0, 0};
-      for (int v : mesh.tets[t])
-        for (int a = 0; a < 3; ++a) c[a] += 0.25 * mesh.points[v][a];
-      r.violation_sites.push_back(
-          {name, static_cast<long>(t), mesh.regions[mesh.tet_region[t]].name, c});
-    }
-}
-
-}  // namespace
-
 MeshReport make_mesh_report(const Mesh& mesh, const MeshQuality& quality, const MeshFlags* flags) {
   MeshReport r;
   r.nodes = static_cast<long>(mesh.points.size());
@@ -51,7 +29,14 @@ MeshReport make_mesh_report(const Mesh& mesh, const MeshQuality& quality, const 
     s.nodes = std::count(used.begin(), used.end(), 1);
     r.regions.push_back(s);
   }
-  if (flags) list_sites(mesh, *flags, r);
+  if (flags) {
+    r.violation_sites = locate_violations(mesh, quality);
+    if (r.violation_sites.size() > MeshReport::kMaxSites) {
+      r.violation_sites_omitted =
+          static_cast<long>(r.violation_sites.size() - MeshReport::kMaxSites);
+      r.violation_sites.resize(MeshReport::kMaxSites);
+    }
+  }
   return r;
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// verify_mesh: the six guarantees of DESIGN.md and the topology checks
-// (verify_topology.cpp), computed for any mesh.
+// verify_mesh: the six guarantees (docs/design.md, "The guarantees") and
+// the topology checks (verify_topology.cpp), computed for any mesh.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -63,7 +63,13 @@ RegionCouplings region_couplings(const Mesh& mesh) {
   return c;
 }
 
-long count_non_delaunay(const Mesh& mesh, const FaceTable& faces, MeshFlags* flags) {
+std::string region_label(const Mesh& mesh, int region) {
+  if (region < 0) return "outside";
+  const std::string& name = mesh.regions[region].name;
+  return name.empty() ? std::to_string(region) : name;
+}
+
+long count_non_delaunay(const Mesh& mesh, const FaceTable& faces, MeshFlags* flags, Sites* sites) {
   long count = 0;
   for (size_t f = 0; f < faces.faces.size(); ++f) {
     const int t1 = faces.tets[f][0], t2 = faces.tets[f][1];
@@ -80,6 +86,19 @@ long count_non_delaunay(const Mesh& mesh, const FaceTable& faces, MeshFlags* fla
         exact_inside_margin(p[0], p[1], p[2], p[3], e) > kMargin) {
       ++count;
       if (flags) flags->non_delaunay[t1] = flags->non_delaunay[t2] = 1;
+      if (sites) {
+        const Tri& tri = faces.faces[f];
+        ViolationSite v;
+        v.check = "non_delaunay_faces";
+        v.object = "face";
+        v.tetrahedron = t1;
+        v.nodes = {tri[0], tri[1], tri[2]};
+        v.region = region_label(mesh, mesh.tet_region[t1]);
+        v.other_regions = {region_label(mesh, mesh.tet_region[t2])};
+        v.centroid = (1.0 / 3) * (mesh.points[tri[0]] + mesh.points[tri[1]] + mesh.points[tri[2]]);
+        v.value = std::sqrt(r2) - norm(e - c);
+        sites->push_back(std::move(v));
+      }
     }
   }
   return count;
@@ -99,9 +118,10 @@ bool in_own_region(const Mesh& mesh, const PointLocator& locator, int t, const V
 
 namespace {
 
-/// Calls found(t, from, centre) for each circumcentre of tetrahedron t (its
-/// own when `own`, its faces' when `faces`) that lies outside t's region;
-/// `from` is the tetrahedron's or the face's centroid.
+/// Calls found(t, face, from, centre) for each circumcentre of tetrahedron
+/// t (its own when `own`, face -1; its faces' when `faces`, face the local
+/// face, kTetFaces) that lies outside t's region; `from` is the
+/// tetrahedron's or the face's centroid.
 template <class Found>
 void walk_centres_outside(const Mesh& mesh, bool own, bool faces, Found found) {
   const PointLocator locator(mesh);
@@ -110,46 +130,68 @@ void walk_centres_outside(const Mesh& mesh, bool own, bool faces, Found found) {
     const int tet = static_cast<int>(t);
     if (own) {
       const Vec3 c = circumcenter(p[0], p[1], p[2], p[3]);
-      if (!in_own_region(mesh, locator, tet, c)) found(tet, 0.25 * (p[0] + p[1] + p[2] + p[3]), c);
+      if (!in_own_region(mesh, locator, tet, c))
+        found(tet, -1, 0.25 * (p[0] + p[1] + p[2] + p[3]), c);
     }
     if (!faces) continue;
-    for (const auto& f : kTetFaces) {
+    for (int k = 0; k < 4; ++k) {
+      const auto& f = kTetFaces[k];
       const Vec3 c = circumcenter(p[f[0]], p[f[1]], p[f[2]]);
       if (!in_own_region(mesh, locator, tet, c))
-        found(tet, (1.0 / 3) * (p[f[0]] + p[f[1]] + p[f[2]]), c);
+        found(tet, k, (1.0 / 3) * (p[f[0]] + p[f[1]] + p[f[2]]), c);
     }
   }
 }
 
 }  // namespace
 
-long count_circumcenters_outside(const Mesh& mesh, MeshFlags* flags) {
+/// A circumcentre outside its tetrahedron's region, as a site.
+ViolationSite centre_site(const Mesh& mesh, int t, int face, const Vec3& from, const Vec3& centre) {
+  ViolationSite v;
+  v.check = face < 0 ? "circumcenters_outside_region" : "face_circumcenters_outside_region";
+  v.object = face < 0 ? "tetrahedron" : "face";
+  v.tetrahedron = t;
+  const Tet& k = mesh.tets[t];
+  if (face < 0)
+    v.nodes = {k[0], k[1], k[2], k[3]};
+  else
+    for (int l : kTetFaces[face]) v.nodes.push_back(k[l]);
+  v.region = region_label(mesh, mesh.tet_region[t]);
+  v.centroid = from;
+  v.centre = centre;
+  return v;
+}
+
+long count_circumcenters_outside(const Mesh& mesh, MeshFlags* flags, Sites* sites) {
   long count = 0;
-  walk_centres_outside(mesh, true, false, [&](int t, const Vec3&, const Vec3&) {
+  walk_centres_outside(mesh, true, false, [&](int t, int face, const Vec3& from, const Vec3& c) {
     ++count;
     if (flags) flags->circumcenter_outside[t] = 1;
+    if (sites) sites->push_back(centre_site(mesh, t, face, from, c));
   });
   return count;
 }
 
-long count_face_circumcenters_outside(const Mesh& mesh, MeshFlags* flags) {
+long count_face_circumcenters_outside(const Mesh& mesh, MeshFlags* flags, Sites* sites) {
   long count = 0;
-  walk_centres_outside(mesh, false, true, [&](int t, const Vec3&, const Vec3&) {
+  walk_centres_outside(mesh, false, true, [&](int t, int face, const Vec3& from, const Vec3& c) {
     ++count;
     if (flags) flags->face_circumcenter_outside[t] = 1;
+    if (sites) sites->push_back(centre_site(mesh, t, face, from, c));
   });
   return count;
 }
 
 std::vector<CentreOutside> centres_outside(const Mesh& mesh) {
   std::vector<CentreOutside> out;
-  walk_centres_outside(mesh, true, true, [&](int t, const Vec3& from, const Vec3& centre) {
+  walk_centres_outside(mesh, true, true, [&](int t, int, const Vec3& from, const Vec3& centre) {
     out.push_back({t, from, centre});
   });
   return out;
 }
 
-long count_negative_couplings(const Mesh& mesh, const RegionCouplings& c, MeshFlags* flags) {
+long count_negative_couplings(const Mesh& mesh, const RegionCouplings& c, MeshFlags* flags,
+                              Sites* sites) {
   long count = 0;
   std::vector<std::vector<char>> negative(c.area.size());
   for (size_t r = 0; r < c.area.size(); ++r) {
@@ -158,6 +200,16 @@ long count_negative_couplings(const Mesh& mesh, const RegionCouplings& c, MeshFl
       if (c.negative(r, e)) {
         negative[r][e] = 1;
         ++count;
+        if (!sites) continue;
+        const auto [a, b] = c.edges.edges[e];
+        ViolationSite v;
+        v.check = "negative_couplings";
+        v.object = "edge";
+        v.nodes = {a, b};
+        v.region = region_label(mesh, static_cast<int>(r));
+        v.centroid = midpoint(mesh.points[a], mesh.points[b]);
+        v.value = c.area[r][e] / c.edge_length[e];
+        sites->push_back(std::move(v));
       }
   }
   if (flags)

@@ -36,7 +36,8 @@ int region_of(const Mesh& mesh, int tet) {
 /// Polygons whose area is not covered exactly by mesh faces that separate
 /// the polygon's two regions.
 long count_uncovered_polygons(const Mesh& mesh, const Plc& plc, const FaceTable& faces,
-                              const std::vector<std::vector<int>>& member, double tol) {
+                              const std::vector<std::vector<int>>& member, double tol,
+                              Sites* sites) {
   std::vector<double> covered(plc.polygons.size(), 0.0);
   std::vector<char> wrong_sides(plc.polygons.size(), 0);
   std::vector<PolygonGeometry> geometry;
@@ -60,13 +61,30 @@ long count_uncovered_polygons(const Mesh& mesh, const Plc& plc, const FaceTable&
   }
   long count = 0;
   for (size_t p = 0; p < plc.polygons.size(); ++p)
-    if (wrong_sides[p] || std::abs(covered[p] - geometry[p].area) > 1e-8 * geometry[p].area)
+    if (wrong_sides[p] || std::abs(covered[p] - geometry[p].area) > 1e-8 * geometry[p].area) {
       ++count;
+      if (!sites) continue;
+      const PlcPolygon& poly = plc.polygons[p];
+      ViolationSite v;
+      v.check = "missing_boundary_faces";
+      v.object = "polygon";
+      v.tetrahedron = -1;
+      v.region = region_label(mesh, poly.regions[0]);
+      v.other_regions = {region_label(mesh, poly.regions[1])};
+      Vec3 c{0, 0, 0};
+      for (const Vec3& x : poly.vertices)
+        for (int a = 0; a < 3; ++a) c[a] += x[a] / static_cast<double>(poly.vertices.size());
+      v.centroid = c;
+      // Faces with the wrong regions on their sides do not count as covering.
+      v.value = wrong_sides[p] ? 0 : covered[p] / geometry[p].area;
+      sites->push_back(std::move(v));
+    }
   return count;
 }
 
 /// PLC edges (deduplicated) that are not chains of mesh edges.
-long count_broken_plc_edges(const Mesh& mesh, const Plc& plc, const EdgeTable& edges, double tol) {
+long count_broken_plc_edges(const Mesh& mesh, const Plc& plc, const EdgeTable& edges, double tol,
+                            Sites* sites) {
   std::map<std::pair<Vec3, Vec3>, char> segments;
   auto add_ring = [&segments](const std::vector<Vec3>& ring) {
     for (size_t i = 0; i < ring.size(); ++i) {
@@ -94,7 +112,15 @@ long count_broken_plc_edges(const Mesh& mesh, const Plc& plc, const EdgeTable& e
                                    std::max(along[k].second, along[k + 1].second)};
       ok = std::binary_search(edges.edges.begin(), edges.edges.end(), key);
     }
-    if (!ok) ++count;
+    if (!ok) {
+      ++count;
+      if (!sites) continue;
+      ViolationSite v;
+      v.check = "missing_boundary_faces";
+      v.object = "plc_edge";
+      for (int a = 0; a < 3; ++a) v.centroid[a] = 0.5 * (segment.first[a] + segment.second[a]);
+      sites->push_back(std::move(v));
+    }
   }
   return count;
 }
@@ -102,14 +128,15 @@ long count_broken_plc_edges(const Mesh& mesh, const Plc& plc, const EdgeTable& e
 }  // namespace
 
 long count_missing_boundary_faces(const Mesh& mesh, const Plc& plc, const FaceTable& faces,
-                                  const EdgeTable& edges) {
+                                  const EdgeTable& edges, Sites* sites) {
   const double tol = length_tolerance(mesh);
   const auto member = polygon_membership(mesh, plc, tol);
-  return count_uncovered_polygons(mesh, plc, faces, member, tol) +
-         count_broken_plc_edges(mesh, plc, edges, tol);
+  return count_uncovered_polygons(mesh, plc, faces, member, tol, sites) +
+         count_broken_plc_edges(mesh, plc, edges, tol, sites);
 }
 
-long count_isolated_boundary_nodes(const Mesh& mesh, const Plc& plc, const RegionCouplings& c) {
+long count_isolated_boundary_nodes(const Mesh& mesh, const Plc& plc, const RegionCouplings& c,
+                                   Sites* sites) {
   const double tol = length_tolerance(mesh);
   const auto member = polygon_membership(mesh, plc, tol);
   std::vector<char> isolated(mesh.points.size(), 0);
@@ -138,7 +165,18 @@ long count_isolated_boundary_nodes(const Mesh& mesh, const Plc& plc, const Regio
       if (!std::includes(pa.begin(), pa.end(), pb.begin(), pb.end())) connected[b] = 1;
     }
     for (size_t v = 0; v < mesh.points.size(); ++v)
-      if (in_region[v] && !connected[v] && !in_r(static_cast<int>(v)).empty()) isolated[v] = 1;
+      if (in_region[v] && !connected[v] && !in_r(static_cast<int>(v)).empty()) {
+        if (sites && !isolated[v]) {
+          ViolationSite site;
+          site.check = "isolated_boundary_nodes";
+          site.object = "node";
+          site.nodes = {static_cast<int>(v)};
+          site.region = region_label(mesh, static_cast<int>(r));
+          site.centroid = mesh.points[v];
+          sites->push_back(std::move(site));
+        }
+        isolated[v] = 1;
+      }
   }
   return std::count(isolated.begin(), isolated.end(), 1);
 }

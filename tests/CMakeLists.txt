@@ -36,3 +36,6 @@ tessera_test_folder(solver tessera_solver PkgConfig::PETSC MPI::MPI_CXX)
 tessera_test_folder(io tessera_io nlohmann_json::nlohmann_json PkgConfig::HDF5 MPI::MPI_CXX ${VTK_LIBRARIES})
 tessera_test_folder(app tessera_io nlohmann_json::nlohmann_json PkgConfig::HDF5 MPI::MPI_CXX ${VTK_LIBRARIES})
 tessera_test_folder(decks tessera_io nlohmann_json::nlohmann_json)
+
+# Comments cite the design inside the repository, by headings it has.
+add_test(NAME DesignReferences COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-design-refs)

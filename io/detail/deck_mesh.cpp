@@ -92,12 +92,11 @@ MesherOptions read_mesh(TableReader& root) {
       if (const toml::table* table = mesh.subtable(kAxisKeys[axis]))
         options.cells.grid[axis] = read_axis(mesh, kAxisKeys[axis], table);
   }
-  if (options.type == MeshType::file) {
-    read_mesh_file_options(mesh, options);
-    // Only a mesh from a file can be topologically broken; a built one never is.
-    if (const std::optional<bool> allow = mesh.boolean("allow_violations"))
-      options.allow_violations = *allow;
-  }
+  if (options.type == MeshType::file) read_mesh_file_options(mesh, options);
+  // A file mesh that fails the topology checks, a built one that is not
+  // well fitted: used anyway (with a warning) instead of refused.
+  if (const std::optional<bool> allow = mesh.boolean("allow_violations"))
+    options.allow_violations = *allow;
   // A deliberate limit: the estimate of a deck past it is refused up front.
   mesh.number_into("max_nodes", options.max_nodes, Bound::positive);
   mesh.report_key_problems();

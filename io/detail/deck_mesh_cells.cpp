@@ -127,9 +127,10 @@ std::vector<LayerOptions> read_layers(TableReader& mesh) {
     const auto between = read_between(reader);
     const std::optional<std::string> side = reader.string("side");
     const auto distances = read_layer_distances(reader);
+    const std::optional<bool> full = reader.boolean("require_full_stacks");
     reader.report_key_problems();
     if (!between || !distances) continue;
-    LayerOptions o{*between, side.value_or((*between)[0]), *distances};
+    LayerOptions o{*between, side.value_or((*between)[0]), *distances, full.value_or(false)};
     if (o.side != o.between[0] && o.side != o.between[1]) {
       reader.problems().add(*reader.find("side"),
                             reader.describe("side") + ": '" + o.side + "' is not one of 'between'");

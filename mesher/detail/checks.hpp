@@ -30,9 +30,15 @@ struct RegionCouplings {
 
 RegionCouplings region_couplings(const Mesh& mesh);
 
-long count_non_delaunay(const Mesh& mesh, const FaceTable& faces, MeshFlags* flags);
-long count_circumcenters_outside(const Mesh& mesh, MeshFlags* flags);
-long count_face_circumcenters_outside(const Mesh& mesh, MeshFlags* flags);
+// Each count_* also appends its violations, located, to `sites` when given
+// (ViolationSite; a centre's region and distance are left to
+// locate_violations).
+using Sites = std::vector<ViolationSite>;
+
+long count_non_delaunay(const Mesh& mesh, const FaceTable& faces, MeshFlags* flags,
+                        Sites* sites = nullptr);
+long count_circumcenters_outside(const Mesh& mesh, MeshFlags* flags, Sites* sites = nullptr);
+long count_face_circumcenters_outside(const Mesh& mesh, MeshFlags* flags, Sites* sites = nullptr);
 /// A tetrahedron's circumcentre, or one of its faces', outside the
 /// tetrahedron's region: from the tetrahedron's or face's centroid to it.
 struct CentreOutside {
@@ -42,12 +48,17 @@ struct CentreOutside {
 };
 std::vector<CentreOutside> centres_outside(const Mesh& mesh);
 
-long count_negative_couplings(const Mesh& mesh, const RegionCouplings& c, MeshFlags* flags);
+long count_negative_couplings(const Mesh& mesh, const RegionCouplings& c, MeshFlags* flags,
+                              Sites* sites = nullptr);
 void shape_statistics(const Mesh& mesh, MeshQuality& q, MeshFlags* flags);
 
 long count_missing_boundary_faces(const Mesh& mesh, const Plc& plc, const FaceTable& faces,
-                                  const EdgeTable& edges);
-long count_isolated_boundary_nodes(const Mesh& mesh, const Plc& plc, const RegionCouplings& c);
+                                  const EdgeTable& edges, Sites* sites = nullptr);
+long count_isolated_boundary_nodes(const Mesh& mesh, const Plc& plc, const RegionCouplings& c,
+                                   Sites* sites = nullptr);
+
+/// A region's name for a site: "outside" for -1, its index where unnamed.
+std::string region_label(const Mesh& mesh, int region);
 
 /// Absolute length tolerance for geometric predicates: 1e-9 of the extent.
 double length_tolerance(const Mesh& mesh);

@@ -185,7 +185,10 @@ void Triangulator::give_up_at_sliver_feet(std::vector<LayerStack>& stacks,
   for (const SliverEnd& end : slivers_)
     for (int c : edges_[end.foot].chain) feet.insert(points[c]);
   for (LayerStack& s : stacks)
-    if (feet.count(s.base)) s.points.clear();
+    if (feet.count(s.base)) {
+      s.points.clear();
+      s.cut = StackCutCause::sliver_foot;
+    }
 }
 
 void Triangulator::finish_stacks() {
@@ -198,18 +201,37 @@ void Triangulator::finish_stacks() {
   give_up_leaning_stacks(stacks);
   const std::set<Vec3> on_boundary(result_.points.begin(), result_.points.end());
   const ForbiddenRegion spheres(result_.points, result_.triangles);
+  const std::vector<char> layered = layered_polygons(all_layers_);
+  // What stopped a stack at p: a sphere held only by layered faces'
+  // triangles is another face's stacks (where layered faces meet); any
+  // other is a neighbouring unlayered face's.
+  const auto cut_by_sphere = [&](const Vec3& p) {
+    const std::vector<int> held = spheres.triangles_encroached(p);
+    return !held.empty() && std::all_of(held.begin(), held.end(),
+                                        [&](int t) { return layered[result_.triangle_polygon[t]]; })
+               ? StackCutCause::meets_layers
+               : StackCutCause::neighbour_sphere;
+  };
   std::set<Vec3> inside;
   for (LayerStack& s : stacks) {
     const bool free = runs_inside(s);
     size_t fit = 0;
     for (; fit < s.points.size(); ++fit) {
       Vec3& p = s.points[fit];
-      if (const auto it = placed_.find(p); it != placed_.end()) p = it->second;
+      const auto placed = placed_.find(p);
+      if (placed != placed_.end()) p = placed->second;
       if (on_boundary.count(p)) {
         ++result_.layer_points_on_boundary;
         continue;
       }
-      if (!free || !all_layers_[s.interface].in_growth_side(p) || spheres.contains(p)) break;
+      if (!free)
+        s.cut =
+            placed != placed_.end() ? StackCutCause::dropped_from_wall : StackCutCause::leaves_wall;
+      else if (!all_layers_[s.interface].in_growth_side(p))
+        s.cut = StackCutCause::leaves_region;
+      else if (spheres.contains(p))
+        s.cut = cut_by_sphere(p);
+      if (s.cut) break;
       inside.insert(p);
     }
     s.points.resize(fit);
@@ -272,6 +294,7 @@ void Triangulator::give_up_leaning_stacks(std::vector<LayerStack>& stacks) const
     for (int p : layers_[s.interface].polygons)
       if (lies_on(p, s.base) && lies_on(p, over)) {
         s.points.clear();
+        s.cut = StackCutCause::leans_over_face;
         break;
       }
   }

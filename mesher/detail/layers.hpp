@@ -22,6 +22,7 @@
 // the prisms' spheres and of the last layer's diametral spheres (the
 // forbidden region moves to the last layer).
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,9 @@ struct LayerStack {
   Vec3 normal{};                 ///< a layered face's unit normal into the growth side
   std::vector<int> constraints;  ///< polygons the stack runs in; empty: inside the region
   std::vector<Vec3> points;      ///< layer 1, 2, ...; exactly on the constraint planes
+  /// Why it has fewer points than layers, where it was cut or given up
+  /// (finish_stacks); never no_direction, which is a vertex without a stack.
+  std::optional<StackCutCause> cut;
 };
 
 /// The polygons each boundary point lies on (from the triangles).

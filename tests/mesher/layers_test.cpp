@@ -45,10 +45,28 @@ void expect_layer_distances(const Mesh& mesh, const std::vector<std::pair<int, d
   EXPECT_GT(layered, 0) << what;
 }
 
+/// Prints what the stacks achieved (the terminal's lines) and checks that
+/// the report adds up: every interface triangle full, cut short or given
+/// up, each short one with a cause, the worst places in the short ones' box.
 void print_stacks(const LayerReport& r, const std::string& what) {
-  std::printf("%s: %ld/%ld interface triangles with every layer, stacks %d..%d of %d\n",
-              what.c_str(), r.triangles_stacked, r.triangles, r.achieved_min, r.achieved_max,
-              r.requested);
+  std::printf("%s: %s\n", what.c_str(), describe_layers(r).c_str());
+  EXPECT_EQ(r.triangles_stacked + r.triangles_cut + r.triangles_given_up, r.triangles) << what;
+  long by_cause = 0;
+  for (long n : r.short_by_cause) by_cause += n;
+  EXPECT_EQ(by_cause, r.triangles_short()) << what;
+  EXPECT_EQ(r.worst.empty(), r.triangles_short() == 0) << what;
+  EXPECT_LE(r.worst.size(), LayerReport::kMaxWorst) << what;
+  for (const ShortStack& w : r.worst) {
+    EXPECT_LT(w.layers, r.requested) << what;
+    EXPECT_GE(w.layers, r.achieved_min) << what;
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_GE(w.at[a], r.short_box.lo[a] - 1e-12) << what;
+      EXPECT_LE(w.at[a], r.short_box.hi[a] + 1e-12) << what;
+    }
+  }
+  if (!r.worst.empty()) {
+    EXPECT_EQ(r.worst.front().layers, r.achieved_min) << what;
+  }
 }
 
 /// Meshes `d` with layers 1, 2.5 and 4.75 nm into Si along every Si/SiO2
@@ -93,6 +111,54 @@ TEST(Layers, ConcaveStepUnderOxideIsWellFitted) {
                           {{0, 0}, {0.4, 0}, {0.4, 0.2}, {0.2, 0.2}, {0.2, 0.3}, {0, 0.3}}, 0, 0.3,
                           /*priority=*/1)});
   expect_layered_by_material(d, {{2, 0.3}, {0, 0.2}, {2, 0.2}}, "step");
+}
+
+// A recessed mesa whose gate oxide wraps its sidewalls, which end where the
+// field oxide begins in the same plane: the stacks along that foot have no
+// direction, and the mesher gives them up rather than break the mesh. The
+// report says so, and require_full_stacks makes it an error that names the
+// interface and the count.
+TEST(Layers, StacksGivenUpAreReportedAndCanBeRequired) {
+  const DeviceSpec d = test::device_of(
+      {test::prism_region("silicon", "Si", 0,
+                          {{0, 0},
+                           {0.7, 0},
+                           {0.7, 0.4},
+                           {0.55, 0.4},
+                           {0.55, 0.6},
+                           {0.15, 0.6},
+                           {0.15, 0.4},
+                           {0, 0.4}},
+                          0, 0.3, /*priority=*/1),
+       test::prism_region("field_left", "SiO2", 0, {{0, 0.4}, {0.15, 0.4}, {0.15, 0.58}, {0, 0.58}},
+                          0, 0.3),
+       test::prism_region("field_right", "SiO2", 0,
+                          {{0.55, 0.4}, {0.7, 0.4}, {0.7, 0.58}, {0.55, 0.58}}, 0, 0.3),
+       test::box_region("gate_oxide", "SiO2", 0, {0.148, 0.552}, {0.58, 0.602}, {0, 0.3})});
+  CellOptions o = layered(geometric_layers(0.0008, 1.5, 4));
+  o.max_size = {0.1, 0.1, 0.1};
+  o.layers[0].between = {"silicon", "gate_oxide"};
+  BoundaryFirstLog log;
+  const Mesh mesh = build_boundary_first_mesh(d, o, &log);
+  test::expect_all_six_zero(mesh, "wrapped mesa");
+  ASSERT_EQ(log.layers.size(), 1u);
+  const LayerReport& r = log.layers[0];
+  print_stacks(r, "wrapped mesa");
+  EXPECT_GT(r.triangles_given_up, 0);
+  EXPECT_GT(r.short_by_cause[static_cast<int>(StackCutCause::no_direction)], 0);
+  EXPECT_EQ(r.achieved_min, 0);
+  o.layers[0].require_full_stacks = true;
+  try {
+    build_boundary_first_mesh(d, o);
+    ADD_FAILURE() << "require_full_stacks: no error";
+  } catch (const MeshError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("mesh.layer 'silicon/gate_oxide'"), std::string::npos) << m;
+    EXPECT_NE(m.find(std::to_string(r.triangles_short()) + " of " + std::to_string(r.triangles) +
+                     " interface triangles fell short"),
+              std::string::npos)
+        << m;
+  }
 }
 
 TEST(Layers, UnknownSideOrInterfaceIsAnError) {
