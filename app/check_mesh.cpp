@@ -20,7 +20,7 @@ int check_command(const CommonArgs& args, int argc, char** argv) {
   const DeviceModel model(deck.device, box, deck.physics);
   for (const SweepSpec& sweep : deck.sweeps) check_sweep(model, sweep);
   PetscSession petsc(&argc, &argv, deck.solver.petsc_options);
-  check_linear_solver_options();
+  check_linear_solver_options(deck.solver.newton);
   std::printf("%s: ok (%zu regions, %zu contacts, %zu sweeps; mesh of %ld nodes, %ld violations)\n",
               args.deck.c_str(), deck.device.regions.size(), deck.device.contacts.size(),
               deck.sweeps.size(), meshed.report.nodes, meshed.report.quality.violations());

@@ -114,7 +114,7 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
 
   PetscSession petsc(&argc, &argv, deck.solver.petsc_options);
   handle_stop_signals();  // again: PetscInitialize installs handlers of its own (SIGHUP, ...)
-  check_linear_solver_options();
+  check_linear_solver_options(deck.solver.newton);
   std::vector<double> equilibrium;
   std::vector<SweepSummary> summaries;
   auto write_report = [&] {

@@ -19,6 +19,9 @@ namespace {
 struct Csr {
   std::vector<PetscInt> row_start, cols;
   std::vector<PetscScalar> values, rhs;
+  /// Unknown j of the system is col_scale[j] times unknown j of this
+  /// matrix; empty when the columns are not scaled.
+  std::vector<PetscScalar> col_scale;
 };
 
 /// How an Assembly's triplets map onto its CSR matrix: found once by a
@@ -60,7 +63,20 @@ struct CsrPlan {
   }
 };
 
-Csr compress(const Assembly& a, int n, CsrPlan& plan) {
+/// Scales each column by its largest entry: the densities' columns of a
+/// drift-diffusion Jacobian span hundreds of orders of magnitude (a density
+/// of 1e-200 cm^-3 beside one of 1e20), which an incomplete factorization,
+/// unlike a pivoting LU, does not survive.
+void scale_columns(Csr& m) {
+  std::vector<PetscScalar> largest(m.rhs.size(), 0.0);
+  for (size_t k = 0; k < m.values.size(); ++k)
+    largest[m.cols[k]] = std::max(largest[m.cols[k]], std::abs(m.values[k]));
+  m.col_scale.resize(largest.size());
+  for (size_t j = 0; j < largest.size(); ++j) m.col_scale[j] = largest[j] > 0 ? 1 / largest[j] : 1;
+  for (size_t k = 0; k < m.values.size(); ++k) m.values[k] *= m.col_scale[m.cols[k]];
+}
+
+Csr compress(const Assembly& a, int n, CsrPlan& plan, bool columns_scaled) {
   if (!plan.fits(a)) plan.build(a, n);
   Csr m;
   m.row_start = plan.row_start;
@@ -81,6 +97,7 @@ Csr compress(const Assembly& a, int n, CsrPlan& plan) {
     for (PetscInt k = m.row_start[r]; k < m.row_start[r + 1]; ++k) m.values[k] *= scale;
     m.rhs[r] = -a.residual[r] * scale;
   }
+  if (columns_scaled) scale_columns(m);
   return m;
 }
 
@@ -96,15 +113,20 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 struct LinearSolver::Impl {
   int n = 0;
-  bool reuse = false;
-  int max_krylov = 20;
+  NewtonOptions options;
   bool factored = false;  ///< the PC holds the LU of an earlier matrix
   CsrPlan plan;
   LinearStats stats;
   Mat A = nullptr;
   KSP ksp = nullptr;
+  /// The iterative path's LU for a solve GMRES did not finish; made on the
+  /// first one.
+  KSP fallback = nullptr;
   Vec b = nullptr, x = nullptr;
   std::vector<PetscInt> pattern_rows, pattern_cols;
+
+  bool iterative() const { return options.linear == LinearMethod::iterative; }
+  bool reuse() const { return !iterative() && options.reuse_factorization; }
 
   void create_matrix(const Csr& m) {
     if (A) MatDestroy(&A);
@@ -127,12 +149,13 @@ struct LinearSolver::Impl {
   /// Iterative refinement with the same factors: drift-diffusion Jacobians
   /// are so ill-conditioned that one LU solve can leave errors the Newton
   /// update test does not see, though they unbalance the terminal currents.
-  bool refine() {
+  bool refine(KSP with) {
     Vec r = nullptr, d = nullptr;
     if (VecDuplicate(b, &r) || VecDuplicate(b, &d)) return false;
     bool ok = true;
     for (int step = 0; step < kRefinementSteps && ok; ++step) {
-      ok = !MatMult(A, x, r) && !VecAYPX(r, -1.0, b) && !KSPSolve(ksp, r, d) && !VecAXPY(x, 1.0, d);
+      ok =
+          !MatMult(A, x, r) && !VecAYPX(r, -1.0, b) && !KSPSolve(with, r, d) && !VecAXPY(x, 1.0, d);
     }
     VecDestroy(&r);
     VecDestroy(&d);
@@ -140,57 +163,122 @@ struct LinearSolver::Impl {
   }
   static constexpr int kRefinementSteps = 2;
 
-  /// One solve of A x = b; `refactor`: a new LU of A first, else the
-  /// last one preconditions GMRES. Times the factorization apart.
-  bool solve_with(bool refactor) {
+  /// Sets up `with`'s preconditioner for A (an LU or ILU), timed apart.
+  bool set_up_preconditioner(KSP with) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (KSPSetUp(with)) return false;
+    PC pc;
+    check(KSPGetPC(with, &pc), "KSPGetPC");
+    if (PCSetUp(pc)) return false;
+    stats.seconds_factorization += seconds_since(t0);
+    return true;
+  }
+
+  /// One solve of A x = b on the direct path; `refactor`: a new LU of A
+  /// first, else the last one preconditions GMRES.
+  bool solve_direct(bool refactor) {
     check(KSPSetOperators(ksp, A, A), "KSPSetOperators");
     check(KSPSetReusePreconditioner(ksp, refactor ? PETSC_FALSE : PETSC_TRUE),
           "KSPSetReusePreconditioner");
-    auto t0 = std::chrono::steady_clock::now();
     if (refactor) {
-      if (KSPSetUp(ksp)) return false;
-      PC pc;
-      check(KSPGetPC(ksp, &pc), "KSPGetPC");
-      if (PCSetUp(pc)) return false;  // the factorization, timed on its own
+      if (!set_up_preconditioner(ksp)) return false;
       ++stats.factorizations;
       factored = true;
-      stats.seconds_factorization += seconds_since(t0);
-      t0 = std::chrono::steady_clock::now();
     }
-    const bool ok = krylov_solve();
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = krylov_solve(ksp, /*refined=*/!reuse());
     stats.seconds_solve += seconds_since(t0);
     return ok;
   }
 
-  bool krylov_solve() {
-    if (KSPSolve(ksp, b, x)) return false;
+  /// One solve on the iterative path: GMRES with an ILU of A, and if it
+  /// does not converge, an LU of A.
+  bool solve_iterative() {
+    check(KSPSetOperators(ksp, A, A), "KSPSetOperators");
+    if (set_up_preconditioner(ksp)) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const bool ok = krylov_solve(ksp, /*refined=*/false);
+      stats.seconds_solve += seconds_since(t0);
+      if (ok) return true;
+    }
+    ++stats.direct_fallbacks;
+    if (!fallback) fallback = create_direct_ksp("direct_");
+    check(KSPSetOperators(fallback, A, A), "KSPSetOperators");
+    if (!set_up_preconditioner(fallback)) return false;
+    ++stats.factorizations;
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = krylov_solve(fallback, /*refined=*/true);
+    stats.seconds_solve += seconds_since(t0);
+    return ok;
+  }
+
+  bool krylov_solve(KSP with, bool refined) {
+    if (KSPSolve(with, b, x)) return false;
     KSPConvergedReason reason;
-    KSPGetConvergedReason(ksp, &reason);
+    KSPGetConvergedReason(with, &reason);
     if (reason < 0) return false;
-    if (!reuse) return refine();
+    if (refined) return refine(with);
     PetscInt its = 0;
-    KSPGetIterationNumber(ksp, &its);
+    KSPGetIterationNumber(with, &its);
     stats.krylov_iterations += its;
     return true;
   }
 
-  void create_ksp() {
-    check(KSPCreate(PETSC_COMM_SELF, &ksp), "KSPCreate");
-    check(KSPSetType(ksp, reuse ? KSPGMRES : KSPPREONLY), "KSPSetType");
-    if (reuse) {
-      // Right preconditioning: GMRES minimizes the true residual, which an
-      // old factorization alone would leave as large as the Jacobian's change.
-      check(KSPSetPCSide(ksp, PC_RIGHT), "KSPSetPCSide");
-      check(KSPSetTolerances(ksp, 1e-10, 0.0, PETSC_DEFAULT, max_krylov), "KSPSetTolerances");
-      check(KSPGMRESSetRestart(ksp, max_krylov), "KSPGMRESSetRestart");
-    }
+  /// Right preconditioning: GMRES minimizes the true residual, which an
+  /// old or incomplete factorization alone would leave large.
+  static void use_gmres(KSP with, double tolerance, int max_iterations, int restart) {
+    check(KSPSetType(with, KSPGMRES), "KSPSetType");
+    check(KSPSetPCSide(with, PC_RIGHT), "KSPSetPCSide");
+    check(KSPSetTolerances(with, tolerance, 0.0, PETSC_DEFAULT, max_iterations),
+          "KSPSetTolerances");
+    check(KSPGMRESSetRestart(with, restart), "KSPGMRESSetRestart");
+  }
+
+  /// An LU by MUMPS, as GMRES's preconditioner with reuse, else alone.
+  KSP create_direct_ksp(const char* prefix) {
+    KSP with = nullptr;
+    check(KSPCreate(PETSC_COMM_SELF, &with), "KSPCreate");
+    if (prefix) check(KSPSetOptionsPrefix(with, prefix), "KSPSetOptionsPrefix");
+    if (reuse())
+      use_gmres(with, 1e-10, options.reuse_max_iterations, options.reuse_max_iterations);
+    else
+      check(KSPSetType(with, KSPPREONLY), "KSPSetType");
     PC pc;
-    check(KSPGetPC(ksp, &pc), "KSPGetPC");
+    check(KSPGetPC(with, &pc), "KSPGetPC");
     check(PCSetType(pc, PCLU), "PCSetType");
     check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), "PCFactorSetMatSolverType");
-    // The deck's petsc_options and PETSC_OPTIONS override the defaults; an
-    // option PETSc rejects is the user's to fix, not a bug.
-    if (const PetscErrorCode code = KSPSetFromOptions(ksp)) {
+    apply_options(with);
+    return with;
+  }
+
+  /// GMRES with ILU(ilu_levels) in reverse Cuthill-McKee order; a zero
+  /// pivot is shifted rather than fatal (the LU fallback is exact).
+  KSP create_iterative_ksp() {
+    KSP with = nullptr;
+    check(KSPCreate(PETSC_COMM_SELF, &with), "KSPCreate");
+    use_gmres(with, kIterativeTolerance, options.iterative_max_iterations,
+              std::min(options.iterative_max_iterations, kRestart));
+    PC pc;
+    check(KSPGetPC(with, &pc), "KSPGetPC");
+    check(PCSetType(pc, PCILU), "PCSetType");
+    check(PCFactorSetLevels(pc, options.ilu_levels), "PCFactorSetLevels");
+    check(PCFactorSetMatOrderingType(pc, MATORDERINGRCM), "PCFactorSetMatOrderingType");
+    check(PCFactorSetShiftType(pc, MAT_SHIFT_NONZERO), "PCFactorSetShiftType");
+    apply_options(with);
+    return with;
+  }
+  static constexpr int kRestart = 100;
+  /// As close to the LU's accuracy as GMRES gets: at 1e-10 the pn diode's
+  /// currents below 1e-15 A end up to 7e-4 from the direct path's (the
+  /// Newton iterates stop elsewhere inside the currents' rounding floor);
+  /// at 1e-14 they are the same, and the short nMOS at CI size needs 36
+  /// GMRES iterations per solve instead of 17, with no fallback.
+  static constexpr double kIterativeTolerance = 1e-14;
+
+  /// The deck's petsc_options and PETSC_OPTIONS override the defaults; an
+  /// option PETSc rejects is the user's to fix, not a bug.
+  static void apply_options(KSP with) {
+    if (const PetscErrorCode code = KSPSetFromOptions(with)) {
       const char* text = nullptr;
       PetscErrorMessage(code, &text, nullptr);
       throw InputError(std::string("solver.petsc_options: PETSc cannot set up the linear solver "
@@ -201,17 +289,18 @@ struct LinearSolver::Impl {
   }
 };
 
-LinearSolver::LinearSolver(int n, bool reuse, int max_krylov) : impl_(std::make_unique<Impl>()) {
+LinearSolver::LinearSolver(int n, const NewtonOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->n = n;
-  impl_->reuse = reuse;
-  impl_->max_krylov = max_krylov;
+  impl_->options = options;
   check(VecCreateSeq(PETSC_COMM_SELF, n, &impl_->b), "VecCreateSeq");
   check(VecDuplicate(impl_->b, &impl_->x), "VecDuplicate");
-  impl_->create_ksp();
+  impl_->ksp =
+      impl_->iterative() ? impl_->create_iterative_ksp() : impl_->create_direct_ksp(nullptr);
 }
 
 LinearSolver::~LinearSolver() {
   if (impl_->ksp) KSPDestroy(&impl_->ksp);
+  if (impl_->fallback) KSPDestroy(&impl_->fallback);
   if (impl_->A) MatDestroy(&impl_->A);
   if (impl_->b) VecDestroy(&impl_->b);
   if (impl_->x) VecDestroy(&impl_->x);
@@ -223,7 +312,7 @@ const LinearStats& LinearSolver::stats() const {
 
 bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {
   auto t0 = std::chrono::steady_clock::now();
-  const Csr m = compress(assembly, impl_->n, impl_->plan);
+  const Csr m = compress(assembly, impl_->n, impl_->plan, impl_->iterative());
   const bool same_pattern =
       impl_->A && m.row_start == impl_->pattern_rows && m.cols == impl_->pattern_cols;
   if (same_pattern)
@@ -238,13 +327,19 @@ bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {
   check(VecRestoreArray(impl_->b, &b), "VecRestoreArray");
   impl_->stats.seconds_matrix += seconds_since(t0);
   ++impl_->stats.solves;
-  bool ok = impl_->reuse && impl_->factored && same_pattern && impl_->solve_with(false);
-  if (!ok) ok = impl_->solve_with(true);
+  bool ok = false;
+  if (impl_->iterative()) {
+    ok = impl_->solve_iterative();
+  } else {
+    ok = impl_->reuse() && impl_->factored && same_pattern && impl_->solve_direct(false);
+    if (!ok) ok = impl_->solve_direct(true);
+  }
   if (!ok) return false;
   const PetscScalar* x = nullptr;
   check(VecGetArrayRead(impl_->x, &x), "VecGetArrayRead");
   dx.assign(x, x + impl_->n);
   check(VecRestoreArrayRead(impl_->x, &x), "VecRestoreArrayRead");
+  for (size_t j = 0; j < m.col_scale.size(); ++j) dx[j] *= m.col_scale[j];
   return std::all_of(dx.begin(), dx.end(), [](double v) { return std::isfinite(v); });
 }
 

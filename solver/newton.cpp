@@ -34,6 +34,7 @@ void LinearStats::add(const LinearStats& o) {
   solves += o.solves;
   factorizations += o.factorizations;
   krylov_iterations += o.krylov_iterations;
+  direct_fallbacks += o.direct_fallbacks;
   seconds_assembly += o.seconds_assembly;
   seconds_matrix += o.seconds_matrix;
   seconds_factorization += o.seconds_factorization;
@@ -44,8 +45,7 @@ NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
                           const NewtonOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   NewtonResult result;
-  detail::LinearSolver linear(system.n_unknowns(), options.reuse_factorization,
-                              options.reuse_max_iterations);
+  detail::LinearSolver linear(system.n_unknowns(), options);
   Assembly assembly;
   std::vector<double> dx, trial = x;
   std::vector<double> currents = system.terminal_currents(trial).amperes;

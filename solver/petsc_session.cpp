@@ -20,8 +20,8 @@ PetscSession::PetscSession(int* argc, char*** argv, const std::string& options) 
     throw InputError("solver.petsc_options: PETSc rejected '" + options + "'");
 }
 
-void check_linear_solver_options() {
-  detail::LinearSolver trial(1);
+void check_linear_solver_options(const NewtonOptions& options) {
+  detail::LinearSolver trial(1, options);
 }
 
 std::string solver_libraries() {

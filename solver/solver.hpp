@@ -17,13 +17,28 @@ namespace tessera {
 /// Where the linear solves' time goes, summed over solves.
 struct LinearStats {
   long solves = 0;
-  long factorizations = 0;           ///< numeric LU factorizations
-  long krylov_iterations = 0;        ///< GMRES iterations (reused factorization); 0 when direct
-  double seconds_assembly = 0;       ///< residual and Jacobian entries (physics)
-  double seconds_matrix = 0;         ///< entries to the solver's matrix (sort, scale, copy)
-  double seconds_factorization = 0;  ///< symbolic and numeric LU
+  long factorizations = 0;      ///< numeric LU factorizations
+  long krylov_iterations = 0;   ///< GMRES iterations (reuse, iterative); 0 when direct
+  long direct_fallbacks = 0;    ///< iterative solves that did not converge and were redone by LU
+  double seconds_assembly = 0;  ///< residual and Jacobian entries (physics)
+  double seconds_matrix = 0;    ///< entries to the solver's matrix (sort, scale, copy)
+  double seconds_factorization = 0;  ///< symbolic and numeric LU (ILU on the iterative path)
   double seconds_solve = 0;          ///< triangular solves, refinement, GMRES
   void add(const LinearStats& other);
+};
+
+/// How each Newton step's linear system is solved.
+enum class LinearMethod {
+  /// A sparse LU (MUMPS) of every Jacobian, or of some with
+  /// reuse_factorization.
+  direct,
+  /// GMRES (right-preconditioned) with an incomplete LU, ILU(ilu_levels),
+  /// in reverse Cuthill-McKee order, of the Jacobian scaled by rows and
+  /// columns: the columns of the densities span hundreds of orders of
+  /// magnitude, and ILU of the unscaled matrix does not converge. A solve
+  /// that has not reached the tolerance in iterative_max_iterations is
+  /// redone by LU (LinearStats::direct_fallbacks).
+  iterative,
 };
 
 struct NewtonOptions {
@@ -43,6 +58,9 @@ struct NewtonOptions {
   /// factorization never crosses solves, so a resumed run stays exact.
   bool reuse_factorization = false;
   int reuse_max_iterations = 20;
+  LinearMethod linear = LinearMethod::direct;
+  int ilu_levels = 1;                  ///< fill levels of the iterative path's ILU
+  int iterative_max_iterations = 300;  ///< GMRES iterations before falling back to LU
 };
 
 struct NewtonResult {
@@ -76,10 +94,11 @@ class PetscSession {
   PetscSession& operator=(const PetscSession&) = delete;
 };
 
-/// Sets up one linear solver from the session's options (the deck's
-/// petsc_options), so that options PETSc rejects are an InputError up
-/// front rather than a failure in the middle of a run.
-void check_linear_solver_options();
+/// Sets up one linear solver of the method `options` chooses from the
+/// session's options (the deck's petsc_options), so that options PETSc
+/// rejects are an InputError up front rather than a failure in the middle
+/// of a run.
+void check_linear_solver_options(const NewtonOptions& options);
 
 /// The linear-algebra libraries this build solves with, for the record of
 /// a run: "PETSc 3.18.5, MUMPS 5.5.1" (the versions of the headers built

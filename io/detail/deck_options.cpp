@@ -16,6 +16,13 @@ SolverOptions read_solver(TableReader& root) {
     options.newton.reuse_factorization = *reuse;
   if (std::optional<int> its = solver.integer_in("reuse_max_iterations", 1, 500))
     options.newton.reuse_max_iterations = *its;
+  if (std::optional<std::size_t> linear =
+          solver.choice("linear_solver", {"direct", "iterative"}, 0))
+    options.newton.linear = static_cast<LinearMethod>(*linear);
+  if (std::optional<int> levels = solver.integer_in("ilu_levels", 0, 8))
+    options.newton.ilu_levels = *levels;
+  if (std::optional<int> its = solver.integer_in("iterative_max_iterations", 1, 10000))
+    options.newton.iterative_max_iterations = *its;
   solver.number_into("max_seconds_per_point", options.max_seconds_per_point, Bound::non_negative);
   if (std::optional<std::string> petsc = solver.string("petsc_options")) {
     options.petsc_options = *petsc;

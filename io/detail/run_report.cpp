@@ -136,6 +136,7 @@ Json sweep_object(const SweepSummary& summary, const SweepSpec* spec) {
   out["linear"] = {{"solves", l.solves},
                    {"factorizations", l.factorizations},
                    {"krylov_iterations", l.krylov_iterations},
+                   {"direct_fallbacks", l.direct_fallbacks},
                    {"seconds_assembly", l.seconds_assembly},
                    {"seconds_matrix", l.seconds_matrix},
                    {"seconds_factorization", l.seconds_factorization},

@@ -4,7 +4,9 @@
 // row-equilibrated AIJ matrix, solved by a direct LU factorization unless
 // the PETSc options say otherwise. The symbolic factorization is reused
 // while the sparsity pattern stays the same; with reuse, GMRES is
-// preconditioned by the last LU until it needs too many iterations.
+// preconditioned by the last LU until it needs too many iterations. The
+// iterative path (LinearMethod::iterative) also scales the columns and
+// solves by GMRES with ILU, redoing a solve that does not converge by LU.
 #include <memory>
 #include <vector>
 
@@ -15,9 +17,10 @@ namespace tessera::detail {
 
 class LinearSolver {
  public:
-  /// `reuse`: GMRES preconditioned by the last LU while it converges within
-  /// `max_krylov` iterations (NewtonOptions::reuse_factorization).
-  explicit LinearSolver(int n, bool reuse = false, int max_krylov = 20);
+  /// The method and its settings from `options` (linear,
+  /// reuse_factorization, reuse_max_iterations, ilu_levels,
+  /// iterative_max_iterations).
+  LinearSolver(int n, const NewtonOptions& options);
   ~LinearSolver();
   LinearSolver(const LinearSolver&) = delete;
   LinearSolver& operator=(const LinearSolver&) = delete;

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The other linear paths give the direct path's currents to within the
+// Newton tolerance on the pn diode and the short nMOS at CI size: a reused
+// factorization (GMRES preconditioned by an earlier Jacobian's LU, [solver]
+// reuse_factorization) with fewer factorizations than linear solves, and
+// the iterative path (GMRES with ILU, linear_solver = "iterative") with no
+// LU at all. run_report.json says where the linear solves' time went.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "io/io.hpp"
+#include "tests/common/run_tessera.hpp"
+
+namespace tessera {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Case {
+  std::string deck, sweep, sets;
+};
+
+nlohmann::json linear_report(const fs::path& dir, const std::string& sweep) {
+  const auto report = nlohmann::json::parse(test::read_text(dir / "run_report.json"));
+  for (const auto& s : report["sweeps"])
+    if (s["name"] == sweep) return s["linear"];
+  return {};
+}
+
+/// The alternative path's --set and what its run_report.json must say.
+struct Path {
+  std::string name, sets;
+  std::function<void(const nlohmann::json& linear)> check;
+};
+
+void expect_same_currents(const Case& c, const Path& path) {
+  SCOPED_TRACE(c.deck + " " + path.name);
+  const fs::path root = test::fresh_dir(path.name + "_" + c.sweep);
+  const std::string base =
+      "run " + test::deck_path(c.deck) + " --set output.fields=false " + c.sets;
+  const auto direct = test::run_tessera(base + " -o " + (root / "direct").string());
+  ASSERT_EQ(direct.status, 0) << direct.output;
+  const auto other = test::run_tessera(base + " " + path.sets + " -o " + (root / "other").string());
+  ASSERT_EQ(other.status, 0) << other.output;
+  const CurveTable a = read_curve_csv(root / "direct" / (c.sweep + ".csv"));
+  const CurveTable b = read_curve_csv(root / "other" / (c.sweep + ".csv"));
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  const size_t n_contacts = (a.columns.size() - 1) / 2;
+  for (size_t r = 0; r < a.rows.size(); ++r) {
+    double largest = 0;
+    for (size_t k = n_contacts; k < 2 * n_contacts; ++k)
+      largest = std::max(largest, std::abs(a.rows[r][k]));
+    for (size_t k = n_contacts; k < 2 * n_contacts; ++k)
+      // The Newton tolerance: 1e-7 of the largest current (NewtonOptions),
+      // both paths within it of the exact solution.
+      EXPECT_NEAR(a.rows[r][k], b.rows[r][k], 2e-7 * largest + 1e-20)
+          << a.columns[k] << " at row " << r;
+  }
+  const auto direct_linear = linear_report(root / "direct", c.sweep);
+  EXPECT_EQ(direct_linear["factorizations"], direct_linear["solves"]);
+  EXPECT_EQ(direct_linear["krylov_iterations"], 0);
+  EXPECT_EQ(direct_linear["direct_fallbacks"], 0);
+  EXPECT_GT(direct_linear["seconds_factorization"].get<double>(), 0);
+  path.check(linear_report(root / "other", c.sweep));
+  fs::remove_all(root);
+}
+
+const Path kReuse{"reuse", "--set solver.reuse_factorization=true", [](const nlohmann::json& l) {
+                    EXPECT_LT(l["factorizations"].get<long>(), l["solves"].get<long>());
+                    EXPECT_GT(l["krylov_iterations"].get<long>(), 0);
+                  }};
+
+// No solve may fall back to LU here: then the currents would be the direct
+// path's by construction.
+const Path kIterative{"iterative", "--set solver.linear_solver=iterative",
+                      [](const nlohmann::json& l) {
+                        EXPECT_EQ(l["factorizations"], 0);
+                        EXPECT_EQ(l["direct_fallbacks"], 0);
+                        EXPECT_GT(l["krylov_iterations"].get<long>(), 0);
+                      }};
+
+const Case kPnDiode{"pn_diode.toml", "forward", ""};
+const Case kShortNmos{"nmos_idvg.toml", "idvg", "--set sweep.idvg.step=0.5 --set mc=0.5"};
+
+TEST(ReuseFactorization, PnDiodeCurrentsMatchTheDirectPath) {
+  expect_same_currents(kPnDiode, kReuse);
+}
+
+TEST(ReuseFactorization, ShortNmosCurrentsMatchTheDirectPath) {
+  expect_same_currents(kShortNmos, kReuse);
+}
+
+TEST(IterativeSolver, PnDiodeCurrentsMatchTheDirectPath) {
+  expect_same_currents(kPnDiode, kIterative);
+}
+
+TEST(IterativeSolver, ShortNmosCurrentsMatchTheDirectPath) {
+  expect_same_currents(kShortNmos, kIterative);
+}
+
+}  // namespace
+}  // namespace tessera
