@@ -13,17 +13,6 @@ namespace tessera::detail {
 
 namespace {
 
-/// Compressed rows of an Assembly, duplicates summed, each row scaled by
-/// its largest entry (the residual with it) so that Poisson and continuity
-/// rows, whose natural units differ by many orders, weigh alike.
-struct Csr {
-  std::vector<PetscInt> row_start, cols;
-  std::vector<PetscScalar> values, rhs;
-  /// Unknown j of the system is col_scale[j] times unknown j of this
-  /// matrix; empty when the columns are not scaled.
-  std::vector<PetscScalar> col_scale;
-};
-
 /// How an Assembly's triplets map onto its CSR matrix: found once by a
 /// sort, then reused while the assembly lists the same (row, col) pairs in
 /// the same order, as every Newton iteration on one mesh does. The values
@@ -35,10 +24,12 @@ struct CsrPlan {
   std::vector<size_t> order;    ///< triplets sorted by (row, col)
   std::vector<PetscInt> slot;   ///< per entry of `order`: its CSR value index
   std::vector<PetscInt> row_start, csr_cols;
+  long generation = 0;  ///< counts the builds
 
   bool fits(const Assembly& a) const { return a.rows == rows && a.cols == cols; }
 
   void build(const Assembly& a, int n) {
+    ++generation;
     rows = a.rows;
     cols = a.cols;
     order.resize(a.rows.size());
@@ -66,39 +57,37 @@ struct CsrPlan {
 /// Scales each column by its largest entry: the densities' columns of a
 /// drift-diffusion Jacobian span hundreds of orders of magnitude (a density
 /// of 1e-200 cm^-3 beside one of 1e20), which an incomplete factorization,
-/// unlike a pivoting LU, does not survive.
-void scale_columns(Csr& m) {
-  std::vector<PetscScalar> largest(m.rhs.size(), 0.0);
-  for (size_t k = 0; k < m.values.size(); ++k)
-    largest[m.cols[k]] = std::max(largest[m.cols[k]], std::abs(m.values[k]));
-  m.col_scale.resize(largest.size());
-  for (size_t j = 0; j < largest.size(); ++j) m.col_scale[j] = largest[j] > 0 ? 1 / largest[j] : 1;
-  for (size_t k = 0; k < m.values.size(); ++k) m.values[k] *= m.col_scale[m.cols[k]];
+/// unlike a pivoting LU, does not survive. Unknown j of the system is then
+/// col_scale[j] times unknown j of the matrix.
+void scale_columns(const CsrPlan& plan, PetscScalar* values, std::vector<PetscScalar>& col_scale) {
+  const size_t n = plan.row_start.size() - 1, entries = plan.csr_cols.size();
+  col_scale.assign(n, 0.0);
+  for (size_t k = 0; k < entries; ++k)
+    col_scale[plan.csr_cols[k]] = std::max(col_scale[plan.csr_cols[k]], std::abs(values[k]));
+  for (PetscScalar& c : col_scale) c = c > 0 ? 1 / c : 1;
+  for (size_t k = 0; k < entries; ++k) values[k] *= col_scale[plan.csr_cols[k]];
 }
 
-Csr compress(const Assembly& a, int n, CsrPlan& plan, bool columns_scaled) {
-  if (!plan.fits(a)) plan.build(a, n);
-  Csr m;
-  m.row_start = plan.row_start;
-  m.cols = plan.csr_cols;
-  m.values.resize(m.cols.size());
+/// The Assembly's values in the plan's CSR order (duplicates summed), each
+/// row scaled by its largest entry and the right-hand side -F with it, so
+/// that Poisson and continuity rows, whose natural units differ by many
+/// orders, weigh alike; written straight into the matrix's own array.
+void fill_values(const Assembly& a, const CsrPlan& plan, PetscScalar* values, PetscScalar* rhs) {
   // The first triplet of a slot sets it and the others add, as a sort would.
   for (size_t i = 0; i < plan.order.size(); ++i) {
     const double v = a.values[plan.order[i]];
-    double& entry = m.values[plan.slot[i]];
+    double& entry = values[plan.slot[i]];
     entry = i > 0 && plan.slot[i] == plan.slot[i - 1] ? entry + v : v;
   }
-  m.rhs.resize(n);
-  for (int r = 0; r < n; ++r) {
+  const size_t n = plan.row_start.size() - 1;
+  for (size_t r = 0; r < n; ++r) {
     double scale = 0;
-    for (PetscInt k = m.row_start[r]; k < m.row_start[r + 1]; ++k)
-      scale = std::max(scale, std::abs(m.values[k]));
+    for (PetscInt k = plan.row_start[r]; k < plan.row_start[r + 1]; ++k)
+      scale = std::max(scale, std::abs(values[k]));
     scale = scale > 0 ? 1.0 / scale : 1.0;
-    for (PetscInt k = m.row_start[r]; k < m.row_start[r + 1]; ++k) m.values[k] *= scale;
-    m.rhs[r] = -a.residual[r] * scale;
+    for (PetscInt k = plan.row_start[r]; k < plan.row_start[r + 1]; ++k) values[k] *= scale;
+    rhs[r] = -a.residual[r] * scale;
   }
-  if (columns_scaled) scale_columns(m);
-  return m;
 }
 
 void check(PetscErrorCode code, const char* what) {
@@ -123,27 +112,45 @@ struct LinearSolver::Impl {
   /// first one.
   KSP fallback = nullptr;
   Vec b = nullptr, x = nullptr;
-  std::vector<PetscInt> pattern_rows, pattern_cols;
+  std::vector<PetscInt> pattern_rows, pattern_cols;  ///< A's
+  long pattern_generation = -1;                      ///< the plan's build A was made from
+  std::vector<PetscScalar> col_scale;                ///< iterative: see scale_columns
 
   bool iterative() const { return options.linear == LinearMethod::iterative; }
   bool reuse() const { return !iterative() && options.reuse_factorization; }
 
-  void create_matrix(const Csr& m) {
+  /// A fresh matrix of the plan's pattern (a new symbolic factorization),
+  /// unless A has it already: a plan built again for triplets listed in
+  /// another order can give the same pattern.
+  bool take_pattern() {
+    if (A && plan.generation == pattern_generation) return true;
+    pattern_generation = plan.generation;
+    if (A && plan.row_start == pattern_rows && plan.csr_cols == pattern_cols) return true;
     if (A) MatDestroy(&A);
     check(MatCreate(PETSC_COMM_SELF, &A), "MatCreate");
     check(MatSetSizes(A, n, n, n, n), "MatSetSizes");
     check(MatSetType(A, MATSEQAIJ), "MatSetType");
-    check(MatSeqAIJSetPreallocationCSR(A, m.row_start.data(), m.cols.data(), m.values.data()),
+    check(MatSeqAIJSetPreallocationCSR(A, plan.row_start.data(), plan.csr_cols.data(), nullptr),
           "MatSeqAIJSetPreallocationCSR");
-    pattern_rows = m.row_start;
-    pattern_cols = m.cols;
+    pattern_rows = plan.row_start;
+    pattern_cols = plan.csr_cols;
+    return false;
   }
 
-  void update_values(const Csr& m) {
-    PetscScalar* values = nullptr;
+  /// A and b from the assembly; whether A kept its pattern.
+  bool load(const Assembly& assembly) {
+    if (!plan.fits(assembly)) plan.build(assembly, n);
+    const bool same_pattern = take_pattern();
+    PetscScalar *values = nullptr, *rhs = nullptr;
     check(MatSeqAIJGetArray(A, &values), "MatSeqAIJGetArray");
-    std::copy(m.values.begin(), m.values.end(), values);
+    check(VecGetArray(b, &rhs), "VecGetArray");
+    fill_values(assembly, plan, values, rhs);
+    if (iterative()) scale_columns(plan, values, col_scale);
+    check(VecRestoreArray(b, &rhs), "VecRestoreArray");
     check(MatSeqAIJRestoreArray(A, &values), "MatSeqAIJRestoreArray");
+    check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+    check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+    return same_pattern;
   }
 
   /// Iterative refinement with the same factors: drift-diffusion Jacobians
@@ -312,19 +319,7 @@ const LinearStats& LinearSolver::stats() const {
 
 bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {
   auto t0 = std::chrono::steady_clock::now();
-  const Csr m = compress(assembly, impl_->n, impl_->plan, impl_->iterative());
-  const bool same_pattern =
-      impl_->A && m.row_start == impl_->pattern_rows && m.cols == impl_->pattern_cols;
-  if (same_pattern)
-    impl_->update_values(m);
-  else
-    impl_->create_matrix(m);
-  check(MatAssemblyBegin(impl_->A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-  check(MatAssemblyEnd(impl_->A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-  PetscScalar* b = nullptr;
-  check(VecGetArray(impl_->b, &b), "VecGetArray");
-  std::copy(m.rhs.begin(), m.rhs.end(), b);
-  check(VecRestoreArray(impl_->b, &b), "VecRestoreArray");
+  const bool same_pattern = impl_->load(assembly);
   impl_->stats.seconds_matrix += seconds_since(t0);
   ++impl_->stats.solves;
   bool ok = false;
@@ -339,7 +334,8 @@ bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {
   check(VecGetArrayRead(impl_->x, &x), "VecGetArrayRead");
   dx.assign(x, x + impl_->n);
   check(VecRestoreArrayRead(impl_->x, &x), "VecRestoreArrayRead");
-  for (size_t j = 0; j < m.col_scale.size(); ++j) dx[j] *= m.col_scale[j];
+  if (impl_->iterative())
+    for (size_t j = 0; j < dx.size(); ++j) dx[j] *= impl_->col_scale[j];
   return std::all_of(dx.begin(), dx.end(), [](double v) { return std::isfinite(v); });
 }
 
