@@ -3,6 +3,8 @@
 // checks that make a polygon simple.
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <set>
 #include <string>
 
 #include "device/detail/polygon2d.hpp"
@@ -52,33 +54,119 @@ std::string fold(const std::vector<Point2>& polygon, double tol) {
   return "";
 }
 
-bool adjacent_edges(size_t i, size_t j, size_t n) { return (i + 1) % n == j || (j + 1) % n == i; }
+bool adjacent_edges(size_t i, size_t j, size_t n) {
+  return (i + 1) % n == j || (j + 1) % n == i;
+}
+
+std::string touch_problem(const std::vector<Point2>& polygon, size_t a, size_t b, double tol) {
+  const size_t n = polygon.size();
+  if (a == b || adjacent_edges(a, b, n)) return "";
+  if (!detail::segments_touch(polygon[a], polygon[(a + 1) % n], polygon[b], polygon[(b + 1) % n],
+                              tol))
+    return "";
+  return "intersects itself: " + edge_name(std::min(a, b), n) + " and " +
+         edge_name(std::max(a, b), n) + " touch or cross";
+}
+
+/// Shamos and Hoey's sweep: the edges that the sweep line crosses, kept in
+/// their order along it; an edge is tested against its neighbours there
+/// when the line reaches it, and the two it separated against each other
+/// when the line leaves it. Before the line reaches the first touch or
+/// crossing, that pair is side by side, so n log n for any polygon. The
+/// line sweeps the polygon turned by 0.5 rad (edges of rectangles are not
+/// parallel to it); the touches are tested on the polygon itself.
+std::string crossing_of_neighbours(const std::vector<Point2>& polygon, double tol) {
+  const size_t n = polygon.size();
+  const double c = std::cos(0.5), s = std::sin(0.5);
+  std::vector<Point2> turned(n);
+  for (size_t i = 0; i < n; ++i)
+    turned[i] = {c * polygon[i][0] + s * polygon[i][1], -s * polygon[i][0] + c * polygon[i][1]};
+  auto left = [&](size_t e) { return std::min(turned[e], turned[(e + 1) % n]); };
+  auto right = [&](size_t e) { return std::max(turned[e], turned[(e + 1) % n]); };
+  double x = 0;  // where the sweep line is
+  auto slope = [&](size_t e) {
+    const Point2 l = left(e), r = right(e);
+    return r[0] > l[0] ? (r[1] - l[1]) / (r[0] - l[0]) : HUGE_VAL;
+  };
+  auto height = [&](size_t e) {
+    const Point2 l = left(e), r = right(e);
+    return r[0] > l[0] ? l[1] + (r[1] - l[1]) * ((x - l[0]) / (r[0] - l[0])) : l[1];
+  };
+  // Only an edge entering is compared (std::set compares the new key with
+  // the others), at the line's place: by height, then by which rises faster.
+  auto below = [&](size_t a, size_t b) {
+    const double ha = height(a), hb = height(b);
+    if (ha != hb) return ha < hb;
+    const double sa = slope(a), sb = slope(b);
+    return sa != sb ? sa < sb : a < b;
+  };
+  std::set<size_t, decltype(below)> on_line(below);
+  std::vector<std::set<size_t, decltype(below)>::iterator> place(n);
+  struct Event {
+    Point2 at;
+    bool enters;  // leaving first at a point: its successor enters where it left
+    size_t edge;
+  };
+  std::vector<Event> events;
+  events.reserve(2 * n);
+  for (size_t e = 0; e < n; ++e) {
+    events.push_back({left(e), true, e});
+    events.push_back({right(e), false, e});
+  }
+  std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
+    if (a.at != b.at) return a.at < b.at;
+    if (a.enters != b.enters) return !a.enters;
+    return a.edge < b.edge;
+  });
+  for (const Event& event : events) {
+    x = event.at[0];
+    if (!event.enters) {
+      const auto it = place[event.edge];
+      const auto after = std::next(it);
+      if (it != on_line.begin() && after != on_line.end())
+        if (std::string p = touch_problem(polygon, *std::prev(it), *after, tol); !p.empty())
+          return p;
+      on_line.erase(it);
+      continue;
+    }
+    const auto it = on_line.insert(event.edge).first;
+    place[event.edge] = it;
+    // Two on each side: an edge within tol may lie beyond one that is not.
+    auto up = it, down = it;
+    for (int k = 0; k < 2; ++k) {
+      if (up != on_line.end() && ++up != on_line.end())
+        if (std::string p = touch_problem(polygon, *it, *up, tol); !p.empty()) return p;
+      if (down != on_line.begin())
+        if (std::string p = touch_problem(polygon, *it, *--down, tol); !p.empty()) return p;
+    }
+  }
+  return "";
+}
 
 /// A sweep along u: edges sorted by their smallest u, each tested only
-/// against the edges whose u-range it overlaps (within tol), so a polygon
-/// of many short edges is checked in about n log n, not n^2.
+/// against the edges whose u-range it overlaps (within tol): about n log n
+/// when few edges overlap in u. Many long edges side by side (a comb's
+/// teeth) would make it n^2; past 32 tests an edge, the neighbours' sweep
+/// decides instead.
 std::string crossing(const std::vector<Point2>& polygon, double tol) {
   const size_t n = polygon.size();
+  const size_t budget = 32 * n + 1024;
+  size_t tests = 0;
   auto lo = [&](size_t e) { return std::min(polygon[e][0], polygon[(e + 1) % n][0]); };
   auto hi = [&](size_t e) { return std::max(polygon[e][0], polygon[(e + 1) % n][0]); };
   std::vector<size_t> order(n);
   for (size_t i = 0; i < n; ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return lo(a) != lo(b) ? lo(a) < lo(b) : a < b;
-  });
+  std::sort(order.begin(), order.end(),
+            [&](size_t a, size_t b) { return lo(a) != lo(b) ? lo(a) < lo(b) : a < b; });
   std::vector<size_t> active;
   for (size_t e : order) {
     const double start = lo(e) - tol;
-    active.erase(std::remove_if(active.begin(), active.end(),
-                                [&](size_t a) { return hi(a) < start; }),
-                 active.end());
-    for (size_t a : active) {
-      if (adjacent_edges(a, e, n)) continue;
-      if (detail::segments_touch(polygon[a], polygon[(a + 1) % n], polygon[e], polygon[(e + 1) % n],
-                                 tol))
-        return "intersects itself: " + edge_name(std::min(a, e), n) + " and " +
-               edge_name(std::max(a, e), n) + " touch or cross";
-    }
+    active.erase(
+        std::remove_if(active.begin(), active.end(), [&](size_t a) { return hi(a) < start; }),
+        active.end());
+    if ((tests += active.size()) > budget) return crossing_of_neighbours(polygon, tol);
+    for (size_t a : active)
+      if (std::string problem = touch_problem(polygon, a, e, tol); !problem.empty()) return problem;
     active.push_back(e);
   }
   return "";

@@ -3,6 +3,8 @@
 // DeviceSpec::validate.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <string>
 
 #include "device/device.hpp"
@@ -102,6 +104,58 @@ TEST(Validate, SelfIntersection) {
   // A vertex touching a non-adjacent edge.
   EXPECT_NE(prism_message({{0, 0}, {2, 0}, {2, 2}, {1, 0}, {0, 2}}).find("intersects itself"),
             std::string::npos);
+}
+
+/// A comb of `vertices` vertices: a spine along x = 0..0.1 and teeth to
+/// x = 1, each tooth's long edges side by side with all the others'.
+test::Polygon2 comb(int vertices) {
+  const int teeth = vertices / 4;
+  const double h = 1.0 / (2 * teeth);
+  test::Polygon2 p{{0, 0}, {1, 0}, {1, h}};
+  for (int k = 1; k < teeth; ++k) {
+    p.push_back({0.1, (2 * k - 1) * h});
+    p.push_back({0.1, 2 * k * h});
+    p.push_back({1, 2 * k * h});
+    p.push_back({1, (2 * k + 1) * h});
+  }
+  p.push_back({0, (2 * teeth - 1) * h});
+  return p;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+TEST(Validate, PolygonsOfAHundredThousandVerticesInAboutNLogN) {
+  // All pairs would be 5e9 tests; a comb's teeth defeated a sweep that tests
+  // every edge overlapping in x (160 s here), a circle did not (0.06 s).
+  constexpr int kVertices = 100000;
+  test::Polygon2 circle;
+  for (int k = 0; k < kVertices; ++k)
+    circle.push_back({std::cos(2 * M_PI * k / kVertices), std::sin(2 * M_PI * k / kVertices)});
+  test::Polygon2 teeth = comb(kVertices);
+  ASSERT_EQ(teeth.size(), static_cast<size_t>(kVertices));
+  for (const test::Polygon2* polygon : {&circle, &teeth}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_EQ(simple_polygon_problem(*polygon), "");
+    EXPECT_LT(seconds_since(t0), 30);  // 0.3 s here (2 s under ASan); all pairs: minutes
+  }
+  // A tooth's root poking through the spine's outer edge is found.
+  teeth[kVertices / 2][0] = -0.05;
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(simple_polygon_problem(teeth),
+            "intersects itself: edge 50000 (vertex 50000 to 50001) and edge 100000 (vertex "
+            "100000 to 1) touch or cross");
+  EXPECT_LT(seconds_since(t0), 30);
+  // A tooth's tip raised into the next tooth (vertex 6 + 4 j is a tip's
+  // top corner; comb[2] is (1, h)), and a short comb (the first sweep).
+  test::Polygon2 touching = comb(kVertices);
+  touching[kVertices / 2 + 2][1] += 1.5 * touching[2][1];
+  EXPECT_NE(simple_polygon_problem(touching).find("intersects itself"), std::string::npos);
+  test::Polygon2 short_comb = comb(40);
+  EXPECT_EQ(simple_polygon_problem(short_comb), "");
+  short_comb[22][1] += 1.5 * short_comb[2][1];
+  EXPECT_NE(simple_polygon_problem(short_comb).find("intersects itself"), std::string::npos);
 }
 
 TEST(Validate, FoldBack) {
