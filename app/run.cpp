@@ -17,6 +17,7 @@
 
 #include "app/commands.hpp"
 #include "app/pipeline.hpp"
+#include "app/run_summary.hpp"
 #include "app/sweep_recorder.hpp"
 
 namespace tessera::app {
@@ -73,6 +74,7 @@ void check_same_mesh(const fs::path& dir, const ResumeState& saved, const std::s
 
 int run_command(const CommonArgs& args, const std::string& out_dir, bool overwrite, bool resume,
                 int argc, char** argv) {
+  const auto started = std::chrono::steady_clock::now();
   Deck deck = load_deck_for(args.deck, args.sets, args.strict);
   // Per-iteration Newton output for diagnosing convergence.
   if (const char* v = std::getenv("TESSERA_NEWTON_VERBOSE"); v && *v && *v != '0')
@@ -187,6 +189,9 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
   }
   progress.finished = true;
   write_resume_state(state_path, progress);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::fprintf(stderr, "%s", run_summary(summaries, seconds).c_str());
   std::fprintf(stderr, "results in %s\n", dir.string().c_str());
   return all_converged ? kDone : kNotConverged;
 }

@@ -137,6 +137,9 @@ struct BiasPoint {
   double seconds = 0;
 };
 
+/// A duration for a person: "8.3 s", "4 min 12 s", "2 h 05 min".
+std::string format_duration(double seconds);
+
 struct SweepResult {
   std::string name;
   std::vector<BiasPoint> points;

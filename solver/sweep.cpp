@@ -193,8 +193,15 @@ std::vector<PlannedPoint> plan_points(const DeviceModel& model, const SweepSpec&
   return plan;
 }
 
+/// The time the sweep's remaining points will take at the pace of those
+/// done in this session: ", about 4 min 12 s to go", or "" for the last.
+std::string time_to_go(double elapsed, int done, size_t remaining) {
+  if (remaining == 0 || done <= 0) return "";
+  return ", about " + format_duration(elapsed / done * static_cast<double>(remaining)) + " to go";
+}
+
 void print_point(const SweepSpec& sweep, const DeviceModel& model, const BiasPoint& point,
-                 size_t total) {
+                 size_t total, const std::string& to_go) {
   std::string currents;
   char buf[96];
   for (size_t c = 0; c < model.contact_names.size(); ++c) {
@@ -203,12 +210,26 @@ void print_point(const SweepSpec& sweep, const DeviceModel& model, const BiasPoi
     currents += buf;
   }
   const std::string biases = format_voltages(model, point.voltages);
-  std::fprintf(stderr, "sweep '%s' point %d/%zu:%s |%s A | %d Newton, %d steps, %.2f s\n",
+  std::fprintf(stderr, "sweep '%s' point %d/%zu:%s |%s A | %d Newton, %d steps, %.2f s%s\n",
                sweep.name.c_str(), point.index + 1, total, biases.c_str(), currents.c_str(),
-               point.newton_iterations, point.continuation_steps, point.seconds);
+               point.newton_iterations, point.continuation_steps, point.seconds, to_go.c_str());
 }
 
 }  // namespace
+
+std::string format_duration(double seconds) {
+  char text[64];
+  if (seconds < 60) {
+    std::snprintf(text, sizeof text, "%.1f s", seconds);
+  } else if (seconds < 3600) {
+    const long s = std::lround(seconds);
+    std::snprintf(text, sizeof text, "%ld min %ld s", s / 60, s % 60);
+  } else {
+    const long m = std::lround(seconds / 60);
+    std::snprintf(text, sizeof text, "%ld h %02ld min", m / 60, m % 60);
+  }
+  return text;
+}
 
 SweepCursor start_cursor(const DeviceModel& model, const SweepSpec& sweep,
                          std::vector<double> state) {
@@ -261,6 +282,7 @@ SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, SweepCursor& c
   result.points_failed = cursor.points_failed;
   Continuation continuation(model, options, sweep.min_step, sweep.equilibrium);
   model.contact_voltage = cursor.voltages;
+  int done_here = 0;  // points reached in this session, for the time to go
   // Each row starts from the first point of the row before, so the outer
   // contact moves alone; a row that fails does not stop the next one.
   for (size_t k = static_cast<size_t>(std::max(cursor.next_point, 0)); k < plan.size(); ++k) {
@@ -297,7 +319,11 @@ SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, SweepCursor& c
     }
     cursor.points_failed = result.points_failed;
     point.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
-    print_point(sweep, model, point, plan.size());
+    ++done_here;
+    print_point(
+        sweep, model, point, plan.size(),
+        time_to_go(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                   done_here, plan.size() - k - 1));
     result.points.push_back(point);
     if (on_point) on_point(point, cursor);
   }

@@ -60,6 +60,16 @@ TEST_F(PnDiodeRun, ExitsZeroAndReportsProgress) {
   EXPECT_EQ(result_.status, 0) << result_.output;
   EXPECT_NE(result_.output.find("point 15/15"), std::string::npos) << result_.output;
   EXPECT_NE(result_.output.find("Newton"), std::string::npos);
+  // Every point but the last says how long the rest of its sweep will take.
+  EXPECT_NE(result_.output.find("point 14/15: "), std::string::npos);
+  EXPECT_NE(result_.output.find(" to go\nsweep 'forward' point 15/15"), std::string::npos)
+      << result_.output;
+  EXPECT_EQ(result_.output.find(" to go", result_.output.find("point 15/15")), std::string::npos)
+      << result_.output;
+  // The summary closes the run: the sweep's points and time, the total.
+  EXPECT_NE(result_.output.find("summary:\n  sweep 'forward': 15/15 points, "), std::string::npos)
+      << result_.output;
+  EXPECT_NE(result_.output.find("\ntotal "), std::string::npos) << result_.output;
 }
 
 TEST_F(PnDiodeRun, CsvHasContactColumnsInVoltsAndAmperes) {
