@@ -8,6 +8,7 @@
 #include <map>
 
 #include "app/pipeline.hpp"
+#include "io/detail/deck_suggest.hpp"
 
 namespace tessera::app {
 
@@ -71,11 +72,38 @@ void check_contact_nodes(const DeviceSpec& device, const std::string& file, cons
                     "' (a gate) reaches a semiconductor node; a gate lies on an insulator");
 }
 
+/// A contact without a surface group of its name is found by its box. When
+/// the file has a group that names no contact and is close to that
+/// contact's name, the group is misnamed: refused with the suggestion
+/// rather than silently replaced by the box. Other unused groups are
+/// warned about.
+void check_unused_groups(const DeviceSpec& device, const std::string& file,
+                         const std::map<std::string, std::vector<int>>& groups) {
+  std::vector<std::string> contacts, unused, by_box;
+  for (const Contact& c : device.contacts) contacts.push_back(c.name);
+  for (const auto& [name, nodes] : groups)
+    if (std::find(contacts.begin(), contacts.end(), name) == contacts.end()) unused.push_back(name);
+  for (const Contact& c : device.contacts)
+    if (!groups.count(c.name)) by_box.push_back(c.name);
+  if (unused.empty() || by_box.empty()) return;
+  for (const std::string& contact : by_box)
+    if (const auto group = io_detail::closest_match(contact, unused))
+      throw MeshError(
+          file + ": surface group '" + *group + "' names no contact of the deck; did you mean '" +
+          contact + "'? (contacts: " + join_names(contacts) + "); without a group of its name, '" +
+          contact + "' would be taken from its box instead; rename the group");
+  std::fprintf(stderr,
+               "warning: %s: contact %s has no surface group of its name and is taken from its "
+               "box; the file's surface group %s names no contact of the deck\n",
+               file.c_str(), join_names(by_box).c_str(), join_names(unused).c_str());
+}
+
 /// Contacts in the deck's order: from the file's surface groups where one
 /// has the contact's name, else by the contact's box.
 void map_contacts(const DeviceSpec& device, const std::string& file, Mesh& mesh) {
   std::map<std::string, std::vector<int>> groups;
   for (MeshContact& c : mesh.contacts) groups[c.name] = std::move(c.nodes);
+  check_unused_groups(device, file, groups);
   DeviceSpec by_box = device;
   by_box.contacts.clear();
   for (const Contact& c : device.contacts)

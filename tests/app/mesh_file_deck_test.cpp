@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "io/io.hpp"
 #include "tests/common/run_tessera.hpp"
@@ -97,6 +98,72 @@ TEST_F(MeshFileDeck, TensorDeckSwitchesToAFileWithSet) {
       test::run_tessera("run " + data_path("pn_bar.toml") + " -o " + (d / "run").string() +
                         " --set mesh.type=file --set mesh.file=" + (d / "mesh.msh").string());
   ASSERT_EQ(r.status, 0) << r.output;
+  expect_tensor_currents(d / "run");
+}
+
+/// DIR/FILE with its one occurrence of `from` replaced by `to`.
+void replace_once(const fs::path& file, const std::string& from, const std::string& to) {
+  std::string text = test::read_text(file);
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  ASSERT_EQ(text.find(from, at + 1), std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  std::ofstream(file, std::ios::binary) << text;
+}
+
+TEST_F(MeshFileDeck, AMisnamedContactGroupIsRefusedWithASuggestion) {
+  const fs::path d = mesh_dir("misnamed", "msh");
+  // The anode's group misspelt: the contact would silently come from its box.
+  replace_once(d / "mesh.msh", "\"anode\"", "\"anodx\"");
+  const auto r = test::run_tessera("check " + (d / "deck.toml").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("mesh.msh: surface group 'anodx' names no contact of the deck; did you "
+                          "mean 'anode'?"),
+            std::string::npos)
+      << r.output;
+  // A group no contact is close to: the contact from its box, with a warning.
+  replace_once(d / "mesh.msh", "\"anodx\"", "\"top_face\"");
+  const auto w = test::run_tessera("check " + (d / "deck.toml").string());
+  EXPECT_EQ(w.status, 0) << w.output;
+  EXPECT_NE(w.output.find("warning: " + (d / "mesh.msh").string() +
+                          ": contact 'anode' has no surface group of its name and is taken from "
+                          "its box; the file's surface group 'top_face' names no contact"),
+            std::string::npos)
+      << w.output;
+}
+
+/// Marks the run in DIR as unfinished, as if it had been stopped after its
+/// last point but before its results were written.
+void mark_unfinished(const fs::path& dir) {
+  ResumeState state = read_resume_state(dir / "state");
+  ASSERT_TRUE(state.finished);
+  state.finished = false;
+  write_resume_state(dir / "state", state);
+}
+
+TEST_F(MeshFileDeck, ResumeRefusesAChangedMeshFile) {
+  const fs::path d = mesh_dir("changed", "msh");
+  const std::string args = "run " + (d / "deck.toml").string() + " -o " + (d / "run").string();
+  ASSERT_EQ(test::run_tessera(args).status, 0);
+  // The same file resumes (nothing left to compute) ...
+  mark_unfinished(d / "run");
+  const auto same = test::run_tessera(args + " --resume");
+  ASSERT_EQ(same.status, 0) << same.output;
+  expect_tensor_currents(d / "run");
+  // ... another one, with the same regions and contacts, does not.
+  const fs::path other = dir_ / "changed_other";
+  ASSERT_EQ(test::run_tessera("mesh " + data_path("pn_bar.toml") + " -o " + other.string() +
+                              " --format msh --set mesh.x.max_spacing=0.2")
+                .status,
+            0);
+  fs::copy_file(other / "mesh.msh", d / "mesh.msh", fs::copy_options::overwrite_existing);
+  mark_unfinished(d / "run");
+  const auto changed = test::run_tessera(args + " --resume");
+  EXPECT_EQ(changed.status, 2) << changed.output;
+  EXPECT_NE(changed.output.find(": the mesh file " + (d / "mesh.msh").string() +
+                                " changed since this run started"),
+            std::string::npos)
+      << changed.output;
   expect_tensor_currents(d / "run");
 }
 
