@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <utility>
 
 #include "tests/common/bad_decks.hpp"
 #include "tests/common/run_tessera.hpp"
@@ -45,6 +47,30 @@ TEST(CheckCommand, EachBadDeckExitsTwoWithItsMessage) {
     EXPECT_EQ(result.status, 2) << result.output;
     EXPECT_NE(result.output.find(deck.string() + ":" + expected), std::string::npos)
         << result.output;
+  }
+}
+
+TEST(CheckCommand, BadCommandLinesExitTwo) {
+  // The user's mistake (exit 2), never an internal error (exit 1).
+  const std::string deck = shell_quoted(test::deck_path("pn_diode.toml"));
+  const std::pair<std::string, std::string> lines[] = {
+      {"", "A subcommand is required"},
+      {"frobnicate", "A subcommand is required"},
+      {"run", "deck is required"},
+      {"run " + deck, "--output is required"},
+      {"run " + deck + " -o", "--output: 1 required TEXT missing"},
+      {"check", "deck is required"},
+      {"check /nonexistent/deck.toml", "/nonexistent/deck.toml: cannot open the deck file"},
+      {"check " + deck + " --set", "--set: 1 required TEXT missing"},
+      {"inspect", "mesh is required"},
+      {"mesh " + deck + " -o /nonexistent/out --format vtk", "--format: vtk not in"},
+      {"run " + deck + " -o /proc/no/such/folder", "cannot create the output directory"},
+  };
+  for (const auto& [line, message] : lines) {
+    SCOPED_TRACE(line);
+    const test::CommandResult r = test::run_tessera(line);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
   }
 }
 

@@ -4,8 +4,10 @@
 // warnings and --strict, and exit codes that say whose fault it is.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 
 #include "tests/common/deck_testing.hpp"
@@ -68,6 +70,55 @@ TEST(FailWell, WarningsArePrintedAndStrictRefusesThem) {
   EXPECT_EQ(strict.status, 2) << strict.output;
   EXPECT_NE(strict.output.find("--strict refuses a deck with warnings"), std::string::npos)
       << strict.output;
+}
+
+TEST(FailWell, AnUnusualTemperatureAndALargeBiasAreWarnedAbout) {
+  // Legal, inside what the models support, but not what they were fitted to.
+  const std::string deck = test::deck_path("pn_diode.toml");
+  const std::string sets =
+      " --set device.temperature=600 --set sweep.forward.stop=150 --set sweep.forward.step=50";
+  const test::CommandResult r = test::run_tessera("check " + deck + sets);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: 'temperature' in [device] is 600 K; the default mobility and "
+                          "lifetime parameters are calibrated near 300 K"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("warning: [[sweep]] 'forward' reaches 150 V"), std::string::npos)
+      << r.output;
+  const test::CommandResult strict = test::run_tessera("check --strict " + deck + sets);
+  EXPECT_EQ(strict.status, 2) << strict.output;
+  EXPECT_NE(strict.output.find("--strict refuses a deck with warnings"), std::string::npos)
+      << strict.output;
+  // Inside 200-500 K and 100 V: no warning.
+  const test::CommandResult quiet =
+      test::run_tessera("check " + deck + " --set device.temperature=400");
+  EXPECT_EQ(quiet.status, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("warning"), std::string::npos) << quiet.output;
+}
+
+TEST(FailWell, RunningOutOfMemoryIsTheUsersErrorNotABug) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit allows";
+#else
+  // 5e7 nodes, under the max_nodes raised for it, in 1.5 GB of address space.
+  const fs::path out = test::fresh_dir("out_of_memory");
+  fs::create_directories(out);
+  const std::string command =
+      "bash -c 'ulimit -v 1500000; OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+      std::string(TESSERA_BINARY) + " check " + test::deck_path("pn_diode.toml") +
+      " --set mesh.max_nodes=1e9 --set mesh.x.max_spacing=1e-3 --set mesh.y.max_spacing=0.02"
+      " --set mesh.z.max_spacing=0.02 >" +
+      (out / "output").string() + " 2>&1'";
+  const int raw = std::system(command.c_str());
+  const std::string output = test::read_text(out / "output");
+  ASSERT_TRUE(WIFEXITED(raw)) << output;
+  EXPECT_EQ(WEXITSTATUS(raw), 2) << output;
+  EXPECT_NE(output.find("tessera: out of memory: the problem is too large for this machine"),
+            std::string::npos)
+      << output;
+  EXPECT_EQ(output.find("internal error"), std::string::npos) << output;
+  fs::remove_all(out);
+#endif
 }
 
 TEST(FailWell, ADopingWindowOutsideEveryRegionIsWarnedAbout) {

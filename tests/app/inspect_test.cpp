@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "tests/common/bad_meshes.hpp"
 #include "tests/common/inspect_output.hpp"
 #include "tests/common/run_tessera.hpp"
 
@@ -137,6 +138,20 @@ TEST(Inspect, MalformedFilesExitTwoNamingFileAndLine) {
   const auto t = test::run_tessera("inspect " + bad + "tet_gap");
   EXPECT_EQ(t.status, 2) << t.output;
   EXPECT_NE(t.output.find(bad + "tet_gap.node:4: "), std::string::npos) << t.output;
+}
+
+TEST(Inspect, EveryMalformedFileExitsTwoWithItsMessage) {
+  const std::string bad = std::string(TESSERA_SOURCE_DIR) + "/tests/io/bad_meshes/";
+  for (const test::BadMesh& b : test::kBadMeshes) {
+    SCOPED_TRACE(b.file);
+    const auto r = test::run_tessera("inspect " + bad + b.file);
+    EXPECT_EQ(r.status, 2) << r.output;
+    const std::string where = bad + b.file + ":" + std::to_string(b.line) + ": ";
+    const auto at = r.output.find(where);
+    ASSERT_NE(at, std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(b.message, at), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+  }
 }
 
 TEST(Inspect, MissingFileExitsTwo) {

@@ -52,5 +52,25 @@ TEST(Resume, InterruptedRunContinuesWhereItStopped) {
   for (size_t k = 0; k < before.size(); ++k) EXPECT_EQ(after[k], before[k]);
 }
 
+TEST(Resume, ARunKilledBeforeItsFirstPointStartsOver) {
+  // Killed while meshing: the folder has the mesh's outputs but no state.
+  const auto dir = test::fresh_dir("resume_nothing_saved");
+  const std::string args = "run " + test::deck_path("pn_diode.toml") + " -o " + dir.string() +
+                           " --set sweep.forward.stop=0.1 --set output.fields=false";
+  ASSERT_EQ(
+      test::run_tessera("mesh " + test::deck_path("pn_diode.toml") + " -o " + dir.string()).status,
+      0);
+  ASSERT_FALSE(fs::exists(dir / "state"));
+  const auto r = test::run_tessera(args + " --resume");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("no point was saved yet; starting from the first point"),
+            std::string::npos)
+      << r.output;
+  const auto v = first_column(dir / "forward.csv");
+  ASSERT_EQ(v.size(), 3u);
+  for (size_t k = 0; k < v.size(); ++k) EXPECT_NEAR(v[k], 0.05 * k, 1e-12) << k;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace tessera
