@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "io/io.hpp"
@@ -80,6 +81,26 @@ TEST(HostileNames, OutputPathsStayUnderTheFolder) {
   EXPECT_THROW(path_under(dir, "link/x.csv"), IoError);
   fs::remove_all(elsewhere);
   fs::remove_all(dir);
+}
+
+// The folder's lock is opened without following a symbolic link: one
+// planted as DIR/.lock cannot make tessera create or truncate a file
+// elsewhere.
+TEST(HostileNames, ALockThatIsASymbolicLinkIsRefused) {
+  const fs::path dir = test::fresh_dir("lock_link");
+  const fs::path elsewhere = test::fresh_dir("lock_link_target");
+  fs::create_directories(dir);
+  fs::create_directories(elsewhere);
+  const fs::path victim = elsewhere / "victim.txt";
+  std::ofstream(victim) << "keep me\n";
+  fs::create_symlink(victim, dir / ".lock");
+  const auto r =
+      test::run_tessera("mesh " + test::deck_path("pn_diode.toml") + " -o " + dir.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(".lock"), std::string::npos) << r.output;
+  EXPECT_EQ(test::read_text(victim), "keep me\n");
+  fs::remove_all(dir);
+  fs::remove_all(elsewhere);
 }
 
 }  // namespace
