@@ -41,26 +41,36 @@ BoundaryTriangulation Triangulator::run() {
 
 void Triangulator::extrude_thin_films() {
   all_layers_ = layers_;
-  far_face_.assign(layers_.size(), -1);
+  far_faces_.assign(layers_.size(), {});
   follower_.assign(plc_.polygons.size(), 0);
   follower_edge_.assign(edges_.size(), 0);
   const double max_thickness =
       kThinFilm * std::min({options_.max_size[0], options_.max_size[1], options_.max_size[2]});
   films_ = find_thin_films(plc_, frames(), semiconductor_, max_thickness);
+  for (const std::vector<int>& bend : film_bends(plc_, films_)) {
+    all_layers_.push_back(film_layer(films_, bend, semiconductor_.size()));
+    far_faces_.emplace_back();
+    for (int i : bend) far_faces_.back().push_back(films_[i].follower);
+  }
+  // The edges of the followers and of the strips take no cell splits,
+  // but a strip's edge with a leader whose points are its own (not a
+  // stacked film's, on the far face of the film under it): a strip of
+  // one pair of a bent film can be a strip of another pair too.
+  std::vector<char> strip(plc_.polygons.size(), 0), leader(plc_.polygons.size(), 0);
   for (const ThinFilm& film : films_) {
-    all_layers_.push_back(film_layer(film, semiconductor_.size()));
-    far_face_.push_back(film.follower);
     follower_[film.follower] = 1;
-    for (int strip : film.strips) follower_[strip] = 1;
-    for (size_t e = 0; e < edges_.size(); ++e) {
-      const auto& on = edges_[e].polygons;
-      const bool of_follower = std::count(on.begin(), on.end(), film.follower) > 0;
-      const bool of_leader = std::count(on.begin(), on.end(), film.leader) > 0;
-      const bool of_strip = std::any_of(film.strips.begin(), film.strips.end(), [&](int q) {
-        return std::count(on.begin(), on.end(), q) > 0;
-      });
-      if (of_follower || (of_strip && !of_leader)) follower_edge_[e] = 1;
-    }
+    for (int q : film.strips) follower_[q] = strip[q] = 1;
+  }
+  for (const ThinFilm& film : films_)
+    if (!follower_[film.leader]) leader[film.leader] = 1;
+  for (size_t e = 0; e < edges_.size(); ++e) {
+    const auto& on = edges_[e].polygons;
+    const auto any = [&](const std::vector<char>& mask) {
+      return std::any_of(on.begin(), on.end(), [&](int q) { return mask[q] != 0; });
+    };
+    const bool of_follower =
+        std::any_of(on.begin(), on.end(), [&](int q) { return follower_[q] && !strip[q]; });
+    if (of_follower || (any(strip) && !any(leader))) follower_edge_[e] = 1;
   }
   result_.films.assign(all_layers_.begin() + static_cast<long>(layers_.size()), all_layers_.end());
 }
@@ -90,6 +100,33 @@ void Triangulator::split_edges() {
           (plc_.polygons[q].regions[0] == s.across || plc_.polygons[q].regions[1] == s.across))
         leaving(q, s.foot, s.slope_length);
   }
+  // Where a film's end leans over its leader (lean_rows), no cell splits
+  // on the leader's edges leaving that end nearer than its last lean row:
+  // a split there would be a point whose stack leaves the films (a cell
+  // plane through a stacked film's top corner crosses them there).
+  std::map<std::pair<int, int>, double> lean_out;  // (edge, end) -> distance
+  for (const ThinFilm& film : films_)
+    for (int strip : film.strips)
+      for (size_t e = 0; e < edges_.size(); ++e) {
+        const auto& on = edges_[e].polygons;
+        if (std::count(on.begin(), on.end(), film.leader) == 0 ||
+            std::count(on.begin(), on.end(), strip) == 0)
+          continue;
+        const std::vector<double> rows =
+            lean_rows(film, static_cast<int>(e), work_[strip].frame.normal);
+        if (rows.empty()) continue;
+        const std::vector<int>& from = edges_[e].chain;
+        for (const auto& loop : work_[film.leader].loops)
+          for (const LoopEdge& le : loop) {
+            if (le.edge == static_cast<int>(e)) continue;
+            const std::vector<int>& c = edges_[le.edge].chain;
+            for (int end : {from.front(), from.back()})
+              if (c.front() == end || c.back() == end) {
+                double& d = lean_out[{le.edge, end}];
+                d = std::max(d, rows.back());
+              }
+          }
+      }
   for (size_t e = 0; e < edges_.size(); ++e) {
     if (follower_edge_[e]) continue;
     int a = edges_[e].chain.front(), b = edges_[e].chain.back();
@@ -98,8 +135,13 @@ void Triangulator::split_edges() {
       out = k->second.second;
       if (k->second.first == b) std::swap(a, b);
     }
-    std::vector<int> chain =
-        split_edge(a, b, cells_, grid_, options_.edge_clearance, registry_, *lines_, out);
+    const auto lean_at = [&](int end) {
+      const auto k = lean_out.find({static_cast<int>(e), end});
+      return k == lean_out.end() ? 0.0 : k->second;
+    };
+    out = std::max(out, lean_at(a));
+    std::vector<int> chain = split_edge(a, b, cells_, grid_, options_.edge_clearance, registry_,
+                                        *lines_, out, lean_at(b));
     if (a != edges_[e].chain.front()) std::reverse(chain.begin(), chain.end());
     edges_[e].chain = std::move(chain);
   }

@@ -171,7 +171,7 @@ GridCoordinates grid_coordinates(const CellTree& cells) {
 
 std::vector<int> split_edge(int ia, int ib, const CellTree& cells, const GridCoordinates& grid,
                             double clearance, PointRegistry& registry, WallLines& lines,
-                            double keep_out) {
+                            double keep_out, double keep_out_end) {
   const int line = lines.of_edge(registry.at(ia), registry.at(ib));
   const Vec3 a = registry.at(ia), b = registry.at(ib);
   const double length = norm(b - a);
@@ -194,8 +194,9 @@ std::vector<int> split_edge(int ia, int ib, const CellTree& cells, const GridCoo
     for (size_t j = i; j > 0 && c.t - crossings[j - 1].t < 1e-12; --j)
       p[crossings[j - 1].axis] = crossings[j - 1].coordinate;
     if (c.t <= last_t && chain.size() == 1) continue;  // kept out
+    if ((1 - c.t) * length <= keep_out_end) continue;
     const double gap = (c.t - last_t) * length;
-    const double to_end = (1 - c.t) * length;
+    const double to_end = (1 - c.t) * length - keep_out_end;
     if (gap < clearance * std::min(c.size, last_size)) continue;
     if (to_end < clearance * std::min(c.size, end_size)) continue;
     chain.push_back(registry.add(p));

@@ -48,11 +48,12 @@ GridCoordinates grid_coordinates(const CellTree& cells);
 /// Splits of edge ab at cell-face crossings, keeping apart by a fraction
 /// of the local cell size so that no subsegment is a sliver of a cell. An
 /// edge on a wall line takes its points from the line (wall.hpp).
-/// No split lies within `keep_out` of a (µm); the first beyond it keeps
-/// its clearance from that distance as from a point there.
+/// No split lies within `keep_out` of a (µm), nor within `keep_out_end`
+/// of b; the nearest beyond keeps its clearance from that distance as
+/// from a point there.
 std::vector<int> split_edge(int ia, int ib, const CellTree& cells, const GridCoordinates& grid,
                             double clearance, PointRegistry& registry, WallLines& lines,
-                            double keep_out = 0);
+                            double keep_out = 0, double keep_out_end = 0);
 
 /// The polygon's loops as 2D point lists (outer first).
 std::vector<std::vector<Point2>> loops_in_plane(const PlcPolygon& polygon, const PlaneFrame& f);

@@ -23,15 +23,32 @@ struct ThinFilm {
   std::vector<int> strips;         ///< side faces, sharing an edge with both
 };
 
-/// Pairs of parallel oblique faces of one region, facing each other closer
-/// than `max_thickness`, the follower's centre over the leader. The leader
-/// is the face towards a semiconductor, else towards another region.
+/// Pairs of parallel faces of one region, facing each other closer than
+/// `max_thickness`, the follower's centre over the leader: every oblique
+/// pair, and the axis-aligned pairs of a film that bends into an oblique
+/// one (film_bends). The leader is the face towards a semiconductor, else
+/// the far face of a film under it (stacked films: its points are that
+/// film's stacks), else the face towards another region. A face is in at
+/// most one pair per region.
 std::vector<ThinFilm> find_thin_films(const Plc& plc, const std::vector<PlaneFrame>& frames,
                                       const std::vector<bool>& semiconductor_region,
                                       double max_thickness);
 
-/// The film as a one-layer interface: from the leader into the film, as
-/// thick as the film (its stacks land on the follower).
-LayeredInterface film_layer(const ThinFilm& film, size_t n_regions);
+/// The films that are one film bent along edges (a film over a kinked
+/// surface, a step): pairs of one region and thickness whose leaders share
+/// an edge and whose followers share one (the mitre). Extruded one pair at
+/// a time, the stacks of the leaders' common edge run along either face's
+/// normal and miss the mitre edge, where the followers meet: one lands
+/// beyond its follower, the other short of it, and the follower's
+/// triangles along the mitre hold both rows in their spheres. Extruded
+/// together, the edge's stacks take the blend of both normals, which
+/// rises by the thickness over both faces: the mitre edge. Indices into
+/// `films`, each group in the order found.
+std::vector<std::vector<int>> film_bends(const Plc& plc, const std::vector<ThinFilm>& films);
+
+/// The bent film as a one-layer interface: from its leaders into the film,
+/// as thick as the film (its stacks land on the followers).
+LayeredInterface film_layer(const std::vector<ThinFilm>& films, const std::vector<int>& bend,
+                            size_t n_regions);
 
 }  // namespace tessera::detail

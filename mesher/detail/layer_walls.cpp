@@ -28,7 +28,8 @@ void Triangulator::add_layers() {
     for (const LayerStack& s : stacks) {
       if (runs_inside(s)) continue;  // placed after
       std::vector<int> targets = s.constraints;
-      if (far_face_[s.interface] >= 0) targets.push_back(far_face_[s.interface]);
+      const std::vector<int>& far = far_faces_[s.interface];
+      targets.insert(targets.end(), far.begin(), far.end());
       for (const Vec3& p : s.points) {
         if (placed_.count(p)) continue;
         const auto where = place_on_boundary(p, targets, walls);
@@ -301,7 +302,7 @@ void Triangulator::give_up_leaning_stacks(std::vector<LayerStack>& stacks) const
 }
 
 bool Triangulator::runs_inside(const LayerStack& s) const {
-  return s.constraints.empty() && far_face_[s.interface] < 0;
+  return s.constraints.empty() && far_faces_[s.interface].empty();
 }
 
 std::vector<char> Triangulator::layered_polygons(

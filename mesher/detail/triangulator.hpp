@@ -103,6 +103,9 @@ class Triangulator {
     std::array<int, 2> beyond{-1, -1};
     /// A row the tip must have (that edge's distance from it), or 0.
     double forced_row = 0;
+    /// A film end's first rows that do not give way to a cap split
+    /// farther out (add_cap_splits_as_rows).
+    size_t kept_rows = 0;
     /// A film's end on an oblique face: its one row's exact offset.
     std::optional<Vec3> exact_offset;
     std::array<double, 2> depth{};  ///< how far each face reaches from the edge
@@ -162,7 +165,18 @@ class Triangulator {
   /// thickness / tan(tilt), were the widest with all six checks zero. So
   /// the leader gets rows at power-of-two distances from that edge, from
   /// that width up to its cells.
-  void add_film_end(const ThinFilm& film, int strip);
+  /// Rows on the film's leader along its edge `e` with a strip (or the
+  /// mitre of a bend) whose plane has the normal `n_strip`; `strip` is
+  /// that polygon (the other leader at a bend).
+  void add_film_end(const ThinFilm& film, int e, const Vec3& n_strip, int strip);
+
+  /// Where a film bends (film_bends), the stacks of the leaders' common
+  /// edge run in the mitre, the plane half way between the two faces, not
+  /// along either face's normal: the prisms of the triangles at that edge
+  /// are sheared as at a film's end on a strip tilted by half the bend,
+  /// and their circumcentres leave the film unless those triangles are
+  /// narrow. Each leader gets the film-end rows from that edge.
+  void add_film_bends();
 
   /// Where a layered face ends on a wall of its growth side (the channel's
   /// edge against the isolation beside it), the wall takes the stacks'
@@ -192,7 +206,25 @@ class Triangulator {
   /// thickness the stack of that edge sits when it slides along the strip:
   /// positive where the strip leans over the leader (the top corner lies
   /// over the leader's inside), negative where it overhangs.
-  double lean_over_leader(const ThinFilm& film, int strip, const Vec3& into) const;
+  double lean_over_leader(const ThinFilm& film, const Vec3& n_strip, const Vec3& into) const;
+
+  /// The leader's unit normal pointing into the film.
+  Vec3 into_film(const ThinFilm& film) const;
+
+  /// The tops of the film and of the films stacked on it (a film whose
+  /// leader is this one's follower, and so on), from its leader: the
+  /// distances at which its stacks land on each far face.
+  std::vector<double> film_tops(const ThinFilm& film) const;
+
+  /// The tangent of the angle between the film's normal and a strip.
+  double end_tangent(const ThinFilm& film, const Vec3& n_strip) const;
+
+  /// Where the strip leans over the leader so far that the stacks of
+  /// points nearer its edge `e` than the lean would leave the film: the
+  /// distances from that edge at which the stacks meet the strip at each
+  /// stacked film's top corner (film_tops); else none. None for a
+  /// stacked film's leader (its points are the film's below).
+  std::vector<double> lean_rows(const ThinFilm& film, int e, const Vec3& n_strip) const;
 
   void add_wedge(int e, int a, int b);
 
@@ -457,7 +489,7 @@ class Triangulator {
   std::map<Vec3, Vec3> placed_;  ///< stack points given to walls and edges: where they went
   std::set<Vec3> placed_at_;     ///< the places
   std::vector<LayeredInterface> all_layers_;  ///< the user's, then thin films'
-  std::vector<int> far_face_;                 ///< per layer: a film's follower, else -1
+  std::vector<std::vector<int>> far_faces_;   ///< per layer: a film's followers, else none
   std::vector<char> follower_;                ///< per polygon: a film's follower or strip
   std::vector<char> follower_edge_;           ///< per edge: not split by cells (a film's)
   bool films_placed_ = false;

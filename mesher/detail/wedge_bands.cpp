@@ -91,58 +91,130 @@ void Triangulator::find_wedges() {
         add_wedge(static_cast<int>(e), edge.polygons[i], edge.polygons[j]);
   }
   for (const ThinFilm& film : films_)
-    for (int strip : film.strips) add_film_end(film, strip);
+    for (int strip : film.strips)
+      for (size_t e = 0; e < edges_.size(); ++e) {
+        const auto& on = edges_[e].polygons;
+        if (std::count(on.begin(), on.end(), film.leader) > 0 &&
+            std::count(on.begin(), on.end(), strip) > 0)
+          add_film_end(film, static_cast<int>(e), work_[strip].frame.normal, strip);
+      }
+  add_film_bends();
   for (const LayeredInterface& li : layers_) add_layer_edges(li);
   fit_wedge_rows();
 }
 
-void Triangulator::add_film_end(const ThinFilm& film, int strip) {
-  const Vec3 &n_leader = work_[film.leader].frame.normal, &n_strip = work_[strip].frame.normal;
-  const double sine = std::abs(dot(n_leader, n_strip));
-  if (sine < 1e-9) return;  // at right angles: no shear
-  const double tangent = sine / std::sqrt(std::max(1e-300, 1 - sine * sine));
-  for (size_t e = 0; e < edges_.size(); ++e) {
-    const auto& on = edges_[e].polygons;
-    if (std::count(on.begin(), on.end(), film.leader) == 0 ||
-        std::count(on.begin(), on.end(), strip) == 0)
-      continue;
-    const Vec3& end = registry_.at(edges_[e].chain.front());
-    const Vec3 into = into_polygon(film.leader, static_cast<int>(e));
-    // Up to the spacing of the leader's points along the edge (its cells
-    // are as thin as the film across it).
-    const double spacing = longest_subsegment(static_cast<int>(e));
-    const double lean = film.thickness * lean_over_leader(film, strip, into);
-    const double first = std::exp2(std::floor(std::log2(film.thickness / tangent)));
-    std::vector<double> rows;
-    if (first < lean) {
-      // The strip leans over the leader so far (above 35 degrees) that
-      // the stacks of rows nearer the edge than `lean` would leave the
-      // film. The first row goes where its stack meets the strip at the
-      // film's top corner, which makes the end a prism over a right
-      // triangle. (Below, a row there would be a sliver of the film.)
-      for (double r = lean; r < spacing || rows.empty(); r *= 2) rows.push_back(r);
-    } else {
-      for (double r = first; r < spacing; r *= 2) rows.push_back(r);
-    }
-    if (rows.empty()) continue;
-    // A face meeting the leader at an acute angle across it (the
-    // silicon's end face under a film that rises towards it) takes the
-    // same rows, else its triangles hold them in their spheres.
-    Wedge band =
-        one_face_band(Wedge::Kind::film_end, static_cast<int>(e), film.leader, std::move(rows));
-    for (int q : on) {
-      if (q == film.leader || q == strip || follower_[q]) continue;
-      const Vec3 into_q = into_polygon(q, static_cast<int>(e));
-      const auto angle = sharp_wedge(plc_.polygons[film.leader], work_[film.leader].frame, into,
-                                     plc_.polygons[q], work_[q].frame, into_q, 90 - 1e-6);
-      if (!angle || angle->region == film.region) continue;
-      band.region = angle->region;
-      band.faces[1] = q;
-      band.into[1] = into_q;
-      band.depth[1] = depth(q, end, into_q);
-    }
-    wedges_.push_back(std::move(band));
+void Triangulator::add_film_bends() {
+  for (const std::vector<int>& bend : film_bends(plc_, films_))
+    for (int i : bend)
+      for (int j : bend) {
+        if (i == j) continue;
+        const ThinFilm &film = films_[i], &other = films_[j];
+        for (size_t e = 0; e < edges_.size(); ++e) {
+          const auto& on = edges_[e].polygons;
+          if (std::count(on.begin(), on.end(), film.leader) == 0 ||
+              std::count(on.begin(), on.end(), other.leader) == 0)
+            continue;
+          // The mitre: the plane through the edge half way between the
+          // two faces, in which the edge's stacks run.
+          const std::vector<int>& chain = edges_[e].chain;
+          const Vec3 along = registry_.at(chain.back()) - registry_.at(chain.front());
+          const Vec3 mitre = normalized(cross(along, into_film(film) + into_film(other)));
+          add_film_end(film, static_cast<int>(e), mitre, other.leader);
+        }
+      }
+}
+
+namespace {
+
+/// The thinnest film of a stack, from the films' tops.
+double thinnest(const std::vector<double>& tops) {
+  double t = tops.front();
+  for (size_t k = 1; k < tops.size(); ++k) t = std::min(t, tops[k] - tops[k - 1]);
+  return t;
+}
+
+}  // namespace
+
+std::vector<double> Triangulator::film_tops(const ThinFilm& film) const {
+  std::vector<double> tops{film.thickness};
+  for (int far = film.follower; tops.size() <= films_.size();) {
+    const auto above = std::find_if(films_.begin(), films_.end(), [&](const ThinFilm& f) {
+      return f.leader == far && f.region != film.region;
+    });
+    if (above == films_.end()) break;
+    tops.push_back(tops.back() + above->thickness);
+    far = above->follower;
   }
+  return tops;
+}
+
+double Triangulator::end_tangent(const ThinFilm& film, const Vec3& n_strip) const {
+  const double sine = std::abs(dot(work_[film.leader].frame.normal, n_strip));
+  return sine / std::sqrt(std::max(1e-300, 1 - sine * sine));
+}
+
+std::vector<double> Triangulator::lean_rows(const ThinFilm& film, int e,
+                                            const Vec3& n_strip) const {
+  const double tangent = end_tangent(film, n_strip);
+  if (follower_[film.leader] || tangent < 1e-9) return {};
+  const std::vector<double> tops = film_tops(film);
+  const double lean = lean_over_leader(film, n_strip, into_polygon(film.leader, e));
+  const double first = std::exp2(std::floor(std::log2(thinnest(tops) / tangent)));
+  if (!(first < lean * tops.back())) return {};
+  std::vector<double> rows;
+  for (double top : tops) rows.push_back(lean * top);
+  return rows;
+}
+
+void Triangulator::add_film_end(const ThinFilm& film, int e, const Vec3& n_strip, int strip) {
+  // A film stacked on another has its leader's points from the stacks of
+  // the film below (its rows too): rows of its own would be points the
+  // film below does not have, and its prisms would not be prisms. The
+  // film below takes rows for the whole stack (film_tops).
+  if (follower_[film.leader]) return;
+  const double tangent = end_tangent(film, n_strip);
+  if (tangent < 1e-9) return;  // at right angles: no shear
+  const auto& on = edges_[e].polygons;
+  const Vec3& end = registry_.at(edges_[e].chain.front());
+  const Vec3 into = into_polygon(film.leader, e);
+  // Up to the spacing of the leader's points along the edge (its cells
+  // are as thin as the film across it).
+  const double spacing = longest_subsegment(e);
+  const double first = std::exp2(std::floor(std::log2(thinnest(film_tops(film)) / tangent)));
+  std::vector<double> rows = lean_rows(film, e, n_strip);
+  size_t kept = 1;
+  if (!rows.empty()) {
+    // The strip leans over the leader so far (above 35 degrees) that
+    // the stacks of rows nearer the edge than `lean` would leave the
+    // film. The first row goes where its stack meets the strip at the
+    // film's top corner, which makes the end a prism over a right
+    // triangle. (Below, a row there would be a sliver of the film.)
+    // Under stacked films, a row where each film's stacks meet the strip
+    // at its top corner: nearer, a row's stack would leave the films
+    // above.
+    kept = rows.size();
+    for (double r = 2 * rows.back(); r < spacing; r *= 2) rows.push_back(r);
+  } else {
+    for (double r = first; r < spacing; r *= 2) rows.push_back(r);
+  }
+  if (rows.empty()) return;
+  // A face meeting the leader at an acute angle across it (the
+  // silicon's end face under a film that rises towards it) takes the
+  // same rows, else its triangles hold them in their spheres.
+  Wedge band = one_face_band(Wedge::Kind::film_end, e, film.leader, std::move(rows));
+  band.kept_rows = kept;
+  for (int q : on) {
+    if (q == film.leader || q == strip || follower_[q]) continue;
+    const Vec3 into_q = into_polygon(q, e);
+    const auto angle = sharp_wedge(plc_.polygons[film.leader], work_[film.leader].frame, into,
+                                   plc_.polygons[q], work_[q].frame, into_q, 90 - 1e-6);
+    if (!angle || angle->region == film.region) continue;
+    band.region = angle->region;
+    band.faces[1] = q;
+    band.into[1] = into_q;
+    band.depth[1] = depth(q, end, into_q);
+  }
+  wedges_.push_back(std::move(band));
 }
 
 void Triangulator::add_layer_edges(const LayeredInterface& li) {
@@ -205,12 +277,17 @@ Triangulator::Wedge Triangulator::one_face_band(Wedge::Kind kind, int edge, int 
   return w;
 }
 
-double Triangulator::lean_over_leader(const ThinFilm& film, int strip, const Vec3& into) const {
-  const Vec3& n_strip = work_[strip].frame.normal;
-  Vec3 n_film = work_[film.leader].frame.normal;
-  if (dot(plc_.polygons[film.follower].vertices[0] - plc_.polygons[film.leader].vertices[0],
-          n_film) < 0)
-    n_film = -1.0 * n_film;
+Vec3 Triangulator::into_film(const ThinFilm& film) const {
+  const Vec3& n = work_[film.leader].frame.normal;
+  return dot(plc_.polygons[film.follower].vertices[0] - plc_.polygons[film.leader].vertices[0], n) <
+                 0
+             ? -1.0 * n
+             : n;
+}
+
+double Triangulator::lean_over_leader(const ThinFilm& film, const Vec3& n_strip,
+                                      const Vec3& into) const {
+  const Vec3 n_film = into_film(film);
   const double across = dot(into, n_strip);
   return std::abs(across) < 1e-12 ? 0 : -dot(n_film, n_strip) / across;
 }
@@ -401,12 +478,20 @@ void Triangulator::add_cap_splits_as_rows(Wedge& w, const std::vector<CapSplit>&
     last = std::max(last, d);
   }
   // The splits stay (other faces share the cap edges); a row within a
-  // quarter of its distance of one gives way to it.
+  // quarter of its distance of one gives way to it. But a film end's first
+  // row, the widest its sheared prisms may be, and its rows where stacks
+  // meet the strip's top corners, never give way to a split farther out: a
+  // cell plane through the film's top corner crosses the leader's cap edge
+  // just beyond the first row (a step's riser below the mitre, 4.56 against
+  // 4.04 nm: tetrahedra 0.18 nm outside the film).
   std::vector<double> rows = splits;
-  for (double r : w.rows)
-    if (std::none_of(splits.begin(), splits.end(),
-                     [&](double d) { return std::abs(d - r) < 0.25 * r; }))
+  for (size_t k = 0; k < w.rows.size(); ++k) {
+    const double r = w.rows[k];
+    if (std::none_of(splits.begin(), splits.end(), [&](double d) {
+          return std::abs(d - r) < 0.25 * r && !(k < w.kept_rows && d > r);
+        }))
       rows.push_back(r);
+  }
   std::sort(rows.begin(), rows.end());
   w.rows.clear();
   for (double r : rows)
