@@ -5,6 +5,8 @@
 // covers hundreds).
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+
 #include "tests/common/structures.hpp"
 
 namespace tessera {
@@ -80,6 +82,35 @@ TEST(Structures, TiltedFilmsWithLayersAreWellFitted) {
     ASSERT_EQ(r.layers.size(), 1u);
     EXPECT_GT(2 * r.layers[0].triangles_stacked, r.layers[0].triangles) << "seed " << seed;
   }
+}
+
+void expect_well_fitted(const std::string& family, std::initializer_list<unsigned> seeds) {
+  for (unsigned seed : seeds) {
+    const test::Structure s = test::make_structure(family, seed);
+    const test::StructureResult r = test::mesh_structure(s);
+    EXPECT_TRUE(r.well_fitted()) << family << " seed " << seed << ": " << s.what << ": "
+                                 << r.quality.violations() << " violations, volume error "
+                                 << r.worst_volume_error;
+    EXPECT_LT(r.seconds, 10) << family << " seed " << seed << ": " << s.what;
+  }
+}
+
+// Films that bend: over a kink (seeds 5, 3, 1: slopes -14.8/1.5, -6.1/10.8
+// and 36.7/12.2 degrees, no layers; 2: -27.0/20.9 with layers) and over a
+// step (seeds 7, 5, 1: risers at 0.5, 2.8 and 50.9 degrees; 8: 22.9 with
+// layers, whose first row at the convex corner is 3.9 nm, not the 4.56 nm of
+// the cell plane through the mitre). All 0 of 16 before the bent film was
+// extruded as one (each part's stacks missed the mitre), about 0.5 s each.
+TEST(Structures, FilmsOverKinksAndStepsAreWellFitted) {
+  expect_well_fitted("kinked_film", {5u, 3u, 1u, 2u});
+  expect_well_fitted("step_film", {7u, 5u, 1u, 8u});
+}
+// Two films stacked on a tilted surface (seeds 5, 1, 3: 26.8, 7.8 and 46.1
+// degrees, no layers; 8: 4.8 degrees with layers): the upper film leads from
+// the lower's far face, and the lower's end rows serve both (at 46 degrees,
+// a row where each film's stacks meet the end face at its top corner).
+TEST(Structures, StackedFilmsAreWellFitted) {
+  expect_well_fitted("stacked_films", {5u, 1u, 3u, 8u});
 }
 
 }  // namespace
