@@ -180,7 +180,19 @@ void Triangulator::add_film_end(const ThinFilm& film, int e, const Vec3& n_strip
   // Up to the spacing of the leader's points along the edge (its cells
   // are as thin as the film across it).
   const double spacing = longest_subsegment(e);
-  const double first = std::exp2(std::floor(std::log2(thinnest(film_tops(film)) / tangent)));
+  const std::vector<double> tops = film_tops(film);
+  double first = std::exp2(std::floor(std::log2(thinnest(tops) / tangent)));
+  // Where the strip overhangs the leader, the films' top corners lie
+  // beyond the edge, each by its top times the overhang: the prisms of a
+  // film stacked on others, from that corner to the first row, are wider
+  // by the overhang of the films below, and sheared by their own
+  // thickness. The first row comes nearer, so that they are no wider than
+  // that film's thickness over the tangent.
+  const double overhang = -lean_over_leader(film, n_strip, into);
+  for (size_t k = 1; k < tops.size() && overhang > 0; ++k) {
+    const double room = (tops[k] - tops[k - 1]) / tangent - tops[k - 1] * overhang;
+    if (room > 0) first = std::min(first, std::exp2(std::floor(std::log2(room))));
+  }
   std::vector<double> rows = lean_rows(film, e, n_strip);
   size_t kept = 1;
   if (!rows.empty()) {
