@@ -113,14 +113,33 @@ std::vector<ThinFilm> find_thin_films(const Plc& plc, const std::vector<PlaneFra
         }
         if (!over(lead, follow)) continue;
         ThinFilm film{lead, follow, region, t, {}};
+        // Side faces: sharing an edge with both faces, or, where a side is
+        // split in two (two films meeting on a face, the thinner one's top
+        // edge across it), a part on the leader and a coplanar part on the
+        // follower that share an edge.
+        std::vector<int> on_leader, on_follower;
         for (size_t s = 0; s < plc.polygons.size(); ++s) {
           const PlcPolygon& ps = plc.polygons[s];
           if (static_cast<int>(s) == lead || static_cast<int>(s) == follow || !bounds(ps, region))
             continue;
-          if (shared_vertices(ps, plc.polygons[lead]) >= 2 &&
-              shared_vertices(ps, plc.polygons[follow]) >= 2)
+          const bool l = shared_vertices(ps, plc.polygons[lead]) >= 2,
+                     f = shared_vertices(ps, plc.polygons[follow]) >= 2;
+          if (l && f)
             film.strips.push_back(static_cast<int>(s));
+          else if (l)
+            on_leader.push_back(static_cast<int>(s));
+          else if (f)
+            on_follower.push_back(static_cast<int>(s));
         }
+        for (int p : on_leader)
+          for (int q : on_follower)
+            if (std::abs(dot(frames[p].normal, frames[q].normal)) > 1 - 1e-12 &&
+                std::abs(frames[p].height(plc.polygons[q].vertices.front())) <= 1e-9 * t &&
+                shared_vertices(plc.polygons[p], plc.polygons[q]) >= 2) {
+              for (int r : {p, q})
+                if (std::count(film.strips.begin(), film.strips.end(), r) == 0)
+                  film.strips.push_back(r);
+            }
         taken.insert({lead, region});
         taken.insert({follow, region});
         far_faces.insert(follow);
