@@ -46,14 +46,8 @@ bool is_result(const fs::path& p) {
 /// "5 missing_boundary_faces, 661 circumcenters_outside_region, ...": the
 /// nonzero checks.
 std::string violation_counts(const MeshQuality& q) {
-  const std::pair<const char*, long> checks[] = {
-      {"missing_boundary_faces", q.missing_boundary_faces.value_or(0)},
-      {"non_delaunay_faces", q.non_delaunay_faces},
-      {"circumcenters_outside_region", q.circumcenters_outside_region},
-      {"face_circumcenters_outside_region", q.face_circumcenters_outside_region},
-      {"negative_couplings", q.negative_couplings},
-      {"isolated_boundary_nodes", q.isolated_boundary_nodes.value_or(0)},
-      {"topology violations", q.topology.violations()}};
+  auto checks = guarantee_counts(q);
+  checks.emplace_back("topology violations", q.topology.violations());
   std::string out;
   for (const auto& [check, count] : checks)
     if (count > 0) out += (out.empty() ? "" : ", ") + std::to_string(count) + " " + check;

@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "device/device.hpp"
@@ -463,6 +464,11 @@ struct MeshReport {
   std::vector<LayerReport> layers;    ///< boundary-first with layers
   std::optional<long> repair_points;  ///< boundary-first only
 };
+
+/// The six guarantees' names (as in MeshQuality and mesh_report.json) and
+/// counts, in that order; a check that needs the PLC counts 0 for a foreign
+/// mesh.
+std::vector<std::pair<const char*, long>> guarantee_counts(const MeshQuality& quality);
 
 /// Runs every check. `flags` (optional) receives per-tetrahedron results.
 MeshQuality verify_mesh(const Mesh& mesh, MeshFlags* flags = nullptr);

@@ -288,13 +288,7 @@ MeshQuality verify_guarantees(const Mesh& mesh, MeshFlags* flags) {
 /// The guarantees on the tetrahedra `kept` only, their flags put back at
 /// the tetrahedra's places in `mesh`.
 MeshQuality verify_guarantees_on(const Mesh& mesh, const std::vector<int>& kept, MeshFlags* flags) {
-  Mesh part = mesh;
-  part.tets.clear();
-  part.tet_region.clear();
-  for (int t : kept) {
-    part.tets.push_back(mesh.tets[t]);
-    part.tet_region.push_back(mesh.tet_region[t]);
-  }
+  const Mesh part = detail::restricted_to(mesh, kept);
   MeshFlags part_flags;
   const MeshQuality q = verify_guarantees(part, flags ? &part_flags : nullptr);
   if (flags) {
@@ -320,6 +314,15 @@ MeshQuality verify_mesh(const Mesh& mesh, MeshFlags* flags) {
                                                   : verify_guarantees_on(mesh, kept, flags);
   q.topology = std::move(topology);
   return q;
+}
+
+std::vector<std::pair<const char*, long>> guarantee_counts(const MeshQuality& q) {
+  return {{"missing_boundary_faces", q.missing_boundary_faces.value_or(0)},
+          {"non_delaunay_faces", q.non_delaunay_faces},
+          {"circumcenters_outside_region", q.circumcenters_outside_region},
+          {"face_circumcenters_outside_region", q.face_circumcenters_outside_region},
+          {"negative_couplings", q.negative_couplings},
+          {"isolated_boundary_nodes", q.isolated_boundary_nodes.value_or(0)}};
 }
 
 }  // namespace tessera

@@ -332,6 +332,17 @@ void check_boundary_inside(const Mesh& mesh, const std::vector<int>& sign,
 
 namespace detail {
 
+Mesh restricted_to(const Mesh& mesh, const std::vector<int>& kept) {
+  Mesh part = mesh;
+  part.tets.clear();
+  part.tet_region.clear();
+  for (int t : kept) {
+    part.tets.push_back(mesh.tets[t]);
+    part.tet_region.push_back(mesh.tet_region[t]);
+  }
+  return part;
+}
+
 std::vector<int> checkable_tetrahedra(const Mesh& mesh, const MeshTopology& topology) {
   std::vector<char> keep(mesh.tets.size(), 1);
   if (topology.flat_tetrahedra > 0 || topology.non_manifold_faces > 0) {

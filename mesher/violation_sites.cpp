@@ -246,29 +246,15 @@ std::vector<ViolationSite> locate_violations(const Mesh& mesh, const MeshQuality
   if (kept.size() == mesh.tets.size()) return sites_of(mesh, quality);
   // As verify_mesh: on the tetrahedra the guarantees are defined for,
   // numbered back to the mesh's.
-  Mesh part = mesh;
-  part.tets.clear();
-  part.tet_region.clear();
-  for (int t : kept) {
-    part.tets.push_back(mesh.tets[t]);
-    part.tet_region.push_back(mesh.tet_region[t]);
-  }
-  std::vector<ViolationSite> sites = sites_of(part, quality);
+  std::vector<ViolationSite> sites = sites_of(detail::restricted_to(mesh, kept), quality);
   for (ViolationSite& s : sites)
     if (s.tetrahedron >= 0) s.tetrahedron = kept[s.tetrahedron];
   return sites;
 }
 
 std::string describe_violations(const MeshQuality& q, const std::vector<ViolationSite>& sites) {
-  const std::pair<const char*, long> checks[] = {
-      {"missing_boundary_faces", q.missing_boundary_faces.value_or(0)},
-      {"non_delaunay_faces", q.non_delaunay_faces},
-      {"circumcenters_outside_region", q.circumcenters_outside_region},
-      {"face_circumcenters_outside_region", q.face_circumcenters_outside_region},
-      {"negative_couplings", q.negative_couplings},
-      {"isolated_boundary_nodes", q.isolated_boundary_nodes.value_or(0)}};
   std::string out;
-  for (const auto& [check, count] : checks) {
+  for (const auto& [check, count] : guarantee_counts(q)) {
     if (count == 0) continue;
     out += (out.empty() ? "" : "\n") + std::string("  ") + std::to_string(count) + " " + check;
     if (const ViolationSite* s = worst_site(sites, check))

@@ -12,6 +12,11 @@ namespace tessera::detail {
 /// more (in order). All of them when the topology has neither.
 std::vector<int> checkable_tetrahedra(const Mesh& mesh, const MeshTopology& topology);
 
+/// The mesh with only the tetrahedra `kept` (in that order), its points
+/// and everything else as they are: tetrahedron i of it is kept[i] of
+/// `mesh`.
+Mesh restricted_to(const Mesh& mesh, const std::vector<int>& kept);
+
 /// Triangles on the hull or between two regions (a triangle of three or
 /// more tetrahedra counts once, as a boundary).
 long count_region_boundary_triangles(const Mesh& mesh);
