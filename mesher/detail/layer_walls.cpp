@@ -69,7 +69,7 @@ void Triangulator::add_wedge_shells(const std::vector<std::vector<int>>& polygon
       if (dot(down_r, down_q) < 0) down_r = -1.0 * down_r;
       if (dot(down_r, down_q) < 1e-6) continue;  // 90° or more: no shells needed
       if (!contains_point(r, s.base + 1e-6 * cells_.local_size(s.base) * down_r)) continue;
-      LayerStack shell{s.vertex, s.interface, s.base, down_r, s.normal, {r}, {}};
+      LayerStack shell{s.vertex, s.interface, s.base, down_r, s.normal, {r}, {}, {}};
       for (const Vec3& p : s.points) {
         Vec3 x = s.base + quantized(norm(p - s.base) * down_r, cells_.quantum());
         if (f.axis >= 0) x[f.axis] = s.base[f.axis];

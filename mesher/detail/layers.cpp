@@ -188,7 +188,7 @@ std::vector<LayerStack> plan_stacks(const Plc& plc, const std::vector<PlaneFrame
       if (!std::any_of(polygons_at[v].begin(), polygons_at[v].end(),
                        [&](int p) { return layered[p] != 0; }))
         continue;
-      LayerStack s{static_cast<int>(v), static_cast<int>(i), points[v], {}, {}, {}, {}};
+      LayerStack s{static_cast<int>(v), static_cast<int>(i), points[v], {}, {}, {}, {}, {}};
       std::vector<Vec3> normals, planes;
       for (int p : polygons_at[v]) {
         const PlcPolygon& polygon = plc.polygons[p];

@@ -90,8 +90,10 @@ TEST_F(BrokenMeshes, InspectReportHasTheCountsAndProblems) {
   // Each side of the crack's 8 triangles sees the other side.
   EXPECT_EQ(report["topology"]["internal_boundary_faces"], 16);
   for (const char* check : kTopologyChecks)
-    if (std::string(check) != "coincident_nodes" && std::string(check) != "internal_boundary_faces")
+    if (std::string(check) != "coincident_nodes" &&
+        std::string(check) != "internal_boundary_faces") {
       EXPECT_EQ(report["topology"][check], 0) << check;
+    }
   ASSERT_EQ(report["topology"]["problems"].size(), 2u);
   const std::string problem = report["topology"]["problems"][0];
   EXPECT_EQ(problem.rfind("coincident_nodes: node ", 0), 0u) << problem;
@@ -152,7 +154,9 @@ TEST_F(BrokenMeshes, AllowViolationsLetsEveryBrokenMeshPastTheRefusal) {
     EXPECT_NE(r.output.find("warning: " + broken(b.file) + ": not a valid mesh"), std::string::npos)
         << r.output;
     EXPECT_EQ(r.output.find("not a valid mesh: "), std::string::npos) << r.output;
-    if (b.runs) EXPECT_EQ(r.status, 0) << r.output;
+    if (b.runs) {
+      EXPECT_EQ(r.status, 0) << r.output;
+    }
   }
 }
 
