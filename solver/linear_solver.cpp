@@ -192,34 +192,31 @@ struct LinearSolver::Impl {
       ++stats.factorizations;
       factored = true;
     }
-    const auto t0 = std::chrono::steady_clock::now();
-    const bool ok = krylov_solve(ksp, /*refined=*/!reuse());
-    stats.seconds_solve += seconds_since(t0);
-    return ok;
+    return krylov_solve(ksp, /*refined=*/!reuse());
   }
 
   /// One solve on the iterative path: GMRES with an ILU of A, and if it
   /// does not converge, an LU of A.
   bool solve_iterative() {
     check(KSPSetOperators(ksp, A, A), "KSPSetOperators");
-    if (set_up_preconditioner(ksp)) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const bool ok = krylov_solve(ksp, /*refined=*/false);
-      stats.seconds_solve += seconds_since(t0);
-      if (ok) return true;
-    }
+    if (set_up_preconditioner(ksp) && krylov_solve(ksp, /*refined=*/false)) return true;
     ++stats.direct_fallbacks;
     if (!fallback) fallback = create_direct_ksp("direct_");
     check(KSPSetOperators(fallback, A, A), "KSPSetOperators");
     if (!set_up_preconditioner(fallback)) return false;
     ++stats.factorizations;
+    return krylov_solve(fallback, /*refined=*/true);
+  }
+
+  /// Solves with `with`'s preconditioner as it is set up, timed.
+  bool krylov_solve(KSP with, bool refined) {
     const auto t0 = std::chrono::steady_clock::now();
-    const bool ok = krylov_solve(fallback, /*refined=*/true);
+    const bool ok = krylov_solve_untimed(with, refined);
     stats.seconds_solve += seconds_since(t0);
     return ok;
   }
 
-  bool krylov_solve(KSP with, bool refined) {
+  bool krylov_solve_untimed(KSP with, bool refined) {
     if (KSPSolve(with, b, x)) return false;
     KSPConvergedReason reason;
     KSPGetConvergedReason(with, &reason);
