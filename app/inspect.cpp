@@ -29,6 +29,7 @@ void print_topology(const MeshTopology& t) {
   print_count("non_manifold_boundary_edges", t.non_manifold_boundary_edges);
   print_count("overlapping_edges", t.overlapping_edges);
   print_count("internal_boundary_faces", t.internal_boundary_faces);
+  print_count("volume_mismatch", t.volume_mismatch);
 }
 
 void print_report(const std::string& file, const Mesh& mesh, const MeshReport& report) {

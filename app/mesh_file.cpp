@@ -157,10 +157,10 @@ void check_mesh_topology(const std::string& file, const Mesh& mesh, bool allow_v
   std::snprintf(counts, sizeof counts,
                 "%ld coincident_nodes, %ld flat_tetrahedra, %ld inverted_tetrahedra, %ld "
                 "non_manifold_faces, %ld folded_faces, %ld non_manifold_boundary_edges, %ld "
-                "overlapping_edges, %ld internal_boundary_faces",
+                "overlapping_edges, %ld internal_boundary_faces, %ld volume_mismatch",
                 t.coincident_nodes, t.flat_tetrahedra, t.inverted_tetrahedra, t.non_manifold_faces,
                 t.folded_faces, t.non_manifold_boundary_edges, t.overlapping_edges,
-                t.internal_boundary_faces);
+                t.internal_boundary_faces, t.volume_mismatch);
   if (!allow_violations)
     throw MeshError(file + ": not a valid mesh: " + t.first_problems.front() + " (" + counts +
                     "; `tessera inspect " + file +

@@ -43,6 +43,9 @@ Json topology_object(const MeshTopology& t) {
   out["non_manifold_boundary_edges"] = t.non_manifold_boundary_edges;
   out["overlapping_edges"] = t.overlapping_edges;
   out["internal_boundary_faces"] = t.internal_boundary_faces;
+  out["volume_mismatch"] = t.volume_mismatch;
+  out["tetrahedra_volume_um3"] = t.tetrahedra_volume_um3;
+  out["enclosed_volume_um3"] = t.enclosed_volume_um3;
   out["problems"] = t.first_problems;
   return out;
 }

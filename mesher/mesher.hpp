@@ -158,7 +158,9 @@ struct MesherOptions {
 
 /// The nodes a mesh of these options will have, estimated from the sizes
 /// alone (an overestimate for uniform sizes, no account of doping
-/// refinement), without meshing: for refusing an absurd mesh up front.
+/// refinement; a boundary-first mesh counts its prisms' polygon vertices,
+/// each a column of points), without meshing: for refusing an absurd mesh
+/// up front.
 /// 0 for a mesh file.
 double estimate_nodes(const DeviceSpec& device, const MesherOptions& options);
 
@@ -221,12 +223,23 @@ struct MeshTopology {
   /// non-conforming interface (hanging nodes), tetrahedra that overlap
   /// without sharing a node.
   long internal_boundary_faces = 0;
+  /// 1 when the regions' volumes (the tetrahedra's, summed) differ from the
+  /// volume the boundary surface encloses (by the divergence theorem, each
+  /// boundary triangle turned outward from its tetrahedron) by more than
+  /// kVolumeTolerance of the total; 0 otherwise. Interior triangles shared
+  /// properly cancel, so this sees faces shared by three tetrahedra or by
+  /// two on one side (also counted above) as lost or doubled volume; it is
+  /// the last word that the regions fill exactly what the boundary holds.
+  long volume_mismatch = 0;
+  /// The two volumes compared (µm^3).
+  double tetrahedra_volume_um3 = 0, enclosed_volume_um3 = 0;
   /// For each check with a nonzero count, its first offending object with
   /// index and coordinates ("coincident_nodes: node 57 at (2, 0, 0) um ...").
   std::vector<std::string> first_problems;
   long violations() const;
   static constexpr double kCoincidentTolerance = 1e-12;
   static constexpr double kWindingTolerance = 1e-6;
+  static constexpr double kVolumeTolerance = 1e-9;
 };
 
 /// Runs the topology checks: O(n log n) in the number of tetrahedra.

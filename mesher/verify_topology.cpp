@@ -23,7 +23,8 @@ using namespace vec;
 
 long MeshTopology::violations() const {
   return coincident_nodes + flat_tetrahedra + inverted_tetrahedra + non_manifold_faces +
-         folded_faces + non_manifold_boundary_edges + overlapping_edges + internal_boundary_faces;
+         folded_faces + non_manifold_boundary_edges + overlapping_edges + internal_boundary_faces +
+         volume_mismatch;
 }
 
 int exact_orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
@@ -328,6 +329,42 @@ void check_boundary_inside(const Mesh& mesh, const std::vector<int>& sign,
   }
 }
 
+// ---- volumes: the tetrahedra's against what the boundary encloses ---------
+
+void check_volumes(const Mesh& mesh, const std::vector<FaceEntry>& boundary,
+                   MeshTopology& topology) {
+  if (mesh.tets.empty()) return;
+  // Volumes about a point of the mesh rather than the origin: a device far
+  // from the origin would lose digits to the cones' cancelling parts.
+  const Vec3 ref = mesh.points[mesh.tets.front()[0]];
+  double tets = 0, enclosed = 0;
+  for (const Tet& t : mesh.tets) {
+    // Unsigned: an inverted tetrahedron is counted as such above, and
+    // still fills its volume.
+    tets += std::abs(
+        signed_volume(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]));
+  }
+  for (const FaceEntry& b : boundary) {
+    const Tet& t = mesh.tets[b.tet];
+    const auto& l = kTetFaces[b.local];
+    const Vec3 &p = mesh.points[t[l[0]]], &q = mesh.points[t[l[1]]], &r = mesh.points[t[l[2]]];
+    // The cone from ref over the triangle, signed by the triangle's outward
+    // side: outward is away from the tetrahedron's fourth node.
+    const double toward = signed_volume(p, q, r, mesh.points[t[b.local]]);
+    const double cone = signed_volume(ref, p, q, r);
+    enclosed += toward > 0 ? -cone : toward < 0 ? cone : 0;
+  }
+  topology.tetrahedra_volume_um3 = tets;
+  topology.enclosed_volume_um3 = enclosed;
+  if (std::abs(tets - enclosed) <= MeshTopology::kVolumeTolerance * tets) return;
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "the tetrahedra's volumes add up to %.9g um^3, the boundary encloses %.9g um^3",
+                tets, enclosed);
+  note(topology, topology.volume_mismatch, "volume_mismatch",
+       std::string(text) + ": volume lost or counted twice where tetrahedra overlap");
+}
+
 }  // namespace
 
 namespace detail {
@@ -387,6 +424,7 @@ MeshTopology check_topology(const Mesh& mesh) {
   const std::vector<FaceEntry> boundary = check_faces(mesh, sign, topology);
   check_edges(mesh, sign, boundary, topology);
   check_boundary_inside(mesh, sign, boundary, topology);
+  check_volumes(mesh, boundary, topology);
   return topology;
 }
 

@@ -18,6 +18,7 @@ inline long reported(const std::string& output, const std::string& check) {
 inline const char* const kTopologyChecks[] = {"coincident_nodes",    "flat_tetrahedra",
                                               "inverted_tetrahedra", "non_manifold_faces",
                                               "folded_faces",        "non_manifold_boundary_edges",
-                                              "overlapping_edges",   "internal_boundary_faces"};
+                                              "overlapping_edges",   "internal_boundary_faces",
+                                              "volume_mismatch"};
 
 }  // namespace tessera::test

@@ -53,6 +53,8 @@ void expect_valid(const MeshTopology& t) {
   EXPECT_EQ(t.non_manifold_boundary_edges, 0);
   EXPECT_EQ(t.overlapping_edges, 0);
   EXPECT_EQ(t.internal_boundary_faces, 0);
+  EXPECT_EQ(t.volume_mismatch, 0);
+  EXPECT_NEAR(t.tetrahedra_volume_um3, t.enclosed_volume_um3, 1e-12 * t.tetrahedra_volume_um3);
   EXPECT_EQ(t.violations(), 0);
   EXPECT_TRUE(t.first_problems.empty());
 }
@@ -232,6 +234,7 @@ TEST(Topology, TriangleInThreeTetrahedraIsANonManifoldFace) {
   MeshQuality q;
   ASSERT_NO_THROW(q = verify_mesh(mesh));
   EXPECT_EQ(q.topology.non_manifold_faces, 1);
+  EXPECT_EQ(q.topology.volume_mismatch, 1);  // the extra tetrahedron's volume, enclosed by nothing
   ASSERT_FALSE(q.topology.first_problems.empty());
   bool named = false;
   for (const std::string& p : q.topology.first_problems)
@@ -256,8 +259,28 @@ TEST(Topology, NodeMovedThroughAFaceFoldsTetrahedra) {
   const MeshTopology t = check_topology(mesh);
   EXPECT_GT(t.folded_faces, 0);
   EXPECT_GT(t.overlapping_edges, 0);
+  EXPECT_EQ(t.volume_mismatch, 1);  // the folded tetrahedra's overlap counted twice
   EXPECT_EQ(t.coincident_nodes + t.flat_tetrahedra + t.inverted_tetrahedra + t.non_manifold_faces,
             0);
+}
+
+TEST(Topology, TetrahedronListedTwiceIsVolumeCountedTwice) {
+  // Every triangle is shared by the two copies, on the same side: no
+  // boundary at all, so nothing encloses the doubled volume.
+  Mesh mesh = single_tet({Vec3{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
+  mesh.tets.push_back(mesh.tets.front());
+  mesh.tet_region.push_back(0);
+  const MeshTopology t = check_topology(mesh);
+  EXPECT_EQ(t.folded_faces, 4);
+  EXPECT_EQ(t.volume_mismatch, 1);
+  EXPECT_NEAR(t.tetrahedra_volume_um3, 2.0 / 6, 1e-15);
+  EXPECT_EQ(t.enclosed_volume_um3, 0);
+  EXPECT_GT(t.overlapping_edges, 0);  // each edge turned twice around
+  ASSERT_EQ(t.first_problems.size(), 3u);
+  EXPECT_NE(t.first_problems.back().find("volume_mismatch: the tetrahedra's volumes add up to "
+                                         "0.333333333 um^3, the boundary encloses 0 um^3"),
+            std::string::npos)
+      << t.first_problems.back();
 }
 
 TEST(Topology, TwoBlocksTouchingAlongAnEdgeArePinched) {
