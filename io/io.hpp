@@ -66,8 +66,9 @@ bool is_safe_file_name(std::string_view name);
 std::string safe_file_name_rule();
 
 /// `dir / relative`, checked to lie under `dir` before anything opens it:
-/// lexically (no absolute part, no ".." that climbs out) and through
-/// symbolic links of its parent folders. Throws IoError otherwise. Every
+/// lexically (no absolute part, no ".." that climbs out), through
+/// symbolic links of its parent folders, and not itself a symbolic link
+/// (which an append would write through). Throws IoError otherwise. Every
 /// file a command writes under its -o directory is named through this.
 std::filesystem::path path_under(const std::filesystem::path& dir,
                                  const std::filesystem::path& relative);

@@ -54,6 +54,10 @@ fs::path path_under(const fs::path& dir, const fs::path& relative) {
   const fs::path real_root = fs::weakly_canonical(root, ec);
   if (!ec && real_parent != real_root && !lies_under(real_parent, real_root))
     throw refuse("a symbolic link leads out of the output directory");
+  // Nor may the file itself be a link: appending to a CSV or cutting it
+  // back on resume would write through it to wherever it points.
+  if (fs::is_symlink(fs::symlink_status(target, ec)))
+    throw refuse("it is a symbolic link (outputs are written in place, never through a link)");
   return dir / relative;
 }
 

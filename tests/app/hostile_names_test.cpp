@@ -79,6 +79,11 @@ TEST(HostileNames, OutputPathsStayUnderTheFolder) {
   fs::create_directories(elsewhere);
   fs::create_directory_symlink(elsewhere, dir / "link");
   EXPECT_THROW(path_under(dir, "link/x.csv"), IoError);
+  // So is an output that is itself a link, wherever it points.
+  fs::create_symlink(elsewhere / "x.csv", dir / "iv.csv");
+  EXPECT_THROW(path_under(dir, "iv.csv"), IoError);
+  fs::create_symlink(dir / "fields" / "y.csv", dir / "inside.csv");
+  EXPECT_THROW(path_under(dir, "inside.csv"), IoError);
   fs::remove_all(elsewhere);
   fs::remove_all(dir);
 }
@@ -99,6 +104,39 @@ TEST(HostileNames, ALockThatIsASymbolicLinkIsRefused) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find(".lock"), std::string::npos) << r.output;
   EXPECT_EQ(test::read_text(victim), "keep me\n");
+  fs::remove_all(dir);
+  fs::remove_all(elsewhere);
+}
+
+// A resumed run appends to its CSV: one replaced by a symbolic link to a
+// file elsewhere is refused, and the file it points to is left alone.
+TEST(HostileNames, AResultFileThatIsASymbolicLinkIsNotWrittenThrough) {
+  const fs::path dir = test::fresh_dir("csv_link");
+  const fs::path elsewhere = test::fresh_dir("csv_link_target");
+  fs::create_directories(elsewhere);
+  const std::string args = "run " + test::deck_path("pn_diode.toml") + " -o " + dir.string() +
+                           " --set sweep.forward.step=0.002 --set output.fields=false";
+  // Interrupted after a few rows, as Ctrl-C would.
+  const fs::path csv = dir / "forward.csv";
+  const std::string script =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + std::string(TESSERA_BINARY) +
+      " " + args + " >/dev/null 2>&1 & pid=$!; csv=" + csv.string() +
+      "; for i in $(seq 1 600); do [ -f $csv ] && [ $(wc -l < $csv) -ge 4 ] && break; sleep 0.05; "
+      "done; kill -INT $pid; wait $pid; exit $?";
+  const int raw = std::system(("bash -c '" + script + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  if (WEXITSTATUS(raw) == 0) GTEST_SKIP() << "the run finished before it could be interrupted";
+  ASSERT_EQ(WEXITSTATUS(raw), 130);
+  const fs::path victim = elsewhere / "victim.csv";
+  fs::copy_file(csv, victim);
+  const std::string before = test::read_text(victim);
+  fs::remove(csv);
+  fs::create_symlink(victim, csv);
+  const auto resumed = test::run_tessera(args + " --resume");
+  EXPECT_EQ(resumed.status, 2) << resumed.output;
+  EXPECT_NE(resumed.output.find("forward.csv: it is a symbolic link"), std::string::npos)
+      << resumed.output;
+  EXPECT_EQ(test::read_text(victim), before);
   fs::remove_all(dir);
   fs::remove_all(elsewhere);
 }
