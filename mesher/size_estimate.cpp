@@ -51,6 +51,20 @@ double cells_in(const Box& box, const Vec3& size) {
   return n;
 }
 
+/// The boundary points prisms bring whatever the cell sizes: every vertex
+/// of a polygon is a vertical edge of the prism, split at the cell size
+/// along the axis, so a polygon of 1e5 vertices is at least 2e5 nodes.
+double prism_boundary_nodes(const DeviceSpec& device, const CellOptions& cells) {
+  double n = 0;
+  for (const Region& r : device.regions) {
+    if (!r.prism) continue;
+    const Prism& p = *r.prism;
+    const double splits = std::max(1.0, (p.to - p.from) / std::max(cells.max_size[p.axis], 1e-300));
+    n += static_cast<double>(p.polygon.size()) * (1 + std::ceil(splits));
+  }
+  return n;
+}
+
 double boundary_first_nodes(const DeviceSpec& device, const CellOptions& cells) {
   const Box all = device.bounds();
   double n = cells_in(all, cells.max_size);
@@ -72,7 +86,7 @@ double boundary_first_nodes(const DeviceSpec& device, const CellOptions& cells) 
                               std::max(1.0, extent(all, c) / cells.max_size[c]));
   }
   for (const LayerOptions& l : cells.layers) n += face * static_cast<double>(l.distances.size());
-  return n;
+  return n + prism_boundary_nodes(device, cells);
 }
 
 }  // namespace
