@@ -35,7 +35,7 @@ const char* stage_name(MeshType type) {
 bool is_run_result(const fs::path& p) {
   const std::string name = p.filename().string();
   return p.extension() == ".csv" || name == "run_report.json" || name == "results.h5" ||
-         name == "fields" || name == "state" || name == "journal";
+         name == "fields" || name == "state" || name == "journal" || name == "run.log";
 }
 
 bool is_result(const fs::path& p) {

@@ -17,8 +17,10 @@
 
 #include "app/commands.hpp"
 #include "app/pipeline.hpp"
+#include "app/run_log.hpp"
 #include "app/run_summary.hpp"
 #include "app/sweep_recorder.hpp"
+#include "device/build_info.hpp"
 
 namespace tessera::app {
 
@@ -70,6 +72,17 @@ void check_same_mesh(const fs::path& dir, const ResumeState& saved, const std::s
                    "mesh); rerun with --overwrite");
 }
 
+/// The line that opens each invocation's part of run.log (a resumed run
+/// appends to it): what ran, with which build, when.
+std::string run_log_header(int argc, char** argv, bool resume) {
+  const BuildInfo& build = build_info();
+  std::string command;
+  for (int k = 0; k < argc; ++k) command += (k ? " " : "") + std::string(argv[k]);
+  return std::string(resume ? "\n" : "") + "==== " + utc_time_stamp() + ": tessera " +
+         build.version + " (commit " + build.commit + ", " + build.build_type +
+         " build): " + command + "\n";
+}
+
 }  // namespace
 
 int run_command(const CommonArgs& args, const std::string& out_dir, bool overwrite, bool resume,
@@ -103,6 +116,7 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
     }
   }
   prepare_output_dir(dir, overwrite, resume);
+  start_run_log(path_under(dir, "run.log"), run_log_header(argc, argv, resume));
   MeshedDevice meshed = mesh_device(deck);
   const std::string mesh_hash = mesh_fingerprint(meshed.mesh);
   if (resume) check_same_mesh(dir, saved, mesh_hash, deck);

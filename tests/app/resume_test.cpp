@@ -50,6 +50,37 @@ TEST(Resume, InterruptedRunContinuesWhereItStopped) {
   ASSERT_EQ(after.size(), 351u);
   for (size_t k = 0; k < after.size(); ++k) EXPECT_NEAR(after[k], 0.002 * k, 1e-9) << k;
   for (size_t k = 0; k < before.size(); ++k) EXPECT_EQ(after[k], before[k]);
+  // The log holds both invocations: the interrupted one to its last line.
+  const std::string log = test::read_text(dir / "run.log");
+  std::size_t headers = 0;
+  for (std::size_t at = log.find("==== "); at != std::string::npos; at = log.find("==== ", at + 1))
+    ++headers;
+  EXPECT_EQ(headers, 2u) << log;
+  EXPECT_NE(log.find("interrupted; converged points saved, continue with --resume\n\n==== "),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("sweep 'forward' point 351/351"), std::string::npos);
+}
+
+TEST(Resume, ALogKeepsEveryLineBeforeASigkill) {
+  const auto dir = test::fresh_dir("run_log_kill");
+  const std::string args = "run " + test::deck_path("pn_diode.toml") + " -o " + dir.string() +
+                           " --set sweep.forward.step=0.002 --set output.fields=false";
+  const fs::path csv = dir / "forward.csv";
+  const std::string script =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + std::string(TESSERA_BINARY) +
+      " " + args + " >/dev/null 2>&1 & pid=$!; csv=" + csv.string() +
+      "; for i in $(seq 1 600); do [ -f $csv ] && [ $(wc -l < $csv) -ge 6 ] && break; sleep 0.05; "
+      "done; kill -KILL $pid; wait $pid; sleep 0.5; exit 0";
+  ASSERT_EQ(std::system(("bash -c '" + script + "'").c_str()), 0);
+  const auto rows = first_column(csv);
+  ASSERT_GE(rows.size(), 5u);
+  if (rows.size() == 351u) GTEST_SKIP() << "the run finished before it could be killed";
+  // A point's line is printed before its row is written: each row has one.
+  const std::string log = test::read_text(dir / "run.log");
+  const std::string last = "sweep 'forward' point " + std::to_string(rows.size()) + "/351";
+  EXPECT_NE(log.find(last), std::string::npos) << last << "\n" << log;
+  fs::remove_all(dir);
 }
 
 TEST(Resume, ARunKilledBeforeItsFirstPointStartsOver) {

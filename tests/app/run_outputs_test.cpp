@@ -72,6 +72,19 @@ TEST_F(PnDiodeRun, ExitsZeroAndReportsProgress) {
   EXPECT_NE(result_.output.find("\ntotal "), std::string::npos) << result_.output;
 }
 
+TEST_F(PnDiodeRun, RunLogHoldsWhatTheTerminalShowed) {
+  const std::string log = test::read_text(dir_ / "run.log");
+  const std::size_t eol = log.find('\n');
+  ASSERT_NE(eol, std::string::npos) << log;
+  const std::string header = log.substr(0, eol);
+  EXPECT_EQ(header.rfind("==== ", 0), 0u) << header;
+  EXPECT_NE(header.find(" UTC: tessera "), std::string::npos) << header;
+  EXPECT_NE(header.find(" run " + test::deck_path("pn_diode.toml") + " -o "), std::string::npos)
+      << header;
+  // Everything the run printed came after the folder was claimed.
+  EXPECT_EQ(log.substr(eol + 1), result_.output);
+}
+
 TEST_F(PnDiodeRun, CsvHasContactColumnsInVoltsAndAmperes) {
   const auto rows = read_csv(dir_ / "forward.csv");
   ASSERT_EQ(rows.size(), 16u);  // header + 0, 0.05, ..., 0.7 V
