@@ -181,7 +181,10 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
     stored.push_back(std::move(recorder.stored()));
     write_report();
   }
-  write_results_h5(path_under(dir, "results.h5"), meshed.mesh, stored);
+  write_results_h5(path_under(dir, "results.h5"), meshed.mesh, stored,
+                   [&](const std::vector<double>& state) {
+                     return device_fields(model, state, deck.output.field_names);
+                   });
   write_report();
   if (interrupted) {
     std::fprintf(stderr, "tessera: interrupted; converged points saved, continue with --resume\n");

@@ -26,6 +26,15 @@ std::string vtu_name(const SweepSpec& sweep, int index) {
   return sweep.name + "_" + std::to_string(index) + ".vtu";
 }
 
+/// A nested sweep's collection for one outer value: "<sweep>_<V>V.pvd",
+/// the value as the CSV prints it (deck sweep names are safe file names,
+/// and a number adds only digits, '.', '-', '+' and 'e').
+std::string outer_pvd_name(const SweepSpec& sweep, double outer) {
+  char value[32];
+  std::snprintf(value, sizeof value, "%.12g", outer);
+  return sweep.name + "_" + value + "V.pvd";
+}
+
 }  // namespace
 
 SweepRecorder::SweepRecorder(const fs::path& dir, const Deck& deck, const Mesh& mesh,
@@ -50,14 +59,37 @@ SweepRecorder::SweepRecorder(const fs::path& dir, const Deck& deck, const Mesh& 
 void SweepRecorder::record(const BiasPoint& point, const std::vector<double>& state) {
   csv_.append(point);
   journal_.append(point.index, state);
-  NodeFields fields = device_fields(model_, state);
   if (deck_.output.fields) {
     const std::string file = vtu_name(sweep_, point.index);
-    write_vtu(path_under(dir_, fs::path("fields") / file), mesh_, fields);
-    datasets_.push_back({pvd_value(point), file});
-    write_pvd(path_under(dir_, fs::path("fields") / (sweep_.name + ".pvd")), datasets_);
+    const FieldsPoint info{point.index, model_.contact_names, point.voltages, point.currents};
+    write_vtu(path_under(dir_, fs::path("fields") / file), mesh_,
+              device_fields(model_, state, deck_.output.field_names), nullptr, &info);
+    add_dataset(point, file);
+    write_collections(point);
   }
-  stored_.points.push_back({point, std::move(fields)});
+  // The fields for results.h5 are made from the state when it is written.
+  stored_.points.push_back({point, {}, state});
+}
+
+void SweepRecorder::add_dataset(const BiasPoint& point, const std::string& file) {
+  datasets_.push_back({pvd_value(point), file});
+  if (sweep_.outer_contact.empty()) return;
+  const int swept = model_.contact_index(sweep_.contact);
+  outer_datasets_[outer_value(point)].push_back({point.voltages[swept], file});
+}
+
+/// `<sweep>.pvd`, and for a nested sweep the collection of the point's
+/// outer value, whose time is the swept voltage.
+void SweepRecorder::write_collections(const BiasPoint& point) {
+  write_pvd(path_under(dir_, fs::path("fields") / (sweep_.name + ".pvd")), datasets_);
+  if (sweep_.outer_contact.empty()) return;
+  const double outer = outer_value(point);
+  write_pvd(path_under(dir_, fs::path("fields") / outer_pvd_name(sweep_, outer)),
+            outer_datasets_[outer]);
+}
+
+double SweepRecorder::outer_value(const BiasPoint& point) const {
+  return point.voltages[model_.contact_index(sweep_.outer_contact)];
 }
 
 std::vector<BiasPoint> SweepRecorder::points() const {
@@ -86,10 +118,10 @@ void SweepRecorder::adopt_previous() {
     p.voltages.assign(table.rows[r].begin(), table.rows[r].begin() + n);
     p.currents.assign(table.rows[r].begin() + n, table.rows[r].begin() + 2 * n);
     p.newton_iterations = static_cast<int>(table.rows[r][2 * n]);
-    stored_.points.push_back({p, device_fields(model_, states[r].second)});
+    stored_.points.push_back({p, {}, states[r].second});
     const std::string file = vtu_name(sweep_, p.index);
     if (deck_.output.fields && fs::exists(path_under(dir_, fs::path("fields") / file)))
-      datasets_.push_back({pvd_value(p), file});
+      add_dataset(p, file);
   }
 }
 

@@ -3,6 +3,7 @@
 // Everything written while one sweep runs: CSV rows, the state journal, a
 // VTU per point, the PVD listing them, and the fields kept for results.h5.
 #include <filesystem>
+#include <map>
 #include <optional>
 
 #include "io/io.hpp"
@@ -37,10 +38,15 @@ class SweepRecorder {
   CsvCurveWriter csv_;
   StateJournal journal_;
   std::vector<std::pair<double, std::string>> datasets_;
+  /// Nested sweeps: per outer value, (swept voltage, VTU) of its points.
+  std::map<double, std::vector<std::pair<double, std::string>>> outer_datasets_;
   StoredSweep stored_;
   /// PVD time value of a point: the swept voltage, or the point index for
   /// nested sweeps, whose voltages repeat from curve to curve.
   double pvd_value(const BiasPoint& point) const;
+  double outer_value(const BiasPoint& point) const;
+  void add_dataset(const BiasPoint& point, const std::string& file);
+  void write_collections(const BiasPoint& point);
   /// On resume: the committed points, from the CSV and the journal.
   void adopt_previous();
 };

@@ -55,4 +55,22 @@ struct BoxMesh {
 
 BoxMesh build_box_mesh(const Mesh& mesh);
 
+/// One edge's knowledge of a vector field V: its component along the edge,
+/// V·(x_b - x_a)/|x_b - x_a|, and how much that sample counts.
+struct EdgeSample {
+  int a = -1, b = -1;  ///< global nodes
+  double along = 0;    ///< V·t, in V's units
+  double weight = 0;   ///< Voronoi face area × length suits; negative counts as 0
+};
+
+/// V at every node from the samples on the node's edges: the least-squares
+/// fit min Σ w_k (V·t_k − along_k)², with each weight raised by 1e-3 of
+/// the node's mean weight so that edges of zero coupling still pin down
+/// directions the others miss. Exact for a uniform V on any mesh; with
+/// w = Voronoi face area × length it is, at an interior node, the
+/// volume-weighted average (1/V_i) Σ_k A_k (L_k/2) t_k along_k. Nodes
+/// without samples get zero. Units: those of `along`.
+std::vector<Vec3> reconstruct_node_vectors(const BoxMesh& mesh,
+                                           const std::vector<EdgeSample>& samples);
+
 }  // namespace tessera

@@ -92,12 +92,77 @@ void add_flags(vtkCellData* cells, const MeshFlags& flags, std::size_t n_tets) {
   add_doubles("min_dihedral_deg", flags.min_dihedral_deg);
 }
 
-void add_fields(vtkPointData* data, const NodeFields& fields, std::size_t n_points) {
+vtkNew<vtkDoubleArray> field_array(const NodeFields& fields, std::size_t f, std::size_t n_points) {
+  const int components = fields.components_of(f);
+  require_size(fields.values[f].size(), n_points * components, "field " + fields.names[f]);
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(fields.names[f].c_str());
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(n_points));
+  for (std::size_t i = 0; i < fields.values[f].size(); ++i)
+    array->SetValue(static_cast<vtkIdType>(i), fields.values[f][i]);
+  return array;
+}
+
+// Point arrays keep their plain names (psi, E, ...), which scripts and the
+// ParaView calculator use; the units go in one field-data table beside
+// them, "NAME [UNIT]" per field.
+void add_fields(vtkUnstructuredGrid* grid, const NodeFields& fields, std::size_t n_points) {
   require_size(fields.values.size(), fields.names.size(), "field list");
+  if (!fields.components.empty())
+    require_size(fields.components.size(), fields.names.size(), "components");
+  if (!fields.units.empty()) require_size(fields.units.size(), fields.names.size(), "units");
+  vtkNew<vtkStringArray> units;
+  units->SetName("units");
   for (std::size_t f = 0; f < fields.names.size(); ++f) {
-    require_size(fields.values[f].size(), n_points, "field " + fields.names[f]);
-    add_array<vtkDoubleArray>(data, fields.names[f].c_str(), fields.values[f]);
+    grid->GetPointData()->AddArray(field_array(fields, f, n_points));
+    if (!fields.unit_of(f).empty())
+      units->InsertNextValue(fields.names[f] + " [" + fields.unit_of(f) + "]");
   }
+  if (units->GetNumberOfValues() > 0) grid->GetFieldData()->AddArray(units);
+}
+
+// Contacts as one point array (index into field data contact_names, -1
+// elsewhere: contacts do not share nodes) and each interface as a 0/1
+// point array, since a node can lie on several.
+void add_node_sets(vtkUnstructuredGrid* grid, const Mesh& mesh) {
+  std::vector<int> contact(mesh.points.size(), -1);
+  vtkNew<vtkStringArray> names;
+  names->SetName("contact_names");
+  for (std::size_t c = 0; c < mesh.contacts.size(); ++c) {
+    names->InsertNextValue(mesh.contacts[c].name);
+    for (int v : mesh.contacts[c].nodes) contact[v] = static_cast<int>(c);
+  }
+  add_array<vtkIntArray>(grid->GetPointData(), "contact", contact);
+  grid->GetFieldData()->AddArray(names);
+  for (const NodeSet& set : interface_node_sets(mesh)) {
+    std::vector<unsigned char> on(mesh.points.size(), 0);
+    for (int v : set.nodes) on[v] = 1;
+    add_array<vtkUnsignedCharArray>(grid->GetPointData(), ("interface " + set.name).c_str(), on);
+  }
+}
+
+void add_single(vtkFieldData* data, const std::string& name, double value) {
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name.c_str());
+  array->InsertNextValue(value);
+  data->AddArray(array);
+}
+
+// The bias point as one-value field-data arrays, V(c) in volts and I(c) in
+// amperes (the CSV's column names), readable in ParaView's information
+// panel and by a Python Annotate filter.
+void add_point(vtkFieldData* data, const FieldsPoint& point) {
+  require_size(point.voltages.size(), point.contacts.size(), "voltages");
+  require_size(point.currents.size(), point.contacts.size(), "currents");
+  vtkNew<vtkIntArray> index;
+  index->SetName("point_index");
+  index->InsertNextValue(point.index);
+  data->AddArray(index);
+  for (std::size_t c = 0; c < point.contacts.size(); ++c)
+    add_single(data, "V(" + point.contacts[c] + ")", point.voltages[c]);
+  for (std::size_t c = 0; c < point.contacts.size(); ++c)
+    add_single(data, "I(" + point.contacts[c] + ")", point.currents[c]);
 }
 
 // vtkErrorCode's own GetStringFromErrorCode lives in a VTK module the build
@@ -119,15 +184,17 @@ std::string vtk_error_text(unsigned long code) {
 }  // namespace
 
 void write_vtu(const std::filesystem::path& path, const Mesh& mesh, const NodeFields& fields,
-               const MeshFlags* flags) {
+               const MeshFlags* flags, const FieldsPoint* point) {
   vtkNew<vtkUnstructuredGrid> grid = grid_of(mesh);
   add_array<vtkIntArray>(grid->GetCellData(), "region", mesh.tet_region);
   // With layers: each node's layer (1 nearest the interface, 0 elsewhere).
   if (!mesh.node_layer.empty())
     add_array<vtkIntArray>(grid->GetPointData(), "layer", mesh.node_layer);
   if (flags != nullptr) add_flags(grid->GetCellData(), *flags, mesh.tets.size());
-  add_fields(grid->GetPointData(), fields, mesh.points.size());
+  add_node_sets(grid, mesh);
+  add_fields(grid, fields, mesh.points.size());
   add_region_names(grid, mesh);
+  if (point != nullptr) add_point(grid->GetFieldData(), *point);
 
   // Checked here rather than left to VTK, which would print its pipeline
   // error to stderr before failing.

@@ -2,6 +2,7 @@
 // Node and edge data of a device on a box mesh, in physics units (cm).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "physics/detail/setup.hpp"
@@ -80,6 +81,10 @@ void DeviceModel::setup_nodes(const DeviceSpec& device) {
       semi_p1.push_back(ni[v] * std::exp(-m.trap_level / Vt));
       semi_auger_n.push_back(options.auger ? m.electrons.auger : 0.0);
       semi_auger_p.push_back(options.auger ? m.holes.auger : 0.0);
+      // log of a non-positive Nc or Nv is NaN or -inf; either way NaN here.
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      semi_conduction_offset.push_back(m.Nc > 0 ? Vt * std::log(m.Nc / ni[v]) : nan);
+      semi_valence_offset.push_back(m.Nv > 0 ? -Vt * std::log(m.Nv / ni[v]) : nan);
     }
 }
 

@@ -140,20 +140,7 @@ class DriftDiffusion final : public NonlinearSystem {
   }
 
   detail::RecombinationRate recombination(const std::vector<double>& x, int s) const {
-    detail::RecombinationRate total;
-    const int v = m_.semi_nodes[s];
-    const double n = x[n_of(s)], p = x[p_of(s)];
-    auto add = [&](const detail::RecombinationRate& r) {
-      total.r += r.r;
-      total.dr_dn += r.dr_dn;
-      total.dr_dp += r.dr_dp;
-    };
-    if (m_.options.srh)
-      add(detail::srh_rate(n, p, m_.ni[v], m_.semi_tau_n[s], m_.semi_tau_p[s], m_.semi_n1[s],
-                           m_.semi_p1[s]));
-    if (m_.options.auger)
-      add(detail::auger_rate(n, p, m_.ni[v], m_.semi_auger_n[s], m_.semi_auger_p[s]));
-    return total;
+    return detail::net_recombination(m_, s, x[n_of(s)], x[p_of(s)]);
   }
 
   void add_recombination(const std::vector<double>& x, Assembly& out) const {

@@ -137,6 +137,11 @@ struct DeviceModel {
   std::vector<PoissonEdge> poisson_edges;
   std::vector<double> semi_tau_n, semi_tau_p, semi_n1, semi_p1;  ///< per slot
   std::vector<double> semi_auger_n, semi_auger_p;                ///< per slot, cm^6/s (0 when off)
+  /// Per slot, eV: the conduction and valence band edges are Ec = offset_c - ψ
+  /// and Ev = offset_v - ψ, with the Fermi level of the contacts at 0 eV
+  /// (Ec - Ei = Vt ln(Nc/ni), with the node's ni, narrowed or not). NaN for
+  /// a material given by ni alone.
+  std::vector<double> semi_conduction_offset, semi_valence_offset;
 
   /// The field normal to the nearest semiconductor/insulator interface, for
   /// surface mobility: per slot the unit normal of that interface (zero if
@@ -183,6 +188,29 @@ struct FieldView {
   std::vector<double> p;    ///< cm^-3 per node
 };
 FieldView split_state(const DeviceModel& model, const std::vector<double>& x);
+
+/// What a converged drift-diffusion state means at each node, for the
+/// fields a user reads (docs/results.md). Vectors are reconstructed at the
+/// nodes from their components along the edges (reconstruct_node_vectors):
+/// E·t = -(ψ_b - ψ_a)/L on every edge, J·t = the Scharfetter–Gummel current
+/// over the edge's Voronoi face. A semiconductor node takes the field from
+/// its semiconductor edges only, the side its carriers feel at an
+/// interface with an insulator. NaN marks what does not exist off the
+/// semiconductor; current densities and rates are zero there.
+struct DeviceQuantities {
+  std::vector<Vec3> electric_field;    ///< V/cm
+  std::vector<Vec3> electron_current;  ///< A/cm^2
+  std::vector<Vec3> hole_current;      ///< A/cm^2
+  std::vector<double> phi_n, phi_p;    ///< quasi-Fermi potentials, V (NaN off semiconductor)
+  std::vector<double> conduction_band, valence_band;  ///< eV (NaN off semiconductor)
+  std::vector<double> recombination;  ///< net SRH + Auger, cm^-3 s^-1 (0 off semiconductor)
+  /// Edge mobilities (every model in use, at this state) averaged at the
+  /// node, weighted by each edge's share of the control volume; cm^2/(V s).
+  std::vector<double> mu_n, mu_p;
+  std::vector<double> space_charge;  ///< q (p - n + N_D - N_A), C/cm^3 (0 off semiconductor)
+};
+/// Throws std::invalid_argument unless `state` is a drift-diffusion state.
+DeviceQuantities device_quantities(const DeviceModel& model, const std::vector<double>& state);
 
 // Material models, exposed for tests and reports.
 double mobility(MobilityModel model, const CarrierParams& params, double total_doping);

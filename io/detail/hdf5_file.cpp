@@ -172,6 +172,10 @@ void H5Writer::attribute_int(hid_t object, const std::string& name, int value) {
   write_attribute(object, name, H5T_STD_I32LE, H5T_NATIVE_INT, &value, {});
 }
 
+void H5Writer::attribute_double(hid_t object, const std::string& name, double value) {
+  write_attribute(object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, {});
+}
+
 void H5Writer::attribute_strings(hid_t object, const std::string& name,
                                  const std::vector<std::string>& items) {
   const H5Id type = string_type();

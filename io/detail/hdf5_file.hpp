@@ -56,6 +56,7 @@ class H5Writer {
 
   void attribute_doubles(hid_t object, const std::string& name, const std::vector<double>& values);
   void attribute_int(hid_t object, const std::string& name, int value);
+  void attribute_double(hid_t object, const std::string& name, double value);
   void attribute_strings(hid_t object, const std::string& name,
                          const std::vector<std::string>& items);
   void attribute_string(hid_t object, const std::string& name, const std::string& value);

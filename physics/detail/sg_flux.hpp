@@ -57,4 +57,19 @@ inline RecombinationRate auger_rate(double n, double p, double ni, double cn, do
   return {c * excess, cn * excess + c * p, cp * excess + c * n};
 }
 
+/// The net recombination of the models in use at semiconductor slot s.
+inline RecombinationRate net_recombination(const DeviceModel& m, int s, double n, double p) {
+  RecombinationRate total;
+  const int v = m.semi_nodes[s];
+  auto add = [&](const RecombinationRate& r) {
+    total.r += r.r;
+    total.dr_dn += r.dr_dn;
+    total.dr_dp += r.dr_dp;
+  };
+  if (m.options.srh)
+    add(srh_rate(n, p, m.ni[v], m.semi_tau_n[s], m.semi_tau_p[s], m.semi_n1[s], m.semi_p1[s]));
+  if (m.options.auger) add(auger_rate(n, p, m.ni[v], m.semi_auger_n[s], m.semi_auger_p[s]));
+  return total;
+}
+
 }  // namespace tessera::detail

@@ -70,7 +70,7 @@ std::vector<std::string> run_args(const fs::path& dir, bool resume) {
   return {"run", kill_deck(), "-o", dir.string(), resume ? "--resume" : "--overwrite"};
 }
 
-/// /curves/<sweep> (rows x columns) and /fields/<sweep>/<k>/psi, flattened.
+/// /curves/<sweep> (rows x columns) and /fields/<sweep>/<kkkkk>/psi, flattened.
 struct H5Sweep {
   std::vector<double> curve;
   std::vector<std::vector<double>> psi;
@@ -99,7 +99,8 @@ H5Sweep read_h5(const fs::path& file_path, const std::string& sweep, size_t rows
     H5Gclose(group);
   }
   for (size_t k = 0; k < std::max<size_t>(rows, n_points); ++k)
-    out.psi.push_back(read_doubles(file, "/fields/" + sweep + "/" + std::to_string(k) + "/psi"));
+    out.psi.push_back(read_doubles(
+        file, "/fields/" + sweep + "/" + point_group_name(static_cast<int>(k)) + "/psi"));
   H5Fclose(file);
   return out;
 }

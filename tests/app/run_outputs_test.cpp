@@ -126,7 +126,7 @@ TEST_F(PnDiodeRun, HdfHoldsMeshFieldsAndCurves) {
   ASSERT_EQ(curve.size(), 2u);
   EXPECT_EQ(curve[0], 15u);
   EXPECT_EQ(curve[1], 5u);
-  EXPECT_EQ(dataset_shape(f, "/fields/forward/14/psi")[0], points[0]);
+  EXPECT_EQ(dataset_shape(f, "/fields/forward/00014/psi")[0], points[0]);
   H5Fclose(f);
 }
 

@@ -59,6 +59,43 @@ TEST(DeckOverrides, DottedPath) {
   EXPECT_FALSE(deck.output.fields);
 }
 
+TEST(DeckOverrides, OutputFieldsChoosesFieldsInTheDocumentedOrder) {
+  const Deck all = load_deck(kPnDiode);
+  EXPECT_TRUE(all.output.fields);
+  EXPECT_EQ(all.output.field_names, node_field_names());
+  EXPECT_EQ(load_deck(kPnDiode, {"output.fields=\"all\""}).output.field_names, node_field_names());
+  const Deck some = load_deck(kPnDiode, {"output.fields=[\"J\", \"psi\", \"E\"]"});
+  EXPECT_TRUE(some.output.fields);
+  EXPECT_EQ(some.output.field_names, (std::vector<std::string>{"psi", "E", "J"}));
+  const Deck none = load_deck(kPnDiode, {"output.fields=[]"});
+  EXPECT_FALSE(none.output.fields);
+  EXPECT_TRUE(none.output.field_names.empty());
+  // false: no VTU files, but results.h5 keeps every field.
+  EXPECT_EQ(load_deck(kPnDiode, {"output.fields=false"}).output.field_names, node_field_names());
+}
+
+TEST(DeckOverrides, UnknownFieldNamesAreRefusedWithASuggestion) {
+  try {
+    load_deck(kPnDiode, {"output.fields=[\"psi\", \"phi_nn\", \"psi\"]"});
+    FAIL() << "expected DeckError";
+  } catch (const DeckError& e) {
+    ASSERT_EQ(e.problems.size(), 2u) << e.what();
+    EXPECT_NE(e.problems[0].find("--set output.fields: 'fields' in [output]: 'phi_nn' is not "
+                                 "allowed; did you mean 'phi_n'?"),
+              std::string::npos)
+        << e.problems[0];
+    EXPECT_NE(e.problems[1].find("'psi' is listed twice"), std::string::npos) << e.problems[1];
+  }
+  try {
+    load_deck(kPnDiode, {"output.fields=\"E\""});
+    FAIL() << "expected DeckError";
+  } catch (const DeckError& e) {
+    ASSERT_EQ(e.problems.size(), 1u) << e.what();
+    EXPECT_NE(e.problems[0].find("a list of fields is written [\"E\"]"), std::string::npos)
+        << e.problems[0];
+  }
+}
+
 TEST(DeckOverrides, UnquotedWordIsAString) {
   const Deck deck = load_deck(kPnDiode, {"physics.mobility=caughey_thomas"});
   EXPECT_EQ(deck.physics.mobility, MobilityModel::caughey_thomas);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -224,7 +225,7 @@ TEST_F(ResultsH5, RootCarriesFormatVersion) {
   int version = 0;
   EXPECT_GE(H5Aread(attribute, H5T_NATIVE_INT, &version), 0);
   H5Aclose(attribute);
-  EXPECT_EQ(version, 1);
+  EXPECT_EQ(version, 2);
 }
 
 TEST_F(ResultsH5, CurvesHaveTheCsvColumnsAndOneRowPerPoint) {
@@ -250,7 +251,7 @@ TEST_F(ResultsH5, CurvesHaveTheCsvColumnsAndOneRowPerPoint) {
 TEST_F(ResultsH5, FieldsArePerPointWithTheirBias) {
   const auto sweeps = sample_sweeps();
   for (int index : {0, 2}) {
-    const std::string group = "/fields/iv/" + std::to_string(index);
+    const std::string group = "/fields/iv/" + point_group_name(index);
     const auto& stored = sweeps[0].points[index];
     for (std::size_t f = 0; f < stored.fields.names.size(); ++f) {
       const Dataset d = read_dataset(file_, group + "/" + stored.fields.names[f], false);
@@ -260,9 +261,77 @@ TEST_F(ResultsH5, FieldsArePerPointWithTheirBias) {
     EXPECT_EQ(read_double_attribute(file_, group, "bias"), stored.point.voltages);
     EXPECT_EQ(read_double_attribute(file_, group, "currents"), stored.point.currents);
   }
-  EXPECT_FALSE(link_exists(file_, "/fields/iv/1"));  // saved without fields
+  EXPECT_FALSE(link_exists(file_, "/fields/iv/00001"));  // saved without fields
   EXPECT_EQ(read_string_attribute(file_, "/fields/iv", "contacts"),
             (std::vector<std::string>{"anode", "cathode"}));
+}
+
+TEST_F(ResultsH5, EachPointNamesItsBiasPerContact) {
+  const BiasPoint& p = sample_sweeps()[0].points[2].point;
+  const std::string group = "/fields/iv/00002";
+  EXPECT_EQ(read_double_attribute(file_, group, "V(anode)"), std::vector<double>{p.voltages[0]});
+  EXPECT_EQ(read_double_attribute(file_, group, "V(cathode)"), std::vector<double>{0.0});
+  EXPECT_EQ(read_double_attribute(file_, group, "I(anode)"), std::vector<double>{p.currents[0]});
+  EXPECT_EQ(read_double_attribute(file_, group, "I(cathode)"), std::vector<double>{p.currents[1]});
+  EXPECT_EQ(read_double_attribute(file_, group, "index"), std::vector<double>{2.0});
+}
+
+TEST_F(ResultsH5, RegionsAndInterfacesAreNamedNodeSets) {
+  // Tetrahedra 0, 1, 5 are silicon, 2, 3, 4 oxide; all six share 0 and 7.
+  const std::vector<NodeSet> regions = region_node_sets(mesh_);
+  ASSERT_EQ(regions.size(), 2u);
+  EXPECT_EQ(read_dataset(file_, "/mesh/regions/silicon", true).ints, regions[0].nodes);
+  EXPECT_EQ(read_dataset(file_, "/mesh/regions/oxide", true).ints, regions[1].nodes);
+  const Dataset shared = read_dataset(file_, "/mesh/interfaces/silicon/oxide", true);
+  std::vector<int> expected;
+  std::set_intersection(regions[0].nodes.begin(), regions[0].nodes.end(), regions[1].nodes.begin(),
+                        regions[1].nodes.end(), std::back_inserter(expected));
+  EXPECT_EQ(shared.ints, expected);
+  EXPECT_LT(shared.ints.size(), 8u);
+  EXPECT_NE(std::find(shared.ints.begin(), shared.ints.end(), 7), shared.ints.end());
+}
+
+TEST(PointGroupName, IsZeroPaddedSoThatNamesSortAsNumbers) {
+  EXPECT_EQ(point_group_name(0), "00000");
+  EXPECT_EQ(point_group_name(42), "00042");
+  EXPECT_EQ(point_group_name(99999), "99999");
+  std::vector<std::string> names;
+  for (int k : {10, 2, 100, 1}) names.push_back(point_group_name(k));
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"00001", "00002", "00010", "00100"}));
+}
+
+TEST(WriteResultsH5, VectorFieldsAreNByThreeAndEveryFieldHasUnits) {
+  const fs::path dir = fresh_directory();
+  StoredSweep sweep{"iv", {"anode", "cathode"}, {}};
+  StoredPoint point = stored_point(3, 0.3, 8, false);
+  point.state = {1.0, 2.0};  // the maker below turns it into fields
+  sweep.points = {point};
+  const FieldMaker make = [](const std::vector<double>& state) {
+    NodeFields f;
+    f.names = {"psi", "E"};
+    f.components = {1, 3};
+    f.units = {"V", "V/cm"};
+    f.values.resize(2);
+    for (int i = 0; i < 8; ++i) {
+      f.values[0].push_back(state[0] * i);
+      for (int c = 0; c < 3; ++c) f.values[1].push_back(state[1] * (3 * i + c));
+    }
+    return f;
+  };
+  write_results_h5(dir / "results.h5", cube_mesh(), {sweep}, make);
+  const hid_t file = H5Fopen((dir / "results.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const Dataset E = read_dataset(file, "/fields/iv/00003/E", false);
+  ASSERT_EQ(E.dims, (std::vector<hsize_t>{8, 3}));
+  for (int k = 0; k < 24; ++k) EXPECT_EQ(E.doubles[k], 2.0 * k);  // node-major x, y, z
+  EXPECT_EQ(read_dataset(file, "/fields/iv/00003/psi", false).dims, (std::vector<hsize_t>{8}));
+  EXPECT_EQ(read_string_attribute(file, "/fields/iv/00003/E", "units"),
+            std::vector<std::string>{"V/cm"});
+  EXPECT_EQ(read_string_attribute(file, "/fields/iv/00003/psi", "units"),
+            std::vector<std::string>{"V"});
+  H5Fclose(file);
+  fs::remove_all(dir);
 }
 
 TEST(WriteResultsH5, ReplacesTheOldFileAndLeavesNoTemporary) {

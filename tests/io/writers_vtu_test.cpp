@@ -167,6 +167,73 @@ TEST(WriteVtu, ReplacesAnExistingFile) {
   fs::remove_all(dir);
 }
 
+TEST(WriteVtu, VectorsHaveThreeComponentsAndUnitsAndBiasAreFieldData) {
+  const fs::path dir = fresh_directory();
+  Mesh mesh = cube_mesh();
+  mesh.contacts = {{"anode", {0, 2, 4, 6}}, {"cathode", {1, 3, 5, 7}}};
+  NodeFields fields = sample_fields(mesh);
+  fields.names.push_back("E");
+  fields.values.push_back({});
+  for (int i = 0; i < 8; ++i)
+    for (int c = 0; c < 3; ++c) fields.values.back().push_back(10.0 * i + c);
+  fields.components = {1, 1, 3};
+  fields.units = {"V", "cm^-3", "V/cm"};
+  const FieldsPoint point{7, {"anode", "cathode"}, {0.35, 0.0}, {2e-9, -2e-9}};
+  write_vtu(dir / "point.vtu", mesh, fields, nullptr, &point);
+
+  auto grid = read_vtu(dir / "point.vtu");
+  vtkDataArray* E = grid->GetPointData()->GetArray("E");
+  ASSERT_NE(E, nullptr);
+  ASSERT_EQ(E->GetNumberOfComponents(), 3);
+  ASSERT_EQ(E->GetNumberOfTuples(), 8);
+  for (int i = 0; i < 8; ++i)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(E->GetComponent(i, c), 10.0 * i + c);
+  auto* units = vtkStringArray::SafeDownCast(grid->GetFieldData()->GetAbstractArray("units"));
+  ASSERT_NE(units, nullptr);
+  ASSERT_EQ(units->GetNumberOfValues(), 3);
+  EXPECT_EQ(units->GetValue(0), "psi [V]");
+  EXPECT_EQ(units->GetValue(2), "E [V/cm]");
+  auto single = [&](const char* name) {
+    vtkDataArray* a = grid->GetFieldData()->GetArray(name);
+    EXPECT_NE(a, nullptr) << name;
+    return a ? a->GetTuple1(0) : std::nan("");
+  };
+  EXPECT_EQ(single("V(anode)"), 0.35);
+  EXPECT_EQ(single("V(cathode)"), 0.0);
+  EXPECT_EQ(single("I(anode)"), 2e-9);
+  EXPECT_EQ(single("I(cathode)"), -2e-9);
+  EXPECT_EQ(single("point_index"), 7);
+  // Contacts: one index per node into contact_names.
+  vtkDataArray* contact = grid->GetPointData()->GetArray("contact");
+  ASSERT_NE(contact, nullptr);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(contact->GetTuple1(i), i % 2) << i;
+  auto* contact_names =
+      vtkStringArray::SafeDownCast(grid->GetFieldData()->GetAbstractArray("contact_names"));
+  ASSERT_NE(contact_names, nullptr);
+  EXPECT_EQ(contact_names->GetValue(1), "cathode");
+  // The interface: 1 on the nodes both regions' tetrahedra hold.
+  vtkDataArray* on = grid->GetPointData()->GetArray("interface silicon/oxide");
+  ASSERT_NE(on, nullptr);
+  const std::vector<NodeSet> shared = interface_node_sets(mesh);
+  ASSERT_EQ(shared.size(), 1u);
+  for (int i = 0; i < 8; ++i) {
+    const bool in = std::binary_search(shared[0].nodes.begin(), shared[0].nodes.end(), i);
+    EXPECT_EQ(on->GetTuple1(i), in ? 1 : 0) << i;
+  }
+  EXPECT_EQ(on->GetTuple1(0), 1);  // the diagonal 0-7 is in every tetrahedron
+  fs::remove_all(dir);
+}
+
+TEST(WriteVtu, VectorFieldOfScalarLengthIsRejected) {
+  const fs::path dir = fresh_directory();
+  NodeFields bad;
+  bad.names = {"E"};
+  bad.values = {std::vector<double>(8, 0.0)};
+  bad.components = {3};
+  EXPECT_THROW(write_vtu(dir / "bad.vtu", cube_mesh(), bad), std::invalid_argument);
+  fs::remove_all(dir);
+}
+
 TEST(WriteVtu, FieldOfWrongLengthIsRejected) {
   const fs::path dir = fresh_directory();
   NodeFields bad;
