@@ -17,6 +17,7 @@
 //                            attribute units
 // <index> is the point's position in the sweep's requested list, zero-padded
 // (point_group_name). docs/results.md describes it all for readers.
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
@@ -42,9 +43,13 @@ static_assert(sizeof(Tet) == 4 * sizeof(int), "Tet must be four packed ints");
 
 // A '/' would silently nest groups, so names that cannot be one HDF5 link
 // are refused up front.
+bool is_link_name(const std::string& name) {
+  return !name.empty() && name != "." && name.find('/') == std::string::npos;
+}
+
 void require_link_name(const std::string& name, const std::string& what,
                        const std::filesystem::path& path) {
-  if (name.empty() || name == "." || name.find('/') != std::string::npos) {
+  if (!is_link_name(name)) {
     throw IoError("cannot write " + path.string() + ": " + what + " name '" + name +
                   "' cannot be an HDF5 group name");
   }
@@ -58,20 +63,24 @@ void require_size(std::size_t size, std::size_t expected, const std::string& wha
 }
 
 // Regions and interfaces as node lists; an interface a/b is the group a
-// holding the dataset b, so that h5py reads f["mesh/interfaces/a/b"].
-void write_node_sets(H5Writer& h5, hid_t mesh_group, const Mesh& mesh,
-                     const std::filesystem::path& path) {
+// holding the dataset b, so that h5py reads f["mesh/interfaces/a/b"]. A
+// region whose name cannot be a link is left out here rather than losing
+// the whole file at the end of a run; /mesh/region_names still has it.
+void write_node_sets(H5Writer& h5, hid_t mesh_group, const Mesh& mesh) {
   H5Id regions = h5.create_group(mesh_group, "regions");
   for (const NodeSet& set : region_node_sets(mesh)) {
-    require_link_name(set.name, "region", path);
+    if (!is_link_name(set.name)) continue;
     h5.write_ints(regions.get(), set.name, set.nodes.data(), {set.nodes.size()});
   }
   H5Id interfaces = h5.create_group(mesh_group, "interfaces");
   std::map<std::string, H5Id> firsts;
-  // Region names hold no '/' (checked above), so the first one splits a/b.
   for (const NodeSet& set : interface_node_sets(mesh)) {
     const std::size_t slash = set.name.find('/');
     const std::string first = set.name.substr(0, slash), second = set.name.substr(slash + 1);
+    // With a '/' in a region name the split would be wrong: left out.
+    if (std::count(set.name.begin(), set.name.end(), '/') != 1 || !is_link_name(first) ||
+        !is_link_name(second))
+      continue;
     auto it = firsts.find(first);
     if (it == firsts.end())
       it = firsts.emplace(first, h5.create_group(interfaces.get(), first)).first;
@@ -100,7 +109,7 @@ void write_mesh(H5Writer& h5, const Mesh& mesh, const std::filesystem::path& pat
     require_link_name(c.name, "contact", path);
     h5.write_ints(contacts.get(), c.name, c.nodes.data(), {c.nodes.size()});
   }
-  write_node_sets(h5, group.get(), mesh, path);
+  write_node_sets(h5, group.get(), mesh);
 }
 
 void write_curve(H5Writer& h5, hid_t curves, const StoredSweep& sweep) {

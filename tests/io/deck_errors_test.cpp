@@ -132,7 +132,8 @@ TEST(DeckErrors, WrongTypes) {
   expect_problem(with(kValidDeck, "[mesh.z]\nmax_spacing = 0.25", "[mesh]\nz = 1"),
                  "33:5: 'z' in [mesh]: expected a table, got an integer");
   expect_problem(kValidDeck + "[output]\nfields = 1\n",
-                 "42:10: 'fields' in [output]: expected a boolean (true or false), got an integer");
+                 "42:10: 'fields' in [output]: expected a boolean, \"all\" or a list of field "
+                 "names, got an integer");
   expect_problem(kValidDeck + "[solver]\nmax_newton_iterations = 2.5\n",
                  "42:25: 'max_newton_iterations' in [solver]: expected an integer, got 2.5");
 }

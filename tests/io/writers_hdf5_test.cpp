@@ -267,7 +267,8 @@ TEST_F(ResultsH5, FieldsArePerPointWithTheirBias) {
 }
 
 TEST_F(ResultsH5, EachPointNamesItsBiasPerContact) {
-  const BiasPoint& p = sample_sweeps()[0].points[2].point;
+  const std::vector<StoredSweep> sweeps = sample_sweeps();
+  const BiasPoint& p = sweeps[0].points[2].point;
   const std::string group = "/fields/iv/00002";
   EXPECT_EQ(read_double_attribute(file_, group, "V(anode)"), std::vector<double>{p.voltages[0]});
   EXPECT_EQ(read_double_attribute(file_, group, "V(cathode)"), std::vector<double>{0.0});

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "physics/physics.hpp"
 #include "tests/common/devices.hpp"
@@ -50,6 +51,9 @@ TEST(DeviceQuantities, FieldIsMinusTheGradientOfALinearPotentialOnEveryNode) {
   const Vec3 E{-g[0] / kUm, -g[1] / kUm, -g[2] / kUm};  // V/cm
   // Exact for a uniform field on any mesh: rounding only.
   EXPECT_LT(max_error(q.electric_field, E), 1e-9 * 5e3);
+  std::printf("E of a linear psi (|E| = %.4g V/cm): worst error %.3g V/cm over %d nodes\n",
+              std::sqrt(E[0] * E[0] + E[1] * E[1] + E[2] * E[2]), max_error(q.electric_field, E),
+              box.n_nodes);
   // Oxide-only nodes exist and have no carriers, hence no current.
   int oxide_nodes = 0;
   for (int v = 0; v < box.n_nodes; ++v)
