@@ -39,3 +39,4 @@ tessera_test_folder(decks tessera_io nlohmann_json::nlohmann_json)
 
 # Comments cite the design inside the repository, by headings it has.
 add_test(NAME DesignReferences COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-design-refs)
+add_test(NAME Formatting COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
