@@ -4,17 +4,21 @@
 // to be joined at exit while MPI may still hold the descriptors.
 #include "app/run_log.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <initializer_list>
+#include <vector>
 
 #include "io/io.hpp"
 
@@ -40,8 +44,26 @@ void write_all(int fd, const char* data, ssize_t n) {
 /// The child: each pipe to its own terminal stream and to the log, until
 /// both are closed. Ctrl-C and a hang-up reach the whole process group;
 /// the copier ignores them and ends when its writer does.
+/// Closes every descriptor above 2 but `keep`: the copier must not hold
+/// the output folder's lock (a resume right after a SIGKILL would find
+/// the folder locked while the copier drains) nor anything else the parent
+/// opened.
+void close_all_but(std::initializer_list<int> keep) {
+  std::vector<int> open_fds;
+  if (DIR* fds = ::opendir("/proc/self/fd")) {
+    while (const dirent* e = ::readdir(fds)) {
+      const int fd = std::atoi(e->d_name);
+      if (fd > 2 && fd != ::dirfd(fds)) open_fds.push_back(fd);
+    }
+    ::closedir(fds);
+  }
+  for (int fd : open_fds)
+    if (std::find(keep.begin(), keep.end(), fd) == keep.end()) ::close(fd);
+}
+
 [[noreturn]] void copy_until_closed(int out_pipe, int err_pipe, int log) {
   for (int s : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGQUIT}) std::signal(s, SIG_IGN);
+  close_all_but({out_pipe, err_pipe, log, g_saved_out, g_saved_err});
   pollfd fds[2] = {{out_pipe, POLLIN, 0}, {err_pipe, POLLIN, 0}};
   const int targets[2] = {g_saved_out, g_saved_err};
   int open_pipes = 2;
