@@ -59,7 +59,19 @@ void Triangulator::extrude_thin_films() {
       const bool of_strip = std::any_of(film.strips.begin(), film.strips.end(), [&](int q) {
         return std::count(on.begin(), on.end(), q) > 0;
       });
-      if (of_follower || (of_strip && !of_leader)) follower_edge_[e] = 1;
+      // A strip's edges across the film (from a leader's vertex to a
+      // follower's) take their points from the stacks; a strip's other
+      // edges, where the film bends into another film of its region (the
+      // end cap of a gate oxide wrapping a mesa's sidewall and top), are
+      // that film's and are split by cells as its faces' edges are.
+      const auto of_face = [&](int v, int q) {
+        const auto& vs = plc_.polygons[q].vertices;
+        return std::find(vs.begin(), vs.end(), registry_.at(v)) != vs.end();
+      };
+      const int a = edges_[e].chain.front(), b = edges_[e].chain.back();
+      const bool across = (of_face(a, film.leader) && of_face(b, film.follower)) ||
+                          (of_face(b, film.leader) && of_face(a, film.follower));
+      if (of_follower || (of_strip && !of_leader && across)) follower_edge_[e] = 1;
     }
   }
   result_.films.assign(all_layers_.begin() + static_cast<long>(layers_.size()), all_layers_.end());

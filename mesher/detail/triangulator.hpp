@@ -105,6 +105,9 @@ class Triangulator {
     double forced_row = 0;
     /// A film's end on an oblique face: its one row's exact offset.
     std::optional<Vec3> exact_offset;
+    /// A film's bend: the offset from each chain point to its partner on
+    /// the far face's edge (a follower's edge, which cells do not split).
+    std::optional<Vec3> edge_offset;
     std::array<double, 2> depth{};  ///< how far each face reaches from the edge
     double longest = 0;             ///< a tip's longest subsegment
     double radians = 0;             ///< a tip's angle
@@ -163,6 +166,20 @@ class Triangulator {
   /// the leader gets rows at power-of-two distances from that edge, from
   /// that width up to its cells.
   void add_film_end(const ThinFilm& film, int strip);
+
+  /// Where a thin oblique film bends into another film of its region (a
+  /// gate oxide wrapping a mesa's sloped sidewall and its top), the stack
+  /// of the leader's edge at the bend slides along the face the film
+  /// continues in, and the far face across the bend has only its cells:
+  /// the triangle between the inner corner and the outer face's first
+  /// cell points has its circumcentre outside the film, and the inner
+  /// corner lies in the diametral spheres of the outer face's triangles
+  /// (repair refined both faces of the film towards the corner: thousands
+  /// of points, hundreds of faces outside). The inner corner's chain lifted
+  /// onto the outer face is a row there, as a film's end on a slope has
+  /// one: the bend is then right prisms over a rectangle and an acute
+  /// triangle.
+  void add_film_bends(const ThinFilm& film);
 
   /// Where a layered face ends on a wall of its growth side (the channel's
   /// edge against the isolation beside it), the wall takes the stacks'

@@ -90,8 +90,10 @@ void Triangulator::find_wedges() {
       for (size_t j = i + 1; j < edge.polygons.size(); ++j)
         add_wedge(static_cast<int>(e), edge.polygons[i], edge.polygons[j]);
   }
-  for (const ThinFilm& film : films_)
+  for (const ThinFilm& film : films_) {
     for (int strip : film.strips) add_film_end(film, strip);
+    add_film_bends(film);
+  }
   for (const LayeredInterface& li : layers_) add_layer_edges(li);
   fit_wedge_rows();
 }
@@ -143,6 +145,73 @@ void Triangulator::add_film_end(const ThinFilm& film, int strip) {
     }
     wedges_.push_back(std::move(band));
   }
+}
+
+void Triangulator::add_film_bends(const ThinFilm& film) {
+  const auto bounds_film = [&](int q) {
+    const PlcPolygon& p = plc_.polygons[q];
+    return (p.regions[0] == film.region || p.regions[1] == film.region) && q != film.leader &&
+           q != film.follower &&
+           std::find(film.strips.begin(), film.strips.end(), q) == film.strips.end();
+  };
+  const auto direction = [&](int e) {
+    return normalized(registry_.at(edges_[e].chain.back()) - registry_.at(edges_[e].chain.front()));
+  };
+  const auto on = [&](int e, int q) {
+    return std::count(edges_[e].polygons.begin(), edges_[e].polygons.end(), q) > 0;
+  };
+  // The faces the film continues in past its leader's and its follower's
+  // edges: (edge, face) pairs, one list per side.
+  std::array<std::vector<std::pair<int, int>>, 2> bends;
+  for (size_t e = 0; e < edges_.size(); ++e)
+    for (int side = 0; side < 2; ++side) {
+      const int face = side == 0 ? film.leader : film.follower;
+      if (!on(static_cast<int>(e), face)) continue;
+      for (int q : edges_[e].polygons)
+        if (bounds_film(q) &&
+            std::abs(dot(work_[q].frame.normal, work_[face].frame.normal)) < 1 - 1e-9)
+          bends[side].push_back({static_cast<int>(e), q});
+    }
+  for (const auto& [e, q] : bends[0])
+    for (const auto& [f, r] : bends[1]) {
+      // The film bends there into an axis-aligned or oblique film of its
+      // own region: q and r parallel, their edges parallel and close.
+      if (std::abs(dot(work_[q].frame.normal, work_[r].frame.normal)) < 1 - 1e-9) continue;
+      if (norm(cross(direction(e), direction(f))) > 1e-9) continue;
+      const Vec3 a = registry_.at(edges_[e].chain.front());
+      const Vec3 b = registry_.at(edges_[f].chain.front());
+      const double across = std::abs(work_[r].frame.height(a));
+      if (!(across > 0 && across < 2 * film.thickness + 1e-9 * cells_.local_size(a)) ||
+          distance_to_segment(a, b, registry_.at(edges_[f].chain.back())) > 4 * film.thickness)
+        continue;
+      // Each edge's chain lifted onto the other face, where it falls inside
+      // that face (the outer face over a convex bend, the inner one in a
+      // concave bend): a row that makes the bend's prisms right ones.
+      for (const auto& [edge, face] : {std::pair{e, r}, std::pair{f, q}}) {
+        if (follower_[face]) continue;
+        const Vec3 from = registry_.at(edges_[edge].chain.front());
+        const Vec3 to = registry_.at(edges_[edge].chain.back());
+        const Vec3 mid = midpoint(from, to);
+        const Vec3 lift = -work_[face].frame.height(mid) * work_[face].frame.normal;
+        if (!contains_point(face, mid + lift)) continue;
+        const Vec3 dropped = quantized(
+            from - work_[face].frame.height(from) * work_[face].frame.normal, cells_.quantum());
+        Wedge band;
+        band.kind = Wedge::Kind::film_end;
+        band.edge = edge;
+        band.faces = {face, -1};
+        band.into = {normalized(lift), Vec3{0, 0, 0}};
+        band.rows = {norm(dropped - from)};
+        band.exact_offset = dropped - from;
+        band.depth = {1e300, 0};
+        // The far face's edge at the bend, beside the same chain points.
+        const int far = edge == e ? f : e;
+        const Vec3 a_far = registry_.at(edges_[far].chain.front());
+        const Vec3 b_far = registry_.at(edges_[far].chain.back());
+        band.edge_offset = (norm(a_far - from) < norm(b_far - from) ? a_far : b_far) - from;
+        wedges_.push_back(std::move(band));
+      }
+    }
 }
 
 void Triangulator::add_layer_edges(const LayeredInterface& li) {
@@ -293,6 +362,7 @@ void Triangulator::fit_wedge_rows() {
     if (!splits.empty()) add_cap_splits_as_rows(w, splits);
     set_row_offsets(w, splits);
     if (w.exact_offset) w.offsets = {{*w.exact_offset, Vec3{0, 0, 0}}};
+    if (w.edge_offset) w.offsets.push_back({*w.edge_offset, Vec3{0, 0, 0}});
     kept.push_back(std::move(w));
     if (kept.back().faces[1] >= 0) mirror_end_chains(kept.back());
   }
