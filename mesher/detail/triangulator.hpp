@@ -213,6 +213,11 @@ class Triangulator {
 
   void add_wedge(int e, int a, int b);
 
+  /// Where `strip` is a thin film's strip, the face of `region` in its
+  /// plane that continues it across one of its edges (the field oxide's
+  /// top beside a gate oxide's foot), or -1.
+  int strip_continued(int strip, int region) const;
+
   /// Rows run to half a cell short of a face's far side, or to 0.45 of its
   /// depth where a wedge at the far side has rows on it too. Measured on
   /// the stress set (37 of 50 well fitted) against rows within a third of

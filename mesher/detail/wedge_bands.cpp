@@ -3,6 +3,7 @@
 // layered walls (triangulator.hpp).
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "mesher/detail/triangulator.hpp"
 #include "mesher/detail/wedges.hpp"
@@ -172,6 +173,11 @@ void Triangulator::add_film_bends(const ThinFilm& film) {
             std::abs(dot(work_[q].frame.normal, work_[face].frame.normal)) < 1 - 1e-9)
           bends[side].push_back({static_cast<int>(e), q});
     }
+  // The leader's stacks at the bend slide along the face the film goes on
+  // in, as at a strip not at right angles to the film: the same rows.
+  std::set<int> sheared;
+  for (const auto& [e, q] : bends[0])
+    if (sheared.insert(q).second) add_film_end(film, q);
   for (const auto& [e, q] : bends[0])
     for (const auto& [f, r] : bends[1]) {
       // The film bends there into an axis-aligned or oblique film of its
@@ -284,13 +290,51 @@ double Triangulator::lean_over_leader(const ThinFilm& film, int strip, const Vec
   return std::abs(across) < 1e-12 ? 0 : -dot(n_film, n_strip) / across;
 }
 
+int Triangulator::strip_continued(int strip, int region) const {
+  if (!follower_[strip]) return -1;
+  const bool is_strip = std::any_of(films_.begin(), films_.end(), [&](const ThinFilm& f) {
+    return std::find(f.strips.begin(), f.strips.end(), strip) != f.strips.end();
+  });
+  if (!is_strip) return -1;
+  const PlaneFrame& fs = work_[strip].frame;
+  for (const auto& loop : work_[strip].loops)
+    for (const LoopEdge& le : loop)
+      for (int q : edges_[le.edge].polygons) {
+        if (q == strip || follower_[q]) continue;
+        const PlcPolygon& p = plc_.polygons[q];
+        if (p.regions[0] != region && p.regions[1] != region) continue;
+        if (std::abs(dot(work_[q].frame.normal, fs.normal)) < 1 - 1e-9 ||
+            std::abs(fs.height(p.vertices.front())) > 1e-9 * cells_.local_size(p.vertices.front()))
+          continue;
+        return q;
+      }
+  return -1;
+}
+
 void Triangulator::add_wedge(int e, int a, int b) {
-  if (follower_[a] || follower_[b]) return;
+  // A film's strip lying on a face of the wedge's region (a gate oxide's
+  // foot on the field oxide's top, at the field oxide's sharp corner
+  // against a sloped sidewall) is that face: its rows go on the coplanar
+  // face that continues the strip.
+  std::array<int, 2> beyond{-1, -1};
+  if (follower_[a] || follower_[b]) {
+    if (follower_[a] && follower_[b]) return;
+    const int f = follower_[a] ? 0 : 1;
+    const int strip = f == 0 ? a : b;
+    for (int region : plc_.polygons[strip].regions)
+      if (region >= 0 && beyond[f] < 0) beyond[f] = strip_continued(strip, region);
+    if (beyond[f] < 0) return;
+  }
   const PlcEdge& edge = edges_[e];
   const Vec3 into_a = into_polygon(a, e), into_b = into_polygon(b, e);
   const auto angle = sharp_wedge(plc_.polygons[a], work_[a].frame, into_a, plc_.polygons[b],
                                  work_[b].frame, into_b);
   if (!angle) return;
+  for (int f = 0; f < 2; ++f)
+    if (beyond[f] >= 0) {
+      const PlcPolygon& p = plc_.polygons[beyond[f]];
+      if (p.regions[0] != angle->region && p.regions[1] != angle->region) return;
+    }
   const SliverEnd* sliver = nullptr;
   for (const SliverEnd& s : slivers_)
     if (s.slope == a || s.slope == b) sliver = &s;
@@ -307,6 +351,11 @@ void Triangulator::add_wedge(int e, int a, int b) {
   w.faces = {a, b};
   w.into = {into_a, into_b};
   w.depth = {depth(a, end, into_a), depth(b, end, into_b)};
+  for (int f = 0; f < 2; ++f)
+    if (beyond[f] >= 0) {
+      w.beyond[f] = beyond[f];
+      w.depth[f] = std::max(w.depth[f], depth(beyond[f], end, w.into[f]));
+    }
   if (sliver) {
     const int f = sliver->slope == a ? 0 : 1;
     w.beyond[f] = sliver->beyond;

@@ -62,6 +62,21 @@ TEST(Structures, FlushAndRaisedStiMesasAreWellFitted) {
   expect_well_fitted("sti_flush", 3);
   expect_well_fitted("sti_raised", 3);
 }
+// Recessed field oxide, the gate oxide wrapping the bare sidewall on even
+// seeds (2, 4, 6, 8: 31.8, 51.9, 53.2 and 29.2 degrees; the film bends over
+// the mesa's top corner and ends on the field oxide's sharp top corner),
+// layers into the silicon. Each case well under a second (timeouts at 60 s
+// and up to 4400 violations before the bend and the corner had rows).
+TEST(Structures, RecessedStiMesasAreWellFitted) {
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const test::Structure s = test::make_structure("sti_recessed", seed);
+    const test::StructureResult r = test::mesh_structure(s);
+    EXPECT_TRUE(r.well_fitted()) << "seed " << seed << ": " << s.what << ": "
+                                 << r.quality.violations() << " violations, volume error "
+                                 << r.worst_volume_error;
+    EXPECT_LT(r.seconds, 5) << "seed " << seed << ": " << s.what;
+  }
+}
 TEST(Structures, TiltedFilmsWithoutLayersAreWellFitted) {
   expect_well_fitted("tilted_film", 3);
 }
