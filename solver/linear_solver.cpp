@@ -262,6 +262,14 @@ struct LinearSolver::Impl {
     check(KSPCreate(PETSC_COMM_SELF, &with), "KSPCreate");
     use_gmres(with, kIterativeTolerance, options.iterative_max_iterations,
               std::min(options.iterative_max_iterations, kRestart));
+    // At a relative tolerance of 1e-14 the Krylov basis loses orthogonality
+    // before GMRES gets there: its residual estimate stalls near 1e-12 while
+    // the true residual does not fall (the short nMOS at 121k nodes: 300
+    // iterations unconverged at restart 300, 129 at restart 100, where a
+    // restart recomputes the true residual). A second Gram-Schmidt pass per
+    // step keeps the basis orthogonal: 91 iterations at restart 100.
+    check(KSPGMRESSetCGSRefinementType(with, KSP_GMRES_CGS_REFINE_ALWAYS),
+          "KSPGMRESSetCGSRefinementType");
     PC pc;
     check(KSPGetPC(with, &pc), "KSPGetPC");
     check(PCSetType(pc, PCILU), "PCSetType");

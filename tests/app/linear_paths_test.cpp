@@ -82,6 +82,15 @@ const Path kIterative{"iterative", "--set solver.linear_solver=iterative",
                         EXPECT_GT(l["krylov_iterations"].get<long>(), 0);
                       }};
 
+// GMRES must reach 1e-14 without the Krylov basis losing orthogonality:
+// with one Gram-Schmidt pass per step the short nMOS at CI size needs up
+// to 117 iterations on one solve, with two at most 31. A limit between
+// the two makes a lost refinement a fallback to LU, which fails here.
+const Path kIterativeFewIterations{
+    "iterative_few",
+    "--set solver.linear_solver=iterative --set solver.iterative_max_iterations=60",
+    kIterative.check};
+
 const Case kPnDiode{"pn_diode.toml", "forward", ""};
 const Case kShortNmos{"nmos_idvg.toml", "idvg", "--set sweep.idvg.step=0.5 --set mc=0.5"};
 
@@ -99,6 +108,10 @@ TEST(IterativeSolver, PnDiodeCurrentsMatchTheDirectPath) {
 
 TEST(IterativeSolver, ShortNmosCurrentsMatchTheDirectPath) {
   expect_same_currents(kShortNmos, kIterative);
+}
+
+TEST(IterativeSolver, ShortNmosStaysIterativeWithinSixtyIterationsPerSolve) {
+  expect_same_currents(kShortNmos, kIterativeFewIterations);
 }
 
 }  // namespace
