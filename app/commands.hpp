@@ -33,4 +33,17 @@ int inspect_command(const InspectArgs& args);
 int run_command(const CommonArgs& args, const std::string& out_dir, bool overwrite, bool resume,
                 int argc, char** argv);
 
+struct StudyArgs {
+  std::string out_dir;
+  int jobs = 1;            ///< variants run at once
+  bool list = false;       ///< print each variant's command instead of running it
+  bool collect = false;    ///< only gather the variant folders into the tables
+  bool overwrite = false;  ///< rerun every variant from scratch (else skip or resume)
+};
+
+/// The deck's [study]: a `tessera run` per variant into DIR/<variant>, with
+/// DIR/study.csv and DIR/figures.csv as variants end. 0 when every variant
+/// finished; see docs/design.md, "study.csv and figures.csv".
+int study_command(const CommonArgs& args, const StudyArgs& study);
+
 }  // namespace tessera::app

@@ -57,6 +57,22 @@ int main(int argc, char** argv) {
   run->add_option("-o,--output", out_dir, "output directory")->required();
   run->add_flag("--overwrite", overwrite, "replace results already in the output directory");
   run->add_flag("--resume", resume, "continue the sweeps of an interrupted run");
+  StudyArgs study_args;
+  CLI::App* study =
+      cli.add_subcommand("study", "run the deck's [study]: one `tessera run` per variant");
+  add_common(study);
+  study->add_option("-o,--output", study_args.out_dir, "output directory of the study")->required();
+  study->add_option("--jobs,-j", study_args.jobs, "variants run at once (default 1)")
+      ->check(CLI::Range(1, 1024));
+  study->add_flag("--overwrite", study_args.overwrite,
+                  "rerun every variant from the start instead of skipping finished ones");
+  CLI::Option* list =
+      study->add_flag("--list", study_args.list,
+                      "print one command per variant (for Slurm arrays, GNU parallel), run none");
+  study
+      ->add_flag("--collect", study_args.collect,
+                 "gather the variant folders into study.csv and figures.csv, run none")
+      ->excludes(list);
 
   try {
     cli.parse(argc, argv);
@@ -69,6 +85,7 @@ int main(int argc, char** argv) {
     if (*mesh) return mesh_command(common, out_dir, mesh_format, export_plc, overwrite);
     if (*inspect) return inspect_command(inspect_args);
     if (*run) return run_command(common, out_dir, overwrite, resume, argc, argv);
+    if (*study) return study_command(common, study_args);
   } catch (const tessera::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kBadInput;

@@ -12,6 +12,7 @@
 #include "io/detail/deck_plausibility.hpp"
 #include "io/detail/deck_problems.hpp"
 #include "io/detail/deck_sections.hpp"
+#include "io/detail/deck_study.hpp"
 #include "io/io.hpp"
 
 namespace tessera {
@@ -77,6 +78,9 @@ Deck read_sections(const toml::table& root_table, const io_detail::ValueReader& 
   deck.solver = read_solver(root);
   deck.output = read_output(root);
   deck.sweeps = read_sweeps(root, draft.spec);
+  // Read by `tessera run` and `check` too, so that a bad study is found
+  // by `check` before `tessera study` starts any variant.
+  deck.study = read_study(root, draft.spec, deck.sweeps);
   root.report_key_problems();
   deck.device = std::move(draft.spec);
   return deck;

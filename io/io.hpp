@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,6 +34,52 @@ struct OutputOptions {
   bool fields = true;  ///< VTU per converged point
 };
 
+// ---- parameter studies (`tessera study`) -------------------------------------
+
+/// A parameter of a study: a --set key and the values it takes.
+struct StudyParameter {
+  std::string name;   ///< a --set key: a parameter's name or a dotted deck path
+  std::string label;  ///< stands for the name in folder names; the name by default
+  /// Each value as written in folder names and CSV cells ("1e+16",
+  /// "constant", "true"); a safe file name's characters.
+  std::vector<std::string> values;
+  /// Each value as TOML, for `--set name=...` ("1e+16", "\"constant\"").
+  std::vector<std::string> set_values;
+};
+
+/// One run of the deck in a study: its parameters' values, the overrides
+/// that set them and the folder, under the study's -o, that it writes.
+struct StudyVariant {
+  std::string name;                 ///< "LABEL-VALUE_LABEL-VALUE...", a safe file name
+  std::vector<std::string> values;  ///< per parameter, as StudyParameter::values
+  std::vector<std::string> sets;    ///< per parameter, "NAME=VALUE" for --set
+};
+
+/// The quantity a study tabulates per variant: the current of `contact`
+/// in sweep `sweep` at the bias `at` (contact -> V; the swept contact, and
+/// a nested sweep's outer contact, among them), interpolated linearly in
+/// the swept voltage between the two points around it.
+struct StudyQuantity {
+  std::string name;  ///< its column in figures.csv
+  std::string sweep;
+  std::string contact;
+  std::string swept_contact;         ///< the sweep's, interpolated along
+  std::map<std::string, double> at;  ///< V
+};
+
+/// The deck's [study] section (docs/deck.md): `tessera run` and `check`
+/// validate it and otherwise ignore it.
+struct StudySpec {
+  bool zip = false;  ///< the i-th values of every parameter together; else every combination
+  std::vector<StudyParameter> parameters;
+  std::optional<StudyQuantity> quantity;
+  /// Expanded: zipped, or the grid with the first parameter varying slowest.
+  std::vector<StudyVariant> variants;
+};
+
+/// The most variants a study may have.
+inline constexpr std::size_t kMaxStudyVariants = 10000;
+
 /// Everything a deck says, split into each stage's options.
 struct Deck {
   std::string path;
@@ -42,6 +89,7 @@ struct Deck {
   SolverOptions solver;
   std::vector<SweepSpec> sweeps;
   OutputOptions output;
+  std::optional<StudySpec> study;  ///< absent without a [study] section
   /// Legal but suspicious values, "DECK:LINE:COL: warning: ..." each; the
   /// command line prints them, and `--strict` refuses the deck for them.
   std::vector<std::string> warnings;
@@ -226,6 +274,61 @@ CurveTable read_curve_csv(const std::filesystem::path& path);
 /// A stable fingerprint (hex) of a deck file's bytes and its overrides.
 std::string deck_fingerprint(const std::string& deck_path,
                              const std::vector<std::string>& overrides);
+
+// ---- the results of a study's variants (docs/design.md, "study.csv and figures.csv")
+
+/// A curve CSV as text: its header's columns and its complete rows' cells,
+/// unchanged, so that study.csv repeats each variant's numbers exactly.
+struct CurveText {
+  std::string sweep;
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+};
+
+/// What a variant's folder holds.
+struct VariantFiles {
+  bool exists = false;
+  bool has_state = false;
+  bool finished = false;          ///< its state says the run finished
+  std::string fingerprint;        ///< the state's: deck_fingerprint of the run's deck and --set
+  bool sweeps_completed = false;  ///< run_report.json: every sweep completed
+  std::vector<CurveText> curves;  ///< each sweep with a CSV, in the deck's order
+  /// From run_report.json, "SWEEP:FIGURE" (e.g. "idvg:swing_mV_per_dec@V(drain)=0.05").
+  std::vector<std::pair<std::string, double>> figures;
+};
+
+/// Reads DIR, a variant's folder, for the deck's sweeps. A missing,
+/// partial or damaged file counts as absent, so that a folder still being
+/// written can be read; a partial last CSV row is left out.
+VariantFiles read_variant_files(const std::filesystem::path& dir,
+                                const std::vector<std::string>& sweeps);
+
+/// The quantity from the variant's curve (StudyQuantity), or nullopt when
+/// its sweep did not reach that bias.
+std::optional<double> study_quantity(const StudyQuantity& quantity, const VariantFiles& files);
+
+/// A variant's rows of study.csv and figures.csv.
+struct VariantOutcome {
+  /// finished, not_converged, bad_input, interrupted, failed, incomplete or not_run
+  std::string status = "not_run";
+  int exit_status = -1;  ///< of its `tessera run`; -1 when not known
+  VariantFiles files;
+  std::optional<double> quantity;
+};
+
+/// The status a folder shows by itself (`tessera study --collect`):
+/// not_run, incomplete, finished or not_converged (finished with a sweep
+/// that did not complete).
+std::string folder_status(const VariantFiles& files);
+
+/// study.csv: the parameters' columns, `variant`, `sweep`, then the curves'
+/// columns (by name, in the order first met); a row per variant and point.
+/// `outcomes` are in the order of study.variants.
+std::string study_csv(const StudySpec& study, const std::vector<VariantOutcome>& outcomes);
+/// figures.csv: the parameters' columns, `variant`, `status`,
+/// `exit_status`, the quantity's column, then every figure any variant
+/// has; a row per variant, empty cells for what it lacks.
+std::string figures_csv(const StudySpec& study, const std::vector<VariantOutcome>& outcomes);
 
 }  // namespace tessera
 

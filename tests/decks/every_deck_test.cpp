@@ -16,6 +16,7 @@ namespace fs = std::filesystem;
 /// deck cannot skip it.
 const std::map<std::string, std::string> kCiOverrides{
     {"pn_diode", "--set sweep.forward.step=0.1"},
+    {"pn_diode_study", "--set sweep.forward.step=0.1"},
     {"mos_cap", "--set sweep.cv.step=0.5"},
     {"nmos_idvg", "--set sweep.idvg.step=0.5 --set mc=0.5"},
     {"nmos_sloped", "--set sweep.idvg.step=0.75"},
