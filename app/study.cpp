@@ -24,6 +24,17 @@ struct PlannedVariant {
   std::vector<std::string> sets;          ///< the study's --set, then the variant's
   std::optional<StudyQuantity> quantity;  ///< from its own deck: `at` may use its parameters
   fs::path dir;                           ///< DIR/<variant>, absolute
+  std::string fingerprint;                ///< deck_fingerprint of its `tessera run`
+};
+
+/// What every step of a study reads.
+struct Study {
+  const CommonArgs& args;
+  const StudyArgs& options;
+  const StudySpec& spec;
+  fs::path dir;
+  std::vector<std::string> sweeps;  ///< the deck's sweep names
+  std::vector<PlannedVariant> planned;
 };
 
 std::vector<std::string> sweep_names(const Deck& deck) {
@@ -39,9 +50,10 @@ std::vector<PlannedVariant> plan_variants(const CommonArgs& args, const StudySpe
   std::vector<PlannedVariant> planned;
   std::vector<std::string> problems;
   for (const StudyVariant& variant : study.variants) {
-    PlannedVariant p{&variant, args.sets, std::nullopt,
-                     fs::absolute(path_under(dir, variant.name))};
+    PlannedVariant p{&variant, args.sets, std::nullopt, fs::absolute(path_under(dir, variant.name)),
+                     ""};
     p.sets.insert(p.sets.end(), variant.sets.begin(), variant.sets.end());
+    p.fingerprint = deck_fingerprint(args.deck, p.sets);
     try {
       const Deck deck = load_deck(args.deck, p.sets);
       if (deck.study) p.quantity = deck.study->quantity;
@@ -55,14 +67,14 @@ std::vector<PlannedVariant> plan_variants(const CommonArgs& args, const StudySpe
   return planned;
 }
 
-std::vector<std::string> run_argv(const CommonArgs& args, const PlannedVariant& v, bool overwrite) {
+std::vector<std::string> run_argv(const Study& study, const PlannedVariant& v) {
   std::vector<std::string> argv{tessera_executable(),
                                 "run",
-                                fs::absolute(args.deck).string(),
+                                fs::absolute(study.args.deck).string(),
                                 "-o",
                                 v.dir.string(),
-                                overwrite ? "--overwrite" : "--resume"};
-  if (args.strict) argv.emplace_back("--strict");
+                                study.options.overwrite ? "--overwrite" : "--resume"};
+  if (study.args.strict) argv.emplace_back("--strict");
   for (const std::string& s : v.sets) {
     argv.emplace_back("--set");
     argv.push_back(s);
@@ -70,11 +82,13 @@ std::vector<std::string> run_argv(const CommonArgs& args, const PlannedVariant& 
   return argv;
 }
 
-VariantOutcome outcome_from_folder(const PlannedVariant& v,
-                                   const std::vector<std::string>& sweeps) {
+/// The variant's folder as it is. A run that finished with another deck or
+/// --set is `outdated`: its numbers are not this study's.
+VariantOutcome outcome_from_folder(const Study& study, const PlannedVariant& v) {
   VariantOutcome o;
-  o.files = read_variant_files(v.dir, sweeps);
+  o.files = read_variant_files(v.dir, study.sweeps);
   o.status = folder_status(o.files);
+  if (o.files.finished && o.files.fingerprint != v.fingerprint) o.status = "outdated";
   if (v.quantity) o.quantity = study_quantity(*v.quantity, o.files);
   return o;
 }
@@ -95,22 +109,22 @@ std::string status_word(int exit_status) {
   }
 }
 
-void write_tables(const fs::path& dir, const StudySpec& study,
-                  const std::vector<VariantOutcome>& outcomes) {
-  write_file_atomically(path_under(dir, "study.csv"), study_csv(study, outcomes));
-  write_file_atomically(path_under(dir, "figures.csv"), figures_csv(study, outcomes));
+void write_tables(const Study& study, const std::vector<VariantOutcome>& outcomes) {
+  write_file_atomically(path_under(study.dir, "study.csv"), study_csv(study.spec, outcomes));
+  write_file_atomically(path_under(study.dir, "figures.csv"), figures_csv(study.spec, outcomes));
 }
 
-/// 0 when every variant finished; else the worst of the others: bad input,
-/// a failure (internal error, killed), not converged (or not yet run).
+/// 0 when every variant finished; else bad input (2) before a failure of
+/// another kind (1) before the rest (3: not converged, not run).
 int study_status(const std::vector<VariantOutcome>& outcomes) {
-  int worst = kDone;
+  int status = kDone;
   for (const VariantOutcome& o : outcomes) {
     if (o.status == "finished") continue;
     if (o.status == "bad_input") return kBadInput;
-    worst = o.status == "failed" ? kInternal : worst == kInternal ? worst : kNotConverged;
+    if (o.status == "failed") status = kInternal;
+    if (status == kDone) status = kNotConverged;
   }
-  return worst;
+  return status;
 }
 
 /// The study's folder: refused if it is a run's output folder; temporaries
@@ -127,21 +141,77 @@ void prepare_study_dir(const fs::path& dir) {
   fs::create_directories(path_under(dir, "logs"), ec);
 }
 
-int collect(const fs::path& dir, const StudySpec& study, const std::vector<PlannedVariant>& planned,
-            const std::vector<std::string>& sweeps) {
+int collect(const Study& study) {
   std::vector<VariantOutcome> outcomes;
   std::map<std::string, int> counts;
-  for (const PlannedVariant& v : planned) {
-    outcomes.push_back(outcome_from_folder(v, sweeps));
+  for (const PlannedVariant& v : study.planned) {
+    outcomes.push_back(outcome_from_folder(study, v));
     ++counts[outcomes.back().status];
   }
-  write_tables(dir, study, outcomes);
+  write_tables(study, outcomes);
   std::string summary;
   for (const auto& [status, n] : counts)
     summary += (summary.empty() ? "" : ", ") + std::to_string(n) + " " + status;
-  std::fprintf(stderr, "study: collected %zu variants (%s) into %s\n", planned.size(),
-               summary.c_str(), dir.string().c_str());
-  return counts["finished"] == static_cast<int>(planned.size()) ? kDone : kNotConverged;
+  std::fprintf(stderr, "study: collected %zu variants (%s) into %s\n", study.planned.size(),
+               summary.c_str(), study.dir.string().c_str());
+  return counts["finished"] == static_cast<int>(study.planned.size()) ? kDone : kNotConverged;
+}
+
+/// The outcomes as the folders stand, and the variants left to run: all
+/// but those that finished with this deck and --set (unless --overwrite).
+std::vector<std::size_t> skip_finished(const Study& study, std::vector<VariantOutcome>& outcomes) {
+  std::vector<std::size_t> queue;
+  const std::size_t n = study.planned.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    outcomes.push_back(outcome_from_folder(study, study.planned[i]));
+    VariantOutcome& o = outcomes.back();
+    const bool done = o.status == "finished" || o.status == "not_converged";
+    if (study.options.overwrite || !done) {
+      queue.push_back(i);
+      continue;
+    }
+    o.exit_status = o.status == "finished" ? kDone : kNotConverged;
+    std::fprintf(stderr, "study: [%zu/%zu] %s already finished (%s); skipped\n", i + 1, n,
+                 study.planned[i].spec->name.c_str(), o.status.c_str());
+  }
+  return queue;
+}
+
+/// Runs the queued variants, `--jobs` at a time, rewriting the tables as
+/// each ends; no new one starts once a stop is requested.
+void run_queue(const Study& study, const std::vector<std::size_t>& queue,
+               std::vector<VariantOutcome>& outcomes) {
+  using Clock = std::chrono::steady_clock;
+  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
+  const std::size_t n = study.planned.size();
+  const auto jobs = static_cast<std::size_t>(std::max(1, study.options.jobs));
+  std::size_t next = 0;
+  while (true) {
+    while (!study_stop_requested() && running.size() < jobs && next < queue.size()) {
+      const std::size_t i = queue[next++];
+      const PlannedVariant& v = study.planned[i];
+      const fs::path log = path_under(study.dir, "logs/" + v.spec->name + ".log");
+      running[start_child(run_argv(study, v), log)] = {i, Clock::now()};
+      std::fprintf(stderr, "study: [%zu/%zu] %s started (log %s)\n", i + 1, n, v.spec->name.c_str(),
+                   log.string().c_str());
+    }
+    if (running.empty()) return;
+    std::vector<pid_t> pids;
+    for (const auto& [pid, job] : running) pids.push_back(pid);
+    const ChildExit ended = wait_for_child(pids);
+    const auto it = running.find(ended.pid);
+    if (it == running.end()) return;  // no child left to wait for
+    const auto [i, started] = it->second;
+    running.erase(it);
+    VariantOutcome& o = outcomes[i];
+    o = outcome_from_folder(study, study.planned[i]);
+    o.exit_status = ended.status;
+    o.status = status_word(ended.status);
+    const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    std::fprintf(stderr, "study: [%zu/%zu] %s %s (exit %d, %.1f s)\n", i + 1, n,
+                 study.planned[i].spec->name.c_str(), o.status.c_str(), ended.status, seconds);
+    write_tables(study, outcomes);
+  }
 }
 
 }  // namespace
@@ -152,75 +222,30 @@ int study_command(const CommonArgs& args, const StudyArgs& options) {
     throw InputError(args.deck +
                      ": has no [study] section; add one to say which parameters to vary "
                      "(docs/deck.md, [study])");
-  const StudySpec& study = *deck.study;
   const fs::path dir(options.out_dir);
-  const std::vector<PlannedVariant> planned = plan_variants(args, study, dir);
+  const Study study{args, options,           *deck.study,
+                    dir,  sweep_names(deck), plan_variants(args, *deck.study, dir)};
   if (options.list) {
-    for (const PlannedVariant& v : planned)
-      std::printf("%s\n", shell_command(run_argv(args, v, options.overwrite)).c_str());
+    for (const PlannedVariant& v : study.planned)
+      std::printf("%s\n", shell_command(run_argv(study, v)).c_str());
     return kDone;
   }
   handle_study_stop_signals();
   const OutputLock lock(dir);
   prepare_study_dir(dir);
-  const std::vector<std::string> sweeps = sweep_names(deck);
-  if (options.collect) return collect(dir, study, planned, sweeps);
-
-  // What the folders say already: a finished run of the same deck and
-  // values is not run again.
+  if (options.collect) return collect(study);
   std::vector<VariantOutcome> outcomes;
-  std::vector<std::size_t> queue;
-  for (std::size_t i = 0; i < planned.size(); ++i) {
-    outcomes.push_back(outcome_from_folder(planned[i], sweeps));
-    const VariantFiles& f = outcomes.back().files;
-    const bool same_run = f.fingerprint == deck_fingerprint(args.deck, planned[i].sets);
-    if (!options.overwrite && f.finished && same_run) {
-      outcomes.back().exit_status = outcomes.back().status == "finished" ? kDone : kNotConverged;
-      std::fprintf(stderr, "study: [%zu/%zu] %s already finished (%s); skipped\n", i + 1,
-                   planned.size(), planned[i].spec->name.c_str(), outcomes.back().status.c_str());
-    } else {
-      queue.push_back(i);
-    }
-  }
-  write_tables(dir, study, outcomes);
-
-  using Clock = std::chrono::steady_clock;
-  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
-  std::size_t next = 0;
-  const auto jobs = static_cast<std::size_t>(std::max(1, options.jobs));
-  while (true) {
-    while (!study_stop_requested() && running.size() < jobs && next < queue.size()) {
-      const std::size_t i = queue[next++];
-      const PlannedVariant& v = planned[i];
-      const fs::path log = path_under(dir, "logs/" + v.spec->name + ".log");
-      running[start_child(run_argv(args, v, options.overwrite), log)] = {i, Clock::now()};
-      std::fprintf(stderr, "study: [%zu/%zu] %s started (log %s)\n", i + 1, planned.size(),
-                   v.spec->name.c_str(), log.string().c_str());
-    }
-    if (running.empty()) break;
-    std::vector<pid_t> pids;
-    for (const auto& [pid, job] : running) pids.push_back(pid);
-    const ChildExit ended = wait_for_child(pids);
-    const auto it = running.find(ended.pid);
-    if (it == running.end()) break;  // no child left to wait for
-    const auto [i, started] = it->second;
-    running.erase(it);
-    VariantOutcome& o = outcomes[i];
-    o = outcome_from_folder(planned[i], sweeps);
-    o.exit_status = ended.status;
-    o.status = status_word(ended.status);
-    const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
-    std::fprintf(stderr, "study: [%zu/%zu] %s %s (exit %d, %.1f s)\n", i + 1, planned.size(),
-                 planned[i].spec->name.c_str(), o.status.c_str(), ended.status, seconds);
-    write_tables(dir, study, outcomes);
-  }
+  const std::vector<std::size_t> queue = skip_finished(study, outcomes);
+  write_tables(study, outcomes);
+  run_queue(study, queue, outcomes);
   if (study_stop_requested()) {
     std::fprintf(stderr, "study: interrupted; run it again to continue where it stopped\n");
     return 130;
   }
   const int status = study_status(outcomes);
-  std::fprintf(stderr, "study: %zu variants, %s; study.csv and figures.csv in %s\n", planned.size(),
-               status == kDone ? "all finished" : "not all finished", dir.string().c_str());
+  std::fprintf(stderr, "study: %zu variants, %s; study.csv and figures.csv in %s\n",
+               study.planned.size(), status == kDone ? "all finished" : "not all finished",
+               dir.string().c_str());
   return status;
 }
 

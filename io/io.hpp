@@ -309,7 +309,7 @@ std::optional<double> study_quantity(const StudyQuantity& quantity, const Varian
 
 /// A variant's rows of study.csv and figures.csv.
 struct VariantOutcome {
-  /// finished, not_converged, bad_input, interrupted, failed, incomplete or not_run
+  /// finished, not_converged, bad_input, interrupted, failed, outdated, incomplete or not_run
   std::string status = "not_run";
   int exit_status = -1;  ///< of its `tessera run`; -1 when not known
   VariantFiles files;

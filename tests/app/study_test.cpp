@@ -69,6 +69,10 @@ test::CommandResult* StudyRun::result_ = nullptr;
 
 TEST_F(StudyRun, RunsEachVariantIntoAFolderNamedFromItsValues) {
   ASSERT_EQ(result_->status, 0) << result_->output;
+  // --jobs 2: the second variant starts before the first one ends.
+  EXPECT_LT(result_->output.find(kVariants[1] + " started"),
+            result_->output.find(kVariants[0] + " finished"))
+      << result_->output;
   for (const std::string& v : kVariants) {
     EXPECT_TRUE(fs::exists(*dir_ / v / "forward.csv")) << v;
     EXPECT_TRUE(fs::exists(*dir_ / v / "run_report.json")) << v;
@@ -141,6 +145,11 @@ TEST_F(StudyRun, ARerunSkipsFinishedVariants) {
       test::run_tessera("study " + study_deck() + " -o " + dir_->string() + " --set L=5");
   EXPECT_EQ(changed.status, 2) << changed.output;
   EXPECT_NE(changed.output.find("bad_input (exit 2"), std::string::npos) << changed.output;
+  const auto collected =
+      test::run_tessera("study " + study_deck() + " -o " + dir_->string() + " --set L=5 --collect");
+  EXPECT_EQ(collected.status, 3) << collected.output;
+  EXPECT_NE(collected.output.find("3 outdated"), std::string::npos) << collected.output;
+  EXPECT_EQ(csv_rows(*dir_ / "figures.csv")[1][2], "outdated");
 }
 
 TEST(Study, ListPrintsRunnableCommandsAndCollectGathersThem) {
