@@ -118,15 +118,9 @@ TEST(HostileNames, AResultFileThatIsASymbolicLinkIsNotWrittenThrough) {
                            " --set sweep.forward.step=0.002 --set output.fields=false";
   // Interrupted after a few rows, as Ctrl-C would.
   const fs::path csv = dir / "forward.csv";
-  const std::string script =
-      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + std::string(TESSERA_BINARY) +
-      " " + args + " >/dev/null 2>&1 & pid=$!; csv=" + csv.string() +
-      "; for i in $(seq 1 600); do [ -f $csv ] && [ $(wc -l < $csv) -ge 4 ] && break; sleep 0.05; "
-      "done; kill -INT $pid; wait $pid; exit $?";
-  const int raw = std::system(("bash -c '" + script + "'").c_str());
-  ASSERT_TRUE(WIFEXITED(raw));
-  if (WEXITSTATUS(raw) == 0) GTEST_SKIP() << "the run finished before it could be interrupted";
-  ASSERT_EQ(WEXITSTATUS(raw), 130);
+  const int status = test::signal_after_rows(args, csv, 4, "INT");
+  if (status == 0) GTEST_SKIP() << "the run finished before it could be interrupted";
+  ASSERT_EQ(status, 130);
   const fs::path victim = elsewhere / "victim.csv";
   fs::copy_file(csv, victim);
   const std::string before = test::read_text(victim);

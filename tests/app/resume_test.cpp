@@ -2,7 +2,9 @@
 // Interrupting a run keeps what converged (exit 130); --resume continues
 // where it stopped and the curve ends up whole, each point once.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <csignal>
 #include <set>
 #include <sstream>
 
@@ -27,14 +29,7 @@ TEST(Resume, InterruptedRunContinuesWhereItStopped) {
   const std::string args = "run " + test::deck_path("pn_diode.toml") + " -o " + dir.string() +
                            " --set sweep.forward.step=0.002 --set output.fields=false";
   // Start the run, wait for a few rows, interrupt it as a user would with Ctrl-C.
-  const std::string script =
-      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + std::string(TESSERA_BINARY) +
-      " " + args + " >/dev/null 2>&1 & pid=$!; csv=" + (dir / "forward.csv").string() +
-      "; for i in $(seq 1 600); do [ -f $csv ] && [ $(wc -l < $csv) -ge 6 ] && break; sleep 0.05; "
-      "done; kill -INT $pid; wait $pid; exit $?";
-  const int raw = std::system(("bash -c '" + script + "'").c_str());
-  ASSERT_TRUE(WIFEXITED(raw));
-  const int status = WEXITSTATUS(raw);
+  const int status = test::signal_after_rows(args, dir / "forward.csv", 6, "INT");
   if (status == 0) GTEST_SKIP() << "the run finished before it could be interrupted";
   EXPECT_EQ(status, 130);
   const auto before = first_column(dir / "forward.csv");
@@ -67,15 +62,12 @@ TEST(Resume, ALogKeepsEveryLineBeforeASigkill) {
   const std::string args = "run " + test::deck_path("pn_diode.toml") + " -o " + dir.string() +
                            " --set sweep.forward.step=0.002 --set output.fields=false";
   const fs::path csv = dir / "forward.csv";
-  const std::string script =
-      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + std::string(TESSERA_BINARY) +
-      " " + args + " >/dev/null 2>&1 & pid=$!; csv=" + csv.string() +
-      "; for i in $(seq 1 600); do [ -f $csv ] && [ $(wc -l < $csv) -ge 6 ] && break; sleep 0.05; "
-      "done; kill -KILL $pid; wait $pid; sleep 0.5; exit 0";
-  ASSERT_EQ(std::system(("bash -c '" + script + "'").c_str()), 0);
+  const int status = test::signal_after_rows(args, csv, 6, "KILL");
+  if (status == 0) GTEST_SKIP() << "the run finished before it could be killed";
+  ASSERT_EQ(status, 128 + SIGKILL);
+  ::usleep(500000);  // the log's copier drains what was printed
   const auto rows = first_column(csv);
   ASSERT_GE(rows.size(), 5u);
-  if (rows.size() == 351u) GTEST_SKIP() << "the run finished before it could be killed";
   // A point's line is printed before its row is written: each row has one.
   const std::string log = test::read_text(dir / "run.log");
   const std::string last = "sweep 'forward' point " + std::to_string(rows.size()) + "/351";

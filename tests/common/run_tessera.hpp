@@ -33,6 +33,21 @@ inline CommandResult run_tessera(const std::string& args) {
   return r;
 }
 
+/// Starts `tessera ARGS` in the background, waits until `csv` has `lines`
+/// lines (header included; at most 30 s), sends `signal` (a kill(1) name:
+/// INT, TERM, KILL) and waits for it. The exit status, 128 + the signal's
+/// number for a kill, or -1.
+inline int signal_after_rows(const std::string& args, const std::filesystem::path& csv, int lines,
+                             const std::string& signal) {
+  const std::string script =
+      std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + TESSERA_BINARY +
+      " " + args + " >/dev/null 2>&1 & pid=$!; csv=" + csv.string() +
+      "; for i in $(seq 1 600); do [ -f $csv ] && [ $(wc -l < $csv) -ge " + std::to_string(lines) +
+      " ] && break; sleep 0.05; done; kill -" + signal + " $pid; wait $pid; exit $?";
+  const int raw = std::system(("bash -c '" + script + "'").c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
 inline std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p);
   std::stringstream s;
