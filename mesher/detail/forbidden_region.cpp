@@ -11,7 +11,9 @@ namespace tessera::detail {
 using namespace vec;
 
 long long ForbiddenRegion::key(long long i, long long j, long long k) {
-  return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
+  // Unsigned: the hash may wrap, which is defined for unsigned integers only.
+  const auto u = [](long long v) { return static_cast<unsigned long long>(v); };
+  return static_cast<long long>((u(i) * 73856093ULL) ^ (u(j) * 19349663ULL) ^ (u(k) * 83492791ULL));
 }
 
 ForbiddenRegion::ForbiddenRegion(const std::vector<Vec3>& points, const std::vector<Tri>& triangles,
@@ -34,9 +36,14 @@ ForbiddenRegion::ForbiddenRegion(const std::vector<Vec3>& points, const std::vec
     const double d = 2 * std::sqrt(sp.radius2);
     if (d > 0 && (smallest == 0 || d < smallest)) smallest = d;
   }
+  if (!(smallest > 0)) return;  // only spheres of radius 0, which hold no point strictly
   origin_ = points.front();
   for (size_t s = 0; s < spheres_.size(); ++s) {
     const Sphere& sp = spheres_[s];
+    // A triangle whose three points are collinear in floating point has no
+    // circumcentre (NaN): its sphere holds no point (inside() is false for
+    // it), so it is not filed, and no NaN reaches an integer conversion.
+    if (!std::isfinite(sp.radius2) || !std::isfinite(norm2(sp.center))) continue;
     const double r = std::sqrt(sp.radius2);
     size_t level = 0;
     while (smallest * std::ldexp(1.0, static_cast<int>(level)) < 2 * r) ++level;

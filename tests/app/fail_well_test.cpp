@@ -12,6 +12,7 @@
 
 #include "tests/common/deck_testing.hpp"
 #include "tests/common/run_tessera.hpp"
+#include "tests/common/time_limit.hpp"
 
 namespace tessera {
 namespace {
@@ -171,7 +172,7 @@ TEST(FailWell, ASweepThatCannotReachItsBiasGivesUpWithinItsBudget) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.status, 3) << r.output;
   EXPECT_NE(r.output.find("giving up this point after"), std::string::npos) << r.output;
-  EXPECT_LT(seconds, 60);
+  EXPECT_LT(seconds, test::time_limit(60));
   EXPECT_EQ(test::read_text(dir / "forward.csv").find("\n0,0,") != std::string::npos, true)
       << "the converged first point is kept";
   fs::remove_all(dir);

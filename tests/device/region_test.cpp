@@ -9,6 +9,7 @@
 
 #include "device/device.hpp"
 #include "tests/common/prisms.hpp"
+#include "tests/common/time_limit.hpp"
 
 namespace tessera {
 namespace {
@@ -138,7 +139,8 @@ TEST(Validate, PolygonsOfAHundredThousandVerticesInAboutNLogN) {
   for (const test::Polygon2* polygon : {&circle, &teeth}) {
     const auto t0 = std::chrono::steady_clock::now();
     EXPECT_EQ(simple_polygon_problem(*polygon), "");
-    EXPECT_LT(seconds_since(t0), 30);  // 0.3 s here (2 s under ASan); all pairs: minutes
+    EXPECT_LT(seconds_since(t0),
+              test::time_limit(30));  // 0.3 s here (2 s under ASan); all pairs: minutes
   }
   // A tooth's root poking through the spine's outer edge is found.
   teeth[kVertices / 2][0] = -0.05;
@@ -146,7 +148,7 @@ TEST(Validate, PolygonsOfAHundredThousandVerticesInAboutNLogN) {
   EXPECT_EQ(simple_polygon_problem(teeth),
             "intersects itself: edge 50000 (vertex 50000 to 50001) and edge 100000 (vertex "
             "100000 to 1) touch or cross");
-  EXPECT_LT(seconds_since(t0), 30);
+  EXPECT_LT(seconds_since(t0), test::time_limit(30));
   // A tooth's tip raised into the next tooth (vertex 6 + 4 j is a tip's
   // top corner; comb[2] is (1, h)), and a short comb (the first sweep).
   test::Polygon2 touching = comb(kVertices);

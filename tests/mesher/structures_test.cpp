@@ -8,6 +8,7 @@
 #include <initializer_list>
 
 #include "tests/common/structures.hpp"
+#include "tests/common/time_limit.hpp"
 
 namespace tessera {
 namespace {
@@ -53,7 +54,7 @@ TEST(Structures, GateOxidesEndingOnBirdsBeaksAreWellFitted) {
     EXPECT_TRUE(r.well_fitted()) << "seed " << seed << ": " << s.what << ": "
                                  << r.quality.violations() << " violations, volume error "
                                  << r.worst_volume_error;
-    EXPECT_LT(r.seconds, 10) << "seed " << seed << ": " << s.what;
+    EXPECT_LT(r.seconds, test::time_limit(10)) << "seed " << seed << ": " << s.what;
     for (const LayerReport& l : r.layers) {
       EXPECT_EQ(l.achieved_max, l.requested) << "seed " << seed << ": " << s.what;
       EXPECT_GT(2 * l.triangles_stacked, l.triangles) << "seed " << seed << ": " << s.what;
@@ -78,7 +79,7 @@ TEST(Structures, RecessedStiMesasAreWellFitted) {
     EXPECT_TRUE(r.well_fitted()) << "seed " << seed << ": " << s.what << ": "
                                  << r.quality.violations() << " violations, volume error "
                                  << r.worst_volume_error;
-    EXPECT_LT(r.seconds, 5) << "seed " << seed << ": " << s.what;
+    EXPECT_LT(r.seconds, test::time_limit(5)) << "seed " << seed << ": " << s.what;
   }
 }
 TEST(Structures, TiltedFilmsWithoutLayersAreWellFitted) {
@@ -95,7 +96,7 @@ TEST(Structures, TiltedFilmsWithLayersAreWellFitted) {
     EXPECT_TRUE(r.well_fitted()) << "seed " << seed << ": " << s.what << ": "
                                  << r.quality.violations() << " violations, volume error "
                                  << r.worst_volume_error;
-    EXPECT_LT(r.seconds, 10) << "seed " << seed;
+    EXPECT_LT(r.seconds, test::time_limit(10)) << "seed " << seed;
     ASSERT_EQ(r.layers.size(), 1u);
     EXPECT_GT(2 * r.layers[0].triangles_stacked, r.layers[0].triangles) << "seed " << seed;
   }
@@ -108,7 +109,7 @@ void expect_well_fitted(const std::string& family, std::initializer_list<unsigne
     EXPECT_TRUE(r.well_fitted()) << family << " seed " << seed << ": " << s.what << ": "
                                  << r.quality.violations() << " violations, volume error "
                                  << r.worst_volume_error;
-    EXPECT_LT(r.seconds, 10) << family << " seed " << seed << ": " << s.what;
+    EXPECT_LT(r.seconds, test::time_limit(10)) << family << " seed " << seed << ": " << s.what;
   }
 }
 
