@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Every deck in decks/ is checked and run, at a CI size set with --set
-// (never a copy of the deck).
+// (never a copy of the deck), each as its own test.
 #include <gtest/gtest.h>
 
 #include <map>
+#include <string>
+#include <vector>
 
 #include "tests/common/run_tessera.hpp"
 
@@ -28,26 +30,49 @@ const std::map<std::string, std::string> kCiOverrides{
     {"nmos_oblique", "--set sweep.idvg.step=1.5 --set sweep.idvg.outer.values=[0.05]"},
 };
 
-TEST(EveryDeck, ChecksAndRuns) {
-  int decks = 0;
-  for (const auto& entry : fs::directory_iterator(std::string(TESSERA_SOURCE_DIR) + "/decks")) {
-    if (entry.path().extension() != ".toml") continue;
-    ++decks;
-    const std::string name = entry.path().stem().string();
-    SCOPED_TRACE(name);
-    const auto it = kCiOverrides.find(name);
-    ASSERT_NE(it, kCiOverrides.end()) << "give decks/" << name << ".toml a CI-size override here";
-    const auto check = test::run_tessera("check " + entry.path().string() + " " + it->second);
-    EXPECT_EQ(check.status, 0) << check.output;
-    const auto dir = test::fresh_dir("deck_" + name);
-    const auto run = test::run_tessera("run " + entry.path().string() + " -o " + dir.string() +
-                                       " " + it->second);
-    EXPECT_EQ(run.status, 0) << run.output;
-    EXPECT_TRUE(fs::exists(dir / "run_report.json"));
-    EXPECT_TRUE(fs::exists(dir / "results.h5"));
-  }
-  EXPECT_GE(decks, 1);
+std::vector<fs::path> decks_in_repository() {
+  std::vector<fs::path> decks;
+  for (const auto& entry : fs::directory_iterator(std::string(TESSERA_SOURCE_DIR) + "/decks"))
+    if (entry.path().extension() == ".toml") decks.push_back(entry.path());
+  return decks;
 }
+
+TEST(EveryDeck, HasACiSizeOverride) {
+  const std::vector<fs::path> decks = decks_in_repository();
+  EXPECT_GE(decks.size(), 1u);
+  for (const fs::path& deck : decks)
+    EXPECT_EQ(kCiOverrides.count(deck.stem().string()), 1u)
+        << "give decks/" << deck.filename().string() << " a CI-size override in kCiOverrides";
+}
+
+/// One test per deck (EveryDeck/ChecksAndRuns.nmos_layers, ...), so that
+/// ctest runs them side by side and names the deck that fails.
+class EveryDeck : public testing::TestWithParam<std::string> {};
+
+TEST_P(EveryDeck, ChecksAndRuns) {
+  const std::string name = GetParam();
+  const fs::path deck = fs::path(TESSERA_SOURCE_DIR) / "decks" / (name + ".toml");
+  ASSERT_TRUE(fs::exists(deck)) << deck << " is in kCiOverrides but not in decks/";
+  const std::string& sets = kCiOverrides.at(name);
+  const auto check = test::run_tessera("check " + deck.string() + " " + sets);
+  EXPECT_EQ(check.status, 0) << check.output;
+  const auto dir = test::fresh_dir("deck_" + name);
+  const auto run = test::run_tessera("run " + deck.string() + " -o " + dir.string() + " " + sets);
+  EXPECT_EQ(run.status, 0) << run.output;
+  EXPECT_TRUE(fs::exists(dir / "run_report.json"));
+  EXPECT_TRUE(fs::exists(dir / "results.h5"));
+}
+
+std::vector<std::string> deck_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, sets] : kCiOverrides) names.push_back(name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Decks, EveryDeck, testing::ValuesIn(deck_names()),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
 
 }  // namespace
 }  // namespace tessera
