@@ -274,11 +274,14 @@ def plane_basis(normal):
     if n.shape != (3,) or not np.linalg.norm(n) > 0:
         raise PlotError(f"--normal {normal}: give x, y, z or three numbers a,b,c")
     n = n / np.linalg.norm(n)
-    helper = np.eye(3)[int(np.argmin(abs(n)))]
-    u = np.cross(n, helper)
-    u /= np.linalg.norm(u)
-    v = np.cross(n, u)
-    return n, u, v, "u", "v"
+    # v: as close to +z as the plane allows (+y for a plane normal to z), so
+    # that "up" stays up; u completes the right-handed pair.
+    up = np.array([0, 0, 1.0]) if abs(n[2]) < 0.99 else np.array([0, 1.0, 0])
+    v = up - (up @ n) * n
+    v /= np.linalg.norm(v)
+    u = np.cross(n, v)
+    name = lambda w: "(" + ", ".join(f"{c:.3g}" for c in w + 0.0) + ")"
+    return n, u, v, f"u = {name(u)}", f"v = {name(v)}"
 
 
 def cut_polygons(points, tets, normal, offset):
@@ -776,10 +779,11 @@ def quantity_plot(tables, param, plots_dir):
         order = sorted(range(len(x)), key=lambda i: x[i])
         ax.errorbar([x[i] for i in order], [y[i] for i in order],
                     yerr=[0 if math.isnan(err[i]) else err[i] for i in order] if err else None,
-                    marker="o", capsize=4, color=colours[k % len(colours)], label=label)
+                    marker="o", capsize=4, color=colours[k % len(colours)], label=label,
+                    linestyle="-" if xs_numeric else ":")
     if xs_numeric:
         positive = [x for x in xs_numeric if x > 0]
-        if len(positive) == len(xs_numeric) and max(positive) / min(positive) > 100:
+        if len(positive) == len(xs_numeric) and max(positive) / min(positive) >= 30:
             ax.set_xscale("log")
     else:
         ax.set_xticks(range(len(all_values)), all_values)
@@ -811,7 +815,8 @@ def variant_rows(tables):
         if tables.quantity:
             q = f[tables.quantity]
             if tables.error:
-                row += [f"{q} ± {f[tables.error]}" if q and f[tables.error] else q,
+                e = f[tables.error]
+                row += [f"{number(q):.4g} ± {number(e):.2g}" if q and e else q,
                         f[tables.refined], f[tables.error]]
             else:
                 row.append(q)
