@@ -6,6 +6,7 @@
 #include <new>
 
 #include "app/commands.hpp"
+#include "app/plots.hpp"
 #include "device/build_info.hpp"
 #include "device/errors.hpp"
 #include "solver/solver.hpp"
@@ -20,7 +21,10 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   CommonArgs common;
   std::string out_dir;
-  bool overwrite = false, resume = false;
+  bool overwrite = false, resume = false, plots = false;
+  const char* plots_help =
+      "when done, draw the results into DIR/plots/ and DIR/report.html (Python 3, matplotlib, "
+      "h5py); a failure there is reported and leaves the results and the exit status alone";
 
   auto add_common = [&](CLI::App* sub) {
     sub->add_option("deck", common.deck, "input deck (TOML)")->required();
@@ -57,6 +61,7 @@ int main(int argc, char** argv) {
   run->add_option("-o,--output", out_dir, "output directory")->required();
   run->add_flag("--overwrite", overwrite, "replace results already in the output directory");
   run->add_flag("--resume", resume, "continue the sweeps of an interrupted run");
+  run->add_flag("--plots", plots, plots_help);
   StudyArgs study_args;
   CLI::App* study =
       cli.add_subcommand("study", "run the deck's [study]: one `tessera run` per variant");
@@ -73,6 +78,7 @@ int main(int argc, char** argv) {
       ->add_flag("--collect", study_args.collect,
                  "gather the variant folders into study.csv and figures.csv, run none")
       ->excludes(list);
+  study->add_flag("--plots", plots, plots_help)->excludes(list);
 
   try {
     cli.parse(argc, argv);
@@ -84,8 +90,14 @@ int main(int argc, char** argv) {
     if (*check) return check_command(common, argc, argv);
     if (*mesh) return mesh_command(common, out_dir, mesh_format, export_plc, overwrite);
     if (*inspect) return inspect_command(inspect_args);
-    if (*run) return run_command(common, out_dir, overwrite, resume, argc, argv);
-    if (*study) return study_command(common, study_args);
+    // The plots come after the command has returned: its results are
+    // complete, its lock released and PETSc finalized.
+    if (*run)
+      return with_plots(plots, PlotsMode::run, out_dir,
+                        run_command(common, out_dir, overwrite, resume, argc, argv));
+    if (*study)
+      return with_plots(plots, PlotsMode::study, study_args.out_dir,
+                        study_command(common, study_args));
   } catch (const tessera::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kBadInput;

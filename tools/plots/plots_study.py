@@ -268,7 +268,9 @@ def study_report(folder, args):
             sections.append("<p>no parameter takes more than one value</p>")
         for p in varying:
             png = quantity_plot(tables, p, plots_dir)
-            sections.append(image(png, f"{tables.quantity} against {p}") if png
+            caption = f"{tables.quantity} against {p}"
+            caption += " (error bars: mesh error)" if tables.error else ""
+            sections.append(image(png, caption) if png
                             else f"<p class=\"note\">no variant has {esc(tables.quantity)}</p>")
     sections.append("<h2>Curves</h2>")
     for sweep in tables.sweeps:
