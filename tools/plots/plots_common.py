@@ -197,7 +197,9 @@ def iv_figure(title, swept, contact, series, bands=None):
     positive = [abs(x) for _, _, i, _ in series for x in i if x and not math.isnan(x)]
     if positive:
         log.set_yscale("log")
-        log.set_ylim(min(positive) / 3, max(positive) * 3)
+        # Down to 15 decades below the largest: a current at zero bias is
+        # rounding noise (1e-30 A) that would squash the curve.
+        log.set_ylim(max(min(positive) / 3, max(positive) * 1e-15), max(positive) * 3)
     for ax in (lin, log):
         ax.set_xlabel(f"V({swept}) [V]")
         ax.grid(True, which="both", alpha=0.3)

@@ -146,7 +146,8 @@ def cross_section(h5_path, plots_dir, stem, title, normal="y", at=None):
                       f"({along.min():g} to {along.max():g} µm)")
     poly2d = order_around(np.stack([polys3 @ u, polys3 @ v], axis=-1))
     region_of = tet_region[cut]
-    palette = plt.get_cmap("tab10").colors
+    # tab10 halfway to white: the thin dark edges stay readable on every region.
+    palette = [tuple(0.5 + 0.5 * c for c in rgb) for rgb in plt.get_cmap("tab10").colors]
     colours = [palette[k % len(palette)] for k in range(len(names))]
     window = thin_region_window(poly2d, region_of, names)
     if window:

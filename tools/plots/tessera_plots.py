@@ -56,7 +56,8 @@ def run_report(folder, args):
     report = read_json(os.path.join(folder, "run_report.json"))
     if not isinstance(report, dict) or "sweeps" not in report:
         raise PlotError(f"{folder}/run_report.json: not a tessera run report (no \"sweeps\")")
-    mesh = read_json(os.path.join(folder, "mesh_report.json"), required=False) or report.get("mesh")
+    # The run report's copy of the mesh report adds the discretization's time.
+    mesh = report.get("mesh") or read_json(os.path.join(folder, "mesh_report.json"), required=False)
     plots_dir = os.path.join(folder, "plots")
     os.makedirs(plots_dir, exist_ok=True)
     sections = [run_header(report)]
@@ -116,6 +117,11 @@ def sweep_section(folder, sweep, plots_dir, args):
              ["completed", sweep.get("completed")],
              ["Newton iterations", sweep.get("newton_iterations_total")],
              ["seconds", sweep.get("seconds")]]
+    linear = sweep.get("linear", {})
+    if linear:
+        facts.append(["linear solves", ", ".join(
+            f"{k.replace('seconds_', '')} {fmt(v)}{' s' if k.startswith('seconds_') else ''}"
+            for k, v in linear.items())])
     out.append(table(["", ""], facts, bad=lambda r: r[0] == "completed" and r[1] is False))
     figures = sweep.get("figures", {})
     if figures:
