@@ -141,6 +141,16 @@ def atomic_path(path):
     return os.path.join(folder, f".{name}.tmp-{os.getpid()}")
 
 
+def plots_folder(folder):
+    """DIR/plots, made if missing; refused when it is a symbolic link, which
+    would put the pictures outside the folder."""
+    path = os.path.join(folder, "plots")
+    if os.path.islink(path):
+        raise PlotError(f"{path}: a symbolic link; remove it (the plots stay inside the folder)")
+    os.makedirs(path, exist_ok=True)
+    return path
+
+
 def write_text(path, text):
     tmp = atomic_path(path)
     try:
@@ -301,7 +311,8 @@ def mesh_sections(mesh):
             first = l.get("first_layer_um", {})
             rows.append([name, l.get("side"), l.get("requested"), l.get("achieved_min"),
                          l.get("achieved_max"), l.get("interface_triangles"),
-                         l.get("interface_triangles_cut_short"), first.get("min"), first.get("max")])
+                         l.get("interface_triangles_cut_short"), first.get("min"),
+                         first.get("max")])
         out.append(table(["interface", "side", "requested", "achieved min", "achieved max",
                           "interface triangles", "cut short", "first layer min [µm]",
                           "first layer max [µm]"], rows))

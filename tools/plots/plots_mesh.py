@@ -113,8 +113,11 @@ def draw_cut(ax, polys, region_of, colours, window=None):
     from matplotlib.collections import PolyCollection
 
     faces = [colours[r] for r in region_of]
+    # Many polygons: a bitmap inside the SVG, which would otherwise hold a
+    # path per polygon (tens of MB for a large mesh).
     ax.add_collection(PolyCollection(polys, facecolors=faces, edgecolors="0.15",
-                                     linewidths=0.25 if window is None else 0.5))
+                                     linewidths=0.25 if window is None else 0.5,
+                                     rasterized=len(polys) > 20000))
     if window:
         ax.set_xlim(window[0], window[1])
         ax.set_ylim(window[2], window[3])
@@ -156,7 +159,8 @@ def cross_section(h5_path, plots_dir, stem, title, normal="y", at=None):
     else:
         fig, ax = plt.subplots(figsize=(10, 5.5))
     draw_cut(ax, poly2d, region_of, colours)
-    where = f"{normal} = {offset:.4g} µm" if normal in "xyz" else f"n = ({normal}), n.x = {offset:.4g} µm"
+    where = (f"{normal} = {offset:.4g} µm" if normal in ("x", "y", "z")
+             else f"n = ({normal}), n.x = {offset:.4g} µm")
     ax.set_title(f"{title}: mesh cut by the plane {where} ({len(cut)} tetrahedra cut)", fontsize=10)
     if window:
         draw_cut(zoom, poly2d, region_of, colours, window)

@@ -5,7 +5,8 @@ import math
 import os
 
 from plots_common import (PlotError, curve_columns, esc, image, iv_figure, main_current, number,
-                          page, read_csv, read_json, safe_stem, save_figure, split_curves, table, write_text)
+                          page, plots_folder, read_csv, read_json, safe_stem, save_figure,
+                          split_curves, table, write_text)
 from plots_mesh import cross_section
 
 
@@ -234,8 +235,7 @@ def study_report(folder, args):
     if not os.path.isdir(folder):
         raise PlotError(f"{folder}: no such folder")
     tables = StudyTables(folder)
-    plots_dir = os.path.join(folder, "plots")
-    os.makedirs(plots_dir, exist_ok=True)
+    plots_dir = plots_folder(folder)
     first = next((r for r in tables.reports.values() if r), {})
     sections = [table(["", ""], [
         ["deck", first.get("deck", "? (no variant has a run_report.json yet)")],

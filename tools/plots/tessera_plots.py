@@ -36,8 +36,8 @@ import sys
 sys.dont_write_bytecode = True  # no __pycache__ beside the script, in the source tree
 
 from plots_common import (  # noqa: E402
-    PlotError, curve_columns, esc, fmt, image, mesh_sections, page, parse_rows, read_csv, read_json,
-    run_iv_plot, scalar_parameters, table, write_text)
+    PlotError, curve_columns, esc, fmt, image, mesh_sections, page, parse_rows, plots_folder,
+    read_csv, read_json, run_iv_plot, scalar_parameters, table, write_text)
 from plots_mesh import cross_section  # noqa: E402
 from plots_study import study_report  # noqa: E402
 
@@ -58,8 +58,7 @@ def run_report(folder, args):
         raise PlotError(f"{folder}/run_report.json: not a tessera run report (no \"sweeps\")")
     # The run report's copy of the mesh report adds the discretization's time.
     mesh = report.get("mesh") or read_json(os.path.join(folder, "mesh_report.json"), required=False)
-    plots_dir = os.path.join(folder, "plots")
-    os.makedirs(plots_dir, exist_ok=True)
+    plots_dir = plots_folder(folder)
     sections = [run_header(report)]
     sections.append("<h2>Sweeps</h2>")
     for sweep in report["sweeps"]:
