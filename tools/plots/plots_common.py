@@ -226,11 +226,44 @@ def run_iv_plot(rows, sweep, contacts, plots_dir, chosen=None):
     contact = main_current(rows, swept, contacts, chosen)
     held = [c for c in contacts if c != swept]
     series = []
-    for label, members in split_curves(rows, swept, held):
+    groups = split_curves(rows, swept, held)
+    for label, members in groups:
         series.append((label, [r[f"V({swept})"] for r in members],
                        [r[f"I({contact})"] for r in members], {}))
     fig = iv_figure(f"{sweep['name']}: I({contact}) against V({swept})", swept, contact, series)
+    mark_thresholds(fig, sweep.get("figures", {}), groups)
     return contact, save_figure(fig, plots_dir, f"iv_{safe_stem(sweep['name'])}")
+
+
+THRESHOLDS = [("vth_constant_current_V", "Vth (constant current)"),
+              ("vth_max_gm_V", "Vth (max gm)"), ("vth_max_gm_saturation_V", "Vth (max gm, sat.)")]
+
+
+def mark_thresholds(fig, figures, groups):
+    """A dotted vertical line at each curve's threshold voltage (run_report's
+    `vth_*@V(c)=v` figures), in the curve's colour: the constant-current one
+    when the deck sets threshold_current, else the max-gm one."""
+    marked = False
+    for g, (_, members) in enumerate(groups):
+        for name, text in THRESHOLDS:
+            value = None
+            for key, v in figures.items():
+                base, _, condition = key.partition("@")
+                c, _, at = condition.partition("=")
+                if base != name or not c.startswith("V(") or not isinstance(v, (int, float)):
+                    continue
+                if len(groups) == 1 or abs(members[0].get(c, math.nan) - number(at)) < 1e-9:
+                    value = v
+            if value is None:
+                continue
+            for ax in fig.axes:
+                colour = ax.get_lines()[g].get_color()
+                ax.axvline(value, color=colour, linestyle=":", linewidth=1,
+                           label=f"{text} = {value:.3g} V" if ax is fig.axes[0] else None)
+            marked = True
+            break
+    if marked:
+        fig.axes[0].legend(fontsize=7, loc="upper left")
 
 
 # --------------------------------------------------------------------------
