@@ -252,6 +252,10 @@ def study_report(folder, args):
     header, rows = variant_rows(tables)
     sections.append("<h2>Variants</h2>")
     sections.append(table(header, rows, bad=lambda r: r[len(tables.params) + 1] != "finished"))
+    if getattr(args, "reference", None):
+        from plots_reference import reference_sections
+
+        sections += reference_sections(tables, args, plots_dir)
     if tables.flags:
         fheader, frows = tables.flags
         sections.append("<h2>Trends smaller than the mesh error</h2>")

@@ -4,6 +4,7 @@
 
     tessera_plots.py run DIR    [--normal y] [--at POS] [--contact NAME]
     tessera_plots.py study DIR  [--normal y] [--at POS] [--contact NAME]
+                                [--reference CSV [--reference-check CSV] [--reference-label L]]
 
 `run` reads one `tessera run` folder (docs/results.md) and draws, per
 sweep, the I-V curve of the current that matters (linear and log axes, one
@@ -14,7 +15,9 @@ region of the cut (the gate oxide of a MOSFET), where the layered mesh at
 the Si/SiO2 interface is. `study` reads a `tessera study` folder and
 overlays every variant's curves, draws the study's quantity against each
 parameter that varies (with the mesh error as error bars when the study
-estimated it) and a cross-section per variant.
+estimated it) and a cross-section per variant; with `--reference`, every
+variant against a finer run of one sweep, point by point (the main job's
+layered against plain comparison, plots_reference.py).
 
 Why: a run leaves numbers (CSV, HDF5, JSON); a device engineer first wants
 to see the curve, the mesh through the channel and the checks on one page.
@@ -26,7 +29,8 @@ results untouched. Exit status: 0 done, 2 bad input (missing or malformed
 file), 3 matplotlib, numpy or h5py missing, 1 anything else (a bug).
 
 Beside this file: plots_common.py (reading, writing, I-V figures, HTML),
-plots_mesh.py (the cross-section), plots_study.py (the study mode).
+plots_mesh.py (the cross-section), plots_study.py (the study mode),
+plots_reference.py (a study against a reference curve).
 """
 
 import argparse
@@ -157,6 +161,15 @@ def main(argv=None):
                              "(default: the middle of the mesh's bounding box)")
     parser.add_argument("--contact", default=None,
                         help="plot this contact's current (default: the one that matters)")
+    parser.add_argument("--reference", default=None,
+                        help="study: a curve CSV (a finer run of one sweep) to compare every "
+                             "variant with")
+    parser.add_argument("--reference-check", default=None,
+                        help="study: a second fine run; its difference to --reference is the "
+                             "reference's own error")
+    parser.add_argument("--reference-label", default=None, help="study: the reference's name")
+    parser.add_argument("--reference-sweep", default=None,
+                        help="study: the sweep the reference is of (default: the first)")
     args = parser.parse_args(argv)
     try:
         import matplotlib
