@@ -77,12 +77,26 @@ struct StudyQuantity {
   std::map<std::string, double> at;  ///< V
 };
 
+/// [study.mesh_error] (docs/deck.md): every variant also runs refined, with
+/// its refinement parameter (which every mesh spacing is divided by)
+/// multiplied by `factor`, and the difference gives a Richardson estimate
+/// of the variant's discretization error.
+struct StudyMeshError {
+  std::string parameter;  ///< a [parameters] name
+  double factor = 2;      ///< > 1
+  double order = 1;       ///< the assumed order of convergence p, > 0
+  /// The parameter's value in this deck (with its --set): a variant's own
+  /// value when its deck is loaded with the variant's --set.
+  double value = 1;
+};
+
 /// The deck's [study] section (docs/deck.md): `tessera run` and `check`
 /// validate it and otherwise ignore it.
 struct StudySpec {
   bool zip = false;  ///< the i-th values of every parameter together; else every combination
   std::vector<StudyParameter> parameters;
   std::optional<StudyQuantity> quantity;
+  std::optional<StudyMeshError> mesh_error;
   /// Expanded: zipped, or the grid with the first parameter varying slowest.
   std::vector<StudyVariant> variants;
 };
@@ -356,6 +370,14 @@ VariantFiles read_variant_files(const std::filesystem::path& dir,
 /// its sweep did not reach that bias.
 std::optional<double> study_quantity(const StudyQuantity& quantity, const VariantFiles& files);
 
+/// A variant's refined twin ([study.mesh_error]), as VariantOutcome.
+struct RefinedOutcome {
+  std::string status = "not_run";
+  int exit_status = -1;
+  VariantFiles files;
+  std::optional<double> quantity;
+};
+
 /// A variant's rows of study.csv and figures.csv.
 struct VariantOutcome {
   /// finished, not_converged, bad_input, interrupted, failed, outdated, incomplete or not_run
@@ -363,6 +385,7 @@ struct VariantOutcome {
   int exit_status = -1;  ///< of its `tessera run`; -1 when not known
   VariantFiles files;
   std::optional<double> quantity;
+  RefinedOutcome refined;  ///< its refined twin's, with [study.mesh_error]
 };
 
 /// The status a folder shows by itself (`tessera study --collect`):
@@ -378,6 +401,39 @@ std::string study_csv(const StudySpec& study, const std::vector<VariantOutcome>&
 /// `exit_status`, the quantity's column, then every figure any variant
 /// has; a row per variant, empty cells for what it lacks.
 std::string figures_csv(const StudySpec& study, const std::vector<VariantOutcome>& outcomes);
+
+// ---- the mesh error of a study's variants (docs/design.md, "mesh_error.csv")
+
+/// The Richardson estimate of the error of `coarse`, a value computed on
+/// a mesh `factor` times coarser than `refined`'s by a method of order
+/// `order`: |coarse - refined| f^p / (f^p - 1).
+double richardson_error(double coarse, double refined, double factor, double order);
+
+/// mesh_error.csv: the parameters' columns, `variant`, `sweep`, the `V(...)`
+/// columns, then per contact `I(c)`, `I(c) refined`, `I(c) mesh_error` and
+/// `I(c) mesh_error_rel`; a row per variant and point of its own curves,
+/// its twin's point taken at the same row of the same sweep (empty cells
+/// where the twin lacks it). `study.mesh_error` must be set.
+std::string mesh_error_csv(const StudySpec& study, const std::vector<VariantOutcome>& outcomes);
+
+/// Two variants, differing only in `parameter` and neighbours in its
+/// values, whose quantities differ by less than their mesh errors together.
+struct MeshErrorFlag {
+  std::string parameter;
+  std::string variant_a, variant_b;
+  double q_a = 0, q_b = 0;
+  double difference = 0;      ///< q_b - q_a
+  double combined_error = 0;  ///< e_a + e_b
+};
+
+/// Every such pair of the study's quantity, per parameter in the study's
+/// order; none without a quantity or [study.mesh_error].
+std::vector<MeshErrorFlag> mesh_error_flags(const StudySpec& study,
+                                            const std::vector<VariantOutcome>& outcomes);
+/// mesh_error_flags.csv: `parameter,variant_a,variant_b,q_a,q_b,difference,combined_error`.
+std::string mesh_error_flags_csv(const std::vector<MeshErrorFlag>& flags);
+/// "trend from A to B (X A) is within the mesh error (Y A)".
+std::string describe_flag(const MeshErrorFlag& flag);
 
 }  // namespace tessera
 

@@ -6,54 +6,21 @@
 #include <cmath>
 
 #include "io/detail/curve_columns.hpp"
+#include "io/detail/study_csv.hpp"
 #include "io/io.hpp"
 
 namespace tessera {
+
+using io_detail::add_column;
+using io_detail::cell;
+using io_detail::column;
+using io_detail::join;
+using io_detail::parameter_columns;
 
 namespace {
 
 bool same_voltage(double a, double b) {
   return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b));
-}
-
-std::optional<std::size_t> column(const CurveText& curve, const std::string& name) {
-  const auto it = std::find(curve.columns.begin(), curve.columns.end(), name);
-  if (it == curve.columns.end()) return std::nullopt;
-  return static_cast<std::size_t>(it - curve.columns.begin());
-}
-
-std::optional<double> cell(const std::vector<std::string>& row, std::size_t i) {
-  try {
-    return std::stod(row.at(i));
-  } catch (const std::exception&) {
-    return std::nullopt;  // a cell that is not a number has no value
-  }
-}
-
-/// Appends `name` to `columns` unless it is there already.
-void add_column(std::vector<std::string>& columns, const std::string& name) {
-  if (std::find(columns.begin(), columns.end(), name) == columns.end()) columns.push_back(name);
-}
-
-/// A cell as CSV: quoted only if it holds a comma or a quote (a figure's
-/// name might; numbers and values never do).
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
-
-std::string join(const std::vector<std::string>& cells) {
-  std::string line;
-  for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + csv_cell(cells[i]);
-  return line + "\n";
-}
-
-std::vector<std::string> parameter_columns(const StudySpec& study) {
-  std::vector<std::string> columns;
-  for (const StudyParameter& p : study.parameters) columns.push_back(p.name);
-  return columns;
 }
 
 }  // namespace
@@ -124,7 +91,13 @@ std::string figures_csv(const StudySpec& study, const std::vector<VariantOutcome
     for (const auto& [name, value] : o.files.figures) add_column(figures, name);
   std::vector<std::string> header = parameter_columns(study);
   for (const char* name : {"variant", "status", "exit_status"}) header.emplace_back(name);
+  const bool refined = study.mesh_error.has_value();
+  if (refined) header.emplace_back("refined_status");
   if (study.quantity) header.push_back(study.quantity->name);
+  if (study.quantity && refined) {
+    header.push_back(study.quantity->name + "_refined");
+    header.push_back(study.quantity->name + "_mesh_error");
+  }
   header.insert(header.end(), figures.begin(), figures.end());
   std::string text = join(header);
   for (std::size_t v = 0; v < outcomes.size() && v < study.variants.size(); ++v) {
@@ -133,7 +106,16 @@ std::string figures_csv(const StudySpec& study, const std::vector<VariantOutcome
     cells.push_back(study.variants[v].name);
     cells.push_back(o.status);
     cells.push_back(o.exit_status >= 0 ? std::to_string(o.exit_status) : "");
+    if (refined) cells.push_back(o.refined.status);
     if (study.quantity) cells.push_back(o.quantity ? detail::format_number(*o.quantity) : "");
+    if (study.quantity && refined) {
+      const auto& twin = o.refined.quantity;
+      cells.push_back(twin ? detail::format_number(*twin) : "");
+      cells.push_back(o.quantity && twin ? detail::format_number(richardson_error(
+                                               *o.quantity, *twin, study.mesh_error->factor,
+                                               study.mesh_error->order))
+                                         : "");
+    }
     for (const std::string& name : figures) {
       const auto it = std::find_if(o.files.figures.begin(), o.files.figures.end(),
                                    [&](const auto& f) { return f.first == name; });

@@ -113,6 +113,7 @@ std::optional<StudySpec> read_study(TableReader& root, const DeviceSpec& device,
   const bool has_parameters = table->contains("parameter");
   spec.parameters = read_study_parameters(study, root.table());
   spec.quantity = read_study_quantity(study, device, sweeps);
+  spec.mesh_error = read_study_mesh_error(study, root.table());
   study.report_key_problems();
   if (!has_parameters)
     study.problems().add(*table, study.name() +

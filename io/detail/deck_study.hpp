@@ -28,4 +28,9 @@ std::vector<StudyVariant> expand_study(TableReader& study,
 std::optional<StudyQuantity> read_study_quantity(TableReader& study, const DeviceSpec& device,
                                                  const std::vector<SweepSpec>& sweeps);
 
+/// `[study.mesh_error]`: the refinement parameter, a name of the deck's
+/// [parameters] whose value (evaluated) it must hold, the factor and the
+/// order; nullopt when absent or wrong.
+std::optional<StudyMeshError> read_study_mesh_error(TableReader& study, const toml::table& deck);
+
 }  // namespace tessera::io_detail

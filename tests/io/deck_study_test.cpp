@@ -176,5 +176,81 @@ TEST(StudyDeck, AStudyWithoutParametersVariesNothing) {
   EXPECT_NE(problems[0].find("[study] varies nothing"), std::string::npos) << problems[0];
 }
 
+/// kDeck with a refinement parameter `mc` dividing a spacing, and its
+/// [study.mesh_error] at lines 56-59.
+std::string mesh_error_deck() {
+  return with(with(kDeck, "tau = 1e-5", "tau = 1e-5\nmc = 1"), "max_spacing = 0.5",
+              "max_spacing = \"0.5/mc\"") +
+         "\n[study.mesh_error]\nparameter = \"mc\"\nfactor = 2\norder = 1\n";
+}
+
+TEST(StudyDeck, MeshErrorNamesTheRefinementParameterWithItsValue) {
+  const Deck deck = load(mesh_error_deck());
+  ASSERT_TRUE(deck.study && deck.study->mesh_error);
+  const StudyMeshError& m = *deck.study->mesh_error;
+  EXPECT_EQ(m.parameter, "mc");
+  EXPECT_EQ(m.factor, 2);
+  EXPECT_EQ(m.order, 1);
+  EXPECT_EQ(m.value, 1);
+  EXPECT_TRUE(deck.warnings.empty()) << ::testing::PrintToString(deck.warnings);
+  // A variant's --set gives its own value; an expression is evaluated.
+  EXPECT_EQ(load_deck(test::write_deck(mesh_error_deck()), {"mc=3"}).study->mesh_error->value, 3);
+  const Deck expression = load(with(mesh_error_deck(), "mc = 1", "mc = \"Na/4e15\""));
+  EXPECT_DOUBLE_EQ(expression.study->mesh_error->value, 2.5);
+  // The defaults.
+  const Deck defaults = load(with(mesh_error_deck(), "factor = 2\norder = 1\n", ""));
+  EXPECT_EQ(defaults.study->mesh_error->factor, 2);
+  EXPECT_EQ(defaults.study->mesh_error->order, 1);
+  EXPECT_FALSE(load(kDeck).study->mesh_error);
+}
+
+TEST(StudyDeck, MeshErrorMistakesAreLocated) {
+  expect_problem(with(mesh_error_deck(), "factor = 2", "facter = 2"),
+                 "58:1: unknown key 'facter' in [study.mesh_error]; did you mean 'factor'?");
+  expect_problem(with(mesh_error_deck(), "factor = 2", "factor = 1"),
+                 "58:10: 'factor' in [study.mesh_error] must be greater than 1 (the refined "
+                 "run's parameter is its value times factor), got 1");
+  expect_problem(with(mesh_error_deck(), "factor = 2", "factor = 0.5"),
+                 "58:10: 'factor' in [study.mesh_error] must be greater than 1 (the refined "
+                 "run's parameter is its value times factor), got 0.5");
+  expect_problem(with(mesh_error_deck(), "order = 1", "order = 0"),
+                 "59:9: 'order' in [study.mesh_error] must be > 0, got 0");
+  expect_problem(with(mesh_error_deck(), "order = 1", "order = -2"),
+                 "59:9: 'order' in [study.mesh_error] must be > 0, got -2");
+  const auto unknown =
+      problems_of(with(mesh_error_deck(), "parameter = \"mc\"", "parameter = \"mx\""));
+  ASSERT_EQ(unknown.size(), 1u) << ::testing::PrintToString(unknown);
+  EXPECT_EQ(unknown[0].substr(0, 6), "57:13:") << unknown[0];
+  EXPECT_NE(unknown[0].find("'parameter' in [study.mesh_error]: the deck has no parameter 'mx'; "
+                            "did you mean 'mc'?"),
+            std::string::npos)
+      << unknown[0];
+  const auto missing = problems_of(with(mesh_error_deck(), "parameter = \"mc\"\n", ""));
+  ASSERT_EQ(missing.size(), 1u) << ::testing::PrintToString(missing);
+  EXPECT_NE(missing[0].find("missing required key 'parameter' in [study.mesh_error]"),
+            std::string::npos)
+      << missing[0];
+}
+
+TEST(StudyDeck, MeshErrorRefusesAParameterThatIsNoNumber) {
+  const auto word = problems_of(with(mesh_error_deck(), "mc = 1", "mc = true"));
+  ASSERT_FALSE(word.empty());
+  EXPECT_NE(word.back().find("57:13: 'parameter' in [study.mesh_error]: 'mc' is a boolean, not a "
+                             "number"),
+            std::string::npos)
+      << ::testing::PrintToString(word);
+  // An expression that gives no number is refused where it is written.
+  const auto expression = problems_of(with(mesh_error_deck(), "mc = 1", "mc = \"2*(\""));
+  ASSERT_FALSE(expression.empty());
+  EXPECT_EQ(expression[0].substr(0, 2), "4:") << ::testing::PrintToString(expression);
+}
+
+TEST(StudyDeck, MeshErrorWarnsWhenTheMeshDoesNotUseTheParameter) {
+  const Deck deck = load(with(mesh_error_deck(), "max_spacing = \"0.5/mc\"", "max_spacing = 0.5"));
+  ASSERT_EQ(deck.warnings.size(), 1u) << ::testing::PrintToString(deck.warnings);
+  EXPECT_NE(deck.warnings[0].find("no value in [mesh] uses 'mc'"), std::string::npos)
+      << deck.warnings[0];
+}
+
 }  // namespace
 }  // namespace tessera

@@ -50,8 +50,8 @@ StudySpec two_variants() {
 
 TEST(StudyTables, FiguresCsvLeavesEmptyWhatAVariantLacks) {
   const StudySpec study = two_variants();
-  VariantOutcome done{"finished", 0, family(), 2e-5};
-  VariantOutcome failed{"not_converged", 3, {}, std::nullopt};
+  VariantOutcome done{"finished", 0, family(), 2e-5, {}};
+  VariantOutcome failed{"not_converged", 3, {}, std::nullopt, {}};
   EXPECT_EQ(figures_csv(study, {done, failed}),
             "Na,variant,status,exit_status,Id,idvg:dibl_mV_per_V\n"
             "1e+16,Na-1e+16,finished,0,2e-05,20.5\n"
@@ -60,9 +60,9 @@ TEST(StudyTables, FiguresCsvLeavesEmptyWhatAVariantLacks) {
 
 TEST(StudyTables, StudyCsvLinesColumnsUpByName) {
   StudySpec study = two_variants();
-  VariantOutcome a{"finished", 0, {}, std::nullopt};
+  VariantOutcome a{"finished", 0, {}, std::nullopt, {}};
   a.files.curves.push_back({"iv", {"V(a)", "I(a)"}, {{"0", "1e-9"}}});
-  VariantOutcome b{"finished", 0, {}, std::nullopt};
+  VariantOutcome b{"finished", 0, {}, std::nullopt, {}};
   b.files.curves.push_back({"iv", {"I(a)", "V(a)", "extra"}, {{"2e-9", "0.5", "x"}}});
   EXPECT_EQ(study_csv(study, {a, b}),
             "Na,variant,sweep,V(a),I(a),extra\n"
