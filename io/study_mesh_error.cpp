@@ -24,7 +24,7 @@ namespace {
 /// The `V(...)` columns and the contacts of the `I(...)` ones, in the
 /// order first met.
 void columns_of(const std::vector<VariantOutcome>& outcomes, std::vector<std::string>& voltages,
-                   std::vector<std::string>& contacts) {
+                std::vector<std::string>& contacts) {
   for (const VariantOutcome& o : outcomes)
     for (const CurveText& c : o.files.curves)
       for (const std::string& name : c.columns) {
@@ -72,9 +72,8 @@ void current_cells(const StudyMeshError& m, const std::optional<std::string>& co
 /// every value is a number, else as listed.
 std::map<std::string, std::size_t> value_ranks(const StudyParameter& parameter) {
   std::vector<std::string> order = parameter.values;
-  const bool numeric = std::all_of(order.begin(), order.end(), [](const std::string& v) {
-    return cell({v}, 0).has_value();
-  });
+  const bool numeric = std::all_of(order.begin(), order.end(),
+                                   [](const std::string& v) { return cell({v}, 0).has_value(); });
   if (numeric)
     std::stable_sort(order.begin(), order.end(), [](const std::string& a, const std::string& b) {
       return std::stod(a) < std::stod(b);

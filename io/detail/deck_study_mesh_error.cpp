@@ -65,10 +65,8 @@ std::optional<double> parameter_value(TableReader& table, const std::string& nam
   }
   // An expression is evaluated with the deck's parameters; one that does
   // not give a number is reported where it is written.
-  const std::optional<double> value =
-      table.values().number(*node, "parameter '" + name + "' (the refinement of " +
-                                       table.name() + ")",
-                            Bound::positive);
+  const std::optional<double> value = table.values().number(
+      *node, "parameter '" + name + "' (the refinement of " + table.name() + ")", Bound::positive);
   if (!value) return std::nullopt;
   if (const toml::node* mesh = deck.get("mesh"); mesh == nullptr || !used_in(*mesh, name))
     table.problems().warn(where, table.describe("parameter") + ": no value in [mesh] uses '" +
@@ -90,11 +88,11 @@ std::optional<StudyMeshError> read_study_mesh_error(TableReader& study, const to
   bool ok = true;
   if (const auto factor = reader.number("factor")) {
     if (*factor <= 1) {
-      reader.problems().add(*reader.find("factor"),
-                            reader.describe("factor") + " must be greater than 1 (the refined "
+      reader.problems().add(*reader.find("factor"), reader.describe("factor") +
+                                                        " must be greater than 1 (the refined "
                                                         "run's parameter is its value times "
                                                         "factor), got " +
-                                format_number(*factor));
+                                                        format_number(*factor));
       ok = false;
     }
     out.factor = *factor;

@@ -5,6 +5,8 @@
 // gathers what they made; a hostile value makes no folder outside -o.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "tests/common/run_tessera.hpp"
@@ -81,6 +83,10 @@ TEST_F(StudyRun, RunsEachVariantIntoAFolderNamedFromItsValues) {
     EXPECT_NE(result_->output.find(v + " started"), std::string::npos) << result_->output;
     EXPECT_NE(result_->output.find(v + " finished (exit 0"), std::string::npos) << result_->output;
   }
+  // Without [study.mesh_error], no twins and none of their tables.
+  EXPECT_FALSE(fs::exists(*dir_ / "refined"));
+  EXPECT_FALSE(fs::exists(*dir_ / "mesh_error.csv"));
+  EXPECT_FALSE(fs::exists(*dir_ / "mesh_error_flags.csv"));
 }
 
 TEST_F(StudyRun, StudyCsvHoldsEveryVariantsRowsParameterFirst) {
@@ -285,6 +291,122 @@ TEST(Study, ADeckWithoutAStudyIsRefused) {
                                    test::fresh_dir("study_none").string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("has no [study] section"), std::string::npos) << r.output;
+}
+
+std::string mesh_error_deck() {
+  return std::string(TESSERA_SOURCE_DIR) + "/tests/app/data/pn_study_mesh_error.toml";
+}
+
+std::size_t column_of(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  EXPECT_NE(it, header.end()) << name;
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+std::size_t count_of(const std::string& text, const std::string& word) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) ++n;
+  return n;
+}
+
+TEST(Study, MeshErrorRunsARefinedTwinPerVariantAndComparesTheirCurves) {
+  const auto dir = test::fresh_dir("study_mesh_error");
+  const auto r =
+      test::run_tessera("study " + mesh_error_deck() + " -o " + dir.string() + " --jobs 2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::vector<std::string> variants{"Na-1e+15", "Na-1e+16"};
+  for (const std::string& v : variants) {
+    EXPECT_TRUE(fs::exists(dir / "refined" / v / "forward.csv")) << v;
+    EXPECT_TRUE(fs::exists(dir / "logs" / "refined" / (v + ".log"))) << v;
+    EXPECT_NE(r.output.find("refined/" + v + " finished (exit 0"), std::string::npos) << r.output;
+  }
+  // mesh_error.csv: the variant's currents, the twin's and the estimate.
+  const auto rows = csv_rows(dir / "mesh_error.csv");
+  ASSERT_EQ(rows.size(), 1 + 2 * 3u);
+  EXPECT_EQ(rows[0],
+            (std::vector<std::string>{"Na", "variant", "sweep", "V(anode)", "V(cathode)",
+                                      "I(anode)", "I(anode) refined", "I(anode) mesh_error",
+                                      "I(anode) mesh_error_rel", "I(cathode)", "I(cathode) refined",
+                                      "I(cathode) mesh_error", "I(cathode) mesh_error_rel"}));
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    const auto own = csv_rows(dir / variants[v] / "forward.csv");
+    const auto twin = csv_rows(dir / "refined" / variants[v] / "forward.csv");
+    ASSERT_EQ(own.size(), 4u);
+    ASSERT_EQ(twin.size(), 4u);
+    const std::size_t current = column_of(own[0], "I(anode)");
+    for (std::size_t k = 1; k < own.size(); ++k) {
+      const auto& row = rows[v * 3 + k];
+      EXPECT_EQ(row[1], variants[v]);
+      EXPECT_EQ(row[5], own[k][current]) << v << " " << k;
+      EXPECT_EQ(row[6], twin[k][current]) << v << " " << k;
+      // factor 2, order 1: e = |I_h - I_h/2| 2 / (2 - 1).
+      const double coarse = std::stod(own[k][current]), fine = std::stod(twin[k][current]);
+      const double e = 2 * std::abs(coarse - fine);
+      EXPECT_NEAR(std::stod(row[7]), e, 1e-9 * e) << v << " " << k;
+      EXPECT_NEAR(std::stod(row[8]), e / std::abs(coarse), 1e-9 * e / std::abs(coarse));
+    }
+    // The twin's finer mesh changes the forward current.
+    EXPECT_GT(std::stod(rows[v * 3 + 3][7]), 1e-6 * std::abs(std::stod(rows[v * 3 + 3][5])));
+  }
+  // figures.csv: the twin's status, its quantity and the quantity's error.
+  const auto figures = csv_rows(dir / "figures.csv");
+  ASSERT_EQ(figures.size(), 3u);
+  const std::string q = "I(anode)@V(anode)=0.3";
+  EXPECT_EQ(std::vector<std::string>(figures[0].begin(), figures[0].begin() + 8),
+            (std::vector<std::string>{"Na", "variant", "status", "exit_status", "refined_status", q,
+                                      q + "_refined", q + "_mesh_error"}));
+  for (std::size_t v = 1; v < figures.size(); ++v) {
+    EXPECT_EQ(figures[v][2], "finished");
+    EXPECT_EQ(figures[v][4], "finished");
+    const double e = 2 * std::abs(std::stod(figures[v][5]) - std::stod(figures[v][6]));
+    EXPECT_GT(e, 0);
+    EXPECT_NEAR(std::stod(figures[v][7]), e, 1e-9 * e);
+  }
+  // A flag per trend within the error, and a warning each.
+  const auto flags = csv_rows(dir / "mesh_error_flags.csv");
+  ASSERT_GE(flags.size(), 1u);
+  EXPECT_EQ(flags[0], (std::vector<std::string>{"parameter", "variant_a", "variant_b", "q_a", "q_b",
+                                                "difference", "combined_error"}));
+  EXPECT_EQ(count_of(r.output, "is within the mesh error"), flags.size() - 1) << r.output;
+  // Twins are skipped and collected like the variants.
+  const auto again = test::run_tessera("study " + mesh_error_deck() + " -o " + dir.string());
+  EXPECT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(count_of(again.output, "already finished (finished); skipped"), 4u) << again.output;
+  const std::string table = test::read_text(dir / "mesh_error.csv");
+  const auto collected =
+      test::run_tessera("study " + mesh_error_deck() + " -o " + dir.string() + " --collect");
+  EXPECT_EQ(collected.status, 0) << collected.output;
+  EXPECT_EQ(test::read_text(dir / "mesh_error.csv"), table);
+  fs::remove_all(dir);
+}
+
+TEST(Study, MeshErrorListsEachTwinWithItsVariantsValueTimesTheFactor) {
+  const auto dir = test::fresh_dir("study_mesh_error_list");
+  const auto list =
+      test::run_tessera("study " + mesh_error_deck() + " -o " + dir.string() + " --list");
+  ASSERT_EQ(list.status, 0) << list.output;
+  auto commands = lines_of(list.output);
+  ASSERT_EQ(commands.size(), 4u) << list.output;
+  EXPECT_NE(commands[1].find((dir / "refined" / "Na-1e+15").string()), std::string::npos);
+  EXPECT_NE(commands[1].find("--set Na=1e+15 --set mc=2"), std::string::npos) << commands[1];
+  EXPECT_EQ(commands[0].find("mc="), std::string::npos) << commands[0];
+  // A study that varies the refinement parameter refines each variant's own value.
+  const auto varied = test::run_tessera("study " + mesh_error_deck() + " -o " + dir.string() +
+                                        " --list --set study.parameter.0.name=mc"
+                                        " --set study.parameter.0.values=[1,1.5]");
+  ASSERT_EQ(varied.status, 0) << varied.output;
+  commands = lines_of(varied.output);
+  ASSERT_EQ(commands.size(), 4u) << varied.output;
+  EXPECT_NE(commands[3].find("--set mc=1.5 --set mc=3"), std::string::npos) << commands[3];
+  EXPECT_FALSE(fs::exists(dir / "refined")) << "--list runs nothing";
+  // A factor of 1 refines nothing: refused at its place.
+  const auto bad = test::run_tessera("study " + mesh_error_deck() + " -o " + dir.string() +
+                                     " --list --set study.mesh_error.factor=1");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("'factor' in [study.mesh_error] must be greater than 1"),
+            std::string::npos)
+      << bad.output;
+  fs::remove_all(dir);
 }
 
 }  // namespace
