@@ -104,10 +104,12 @@ void plan_variants(const CommonArgs& args, const StudySpec& study, const fs::pat
   std::vector<std::string> problems;
   for (const StudyVariant& variant : study.variants) {
     std::optional<StudyMeshError> own;
+    const std::size_t known = problems.size();
     planned.push_back(plan_run(args, variant, variant.name, variant.sets, dir, problems, &own));
-    if (!study.mesh_error || !own) continue;
+    if (!study.mesh_error || problems.size() > known) continue;  // a bad variant is refused
+    const StudyMeshError& m = own ? *own : *study.mesh_error;
     std::vector<std::string> sets = variant.sets;
-    sets.push_back(own->parameter + "=" + number_text(own->value * own->factor));
+    sets.push_back(m.parameter + "=" + number_text(m.value * m.factor));
     refined.push_back(plan_run(args, variant, "refined/" + variant.name, sets, dir, problems));
   }
   if (!problems.empty()) throw DeckError(problems);
@@ -187,15 +189,17 @@ void warn_mesh_error_flags(const Study& study, const std::vector<VariantOutcome>
 /// 0 when every variant (and twin) finished; else bad input (2) before a
 /// failure of another kind (1) before the rest (3: not converged, not run).
 int study_status(const Study& study, const std::vector<VariantOutcome>& outcomes) {
-  int status = kDone;
+  std::vector<const std::string*> statuses;
   for (const VariantOutcome& o : outcomes) {
-    for (const std::string* s : {&o.status, &o.refined.status}) {
-      if (s == &o.refined.status && study.refined.empty()) continue;
-      if (*s == "finished") continue;
-      if (*s == "bad_input") return kBadInput;
-      if (*s == "failed") status = kInternal;
-      if (status == kDone) status = kNotConverged;
-    }
+    statuses.push_back(&o.status);
+    if (!study.refined.empty()) statuses.push_back(&o.refined.status);
+  }
+  int status = kDone;
+  for (const std::string* s : statuses) {
+    if (*s == "finished") continue;
+    if (*s == "bad_input") return kBadInput;
+    if (*s == "failed") status = kInternal;
+    if (status == kDone) status = kNotConverged;
   }
   return status;
 }

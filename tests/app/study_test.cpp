@@ -409,5 +409,33 @@ TEST(Study, MeshErrorListsEachTwinWithItsVariantsValueTimesTheFactor) {
   fs::remove_all(dir);
 }
 
+TEST(Study, MeshErrorFlagsATrendSmallerThanTheMeshError) {
+  // A 0.1 % change of the doping moves the current far less than the
+  // coarse mesh's error of a few per cent.
+  const auto dir = test::fresh_dir("study_mesh_error_flags");
+  const auto r = test::run_tessera("study " + mesh_error_deck() + " -o " + dir.string() +
+                                   " --jobs 2 --set study.parameter.0.values=[1e15,1.001e15]");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto flags = csv_rows(dir / "mesh_error_flags.csv");
+  ASSERT_EQ(flags.size(), 2u) << test::read_text(dir / "mesh_error_flags.csv");
+  EXPECT_EQ(flags[1][0], "Na");
+  EXPECT_EQ(flags[1][1], "Na-1e+15");
+  EXPECT_EQ(flags[1][2], "Na-1.001e+15");
+  const auto figures = csv_rows(dir / "figures.csv");
+  ASSERT_EQ(figures.size(), 3u);
+  EXPECT_EQ(flags[1][3], figures[1][5]);
+  EXPECT_EQ(flags[1][4], figures[2][5]);
+  EXPECT_LT(std::abs(std::stod(flags[1][5])), std::stod(flags[1][6]));
+  EXPECT_NEAR(std::stod(flags[1][6]), std::stod(figures[1][7]) + std::stod(figures[2][7]),
+              1e-9 * std::stod(flags[1][6]));
+  EXPECT_EQ(count_of(r.output,
+                     "study: warning: I(anode)@V(anode)=0.3: trend from Na-1e+15 to "
+                     "Na-1.001e+15 ("),
+            1u)
+      << r.output;
+  EXPECT_EQ(count_of(r.output, "is within the mesh error"), 1u) << r.output;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace tessera
