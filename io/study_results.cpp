@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/detail/split.hpp"
 #include "io/io.hpp"
 
 namespace tessera {
@@ -16,17 +17,6 @@ namespace tessera {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<std::string> split_cells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', begin);
-    cells.push_back(line.substr(begin, comma == std::string::npos ? comma : comma - begin));
-    if (comma == std::string::npos) return cells;
-    begin = comma + 1;
-  }
-}
 
 std::optional<std::string> read_whole(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -44,7 +34,7 @@ std::optional<CurveText> read_curve_text(const fs::path& path, const std::string
   CurveText curve{sweep, {}, {}};
   std::size_t begin = 0;
   for (std::size_t end; (end = text->find('\n', begin)) != std::string::npos; begin = end + 1) {
-    std::vector<std::string> cells = split_cells(text->substr(begin, end - begin));
+    std::vector<std::string> cells = io_detail::split_at(text->substr(begin, end - begin), ',');
     if (curve.columns.empty())
       curve.columns = std::move(cells);
     else if (cells.size() == curve.columns.size())

@@ -7,6 +7,7 @@
 
 #include "io/detail/deck_suggest.hpp"
 #include "io/detail/deck_values.hpp"
+#include "io/detail/split.hpp"
 
 namespace tessera::io_detail {
 
@@ -26,17 +27,6 @@ std::string trimmed(std::string_view text) {
   return std::string(text);
 }
 
-std::vector<std::string> split_path(const std::string& key) {
-  std::vector<std::string> segments;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t dot = key.find('.', begin);
-    segments.push_back(key.substr(begin, dot == std::string::npos ? dot : dot - begin));
-    if (dot == std::string::npos) return segments;
-    begin = dot + 1;
-  }
-}
-
 std::optional<Override> parse_override(const std::string& text, DeckProblems& problems) {
   const std::size_t equals = text.find('=');
   if (equals == std::string::npos) {
@@ -47,7 +37,7 @@ std::optional<Override> parse_override(const std::string& text, DeckProblems& pr
   Override result{trimmed(std::string_view(text).substr(0, equals)),
                   {},
                   trimmed(std::string_view(text).substr(equals + 1))};
-  result.path = split_path(result.key);
+  result.path = split_at(result.key, '.');
   // A bare name is a parameter: "--set Na=1e17".
   if (result.path.size() == 1) {
     result.path.insert(result.path.begin(), "parameters");

@@ -20,6 +20,8 @@ inline constexpr double kSanitizerSlowdown = 1;
 #endif
 
 /// `seconds` in this build: scaled by kSanitizerSlowdown.
-inline double time_limit(double seconds) { return seconds * kSanitizerSlowdown; }
+inline double time_limit(double seconds) {
+  return seconds * kSanitizerSlowdown;
+}
 
 }  // namespace tessera::test
