@@ -76,37 +76,32 @@ def order_around(poly2d):
 
 def thin_region_window(poly2d, region_of, names):
     """A zoom window (u0, u1, v0, v1) around the thinnest region of the cut
-    when it is much thinner than the cut (a gate oxide), else None."""
+    when it is much thinner than the cut (a gate oxide), else None. The
+    thickness is the region's extent across its principal direction, so a
+    film on a tilted surface counts as thin too."""
     import numpy as np
 
-    lo_all, hi_all = poly2d.reshape(-1, 2).min(0), poly2d.reshape(-1, 2).max(0)
-    span = hi_all - lo_all
+    all_pts = poly2d.reshape(-1, 2)
+    diameter = float(np.linalg.norm(all_pts.max(0) - all_pts.min(0)))
     best = None
     for r in range(len(names)):
         sel = region_of == r
         if not sel.any():
             continue
         pts = poly2d[sel].reshape(-1, 2)
-        lo, hi = pts.min(0), pts.max(0)
-        ext = hi - lo
-        axis = int(np.argmin(ext / np.maximum(span, 1e-30)))
-        ratio = ext[axis] / max(span[axis], 1e-30)
+        centre = pts.mean(0)
+        # The principal axes: the film's direction and across it.
+        _, vectors = np.linalg.eigh(np.cov((pts - centre).T))
+        across = (pts - centre) @ vectors[:, 0]
+        thickness = float(across.max() - across.min())
+        ratio = thickness / max(diameter, 1e-30)
         if ratio < 0.05 and (best is None or ratio < best[0]):
-            best = (ratio, axis, lo, hi)
+            best = (ratio, thickness, centre)
     if best is None:
         return None
-    _, axis, lo, hi = best
-    t = hi[axis] - lo[axis]
-    window = [0.0, 0.0, 0.0, 0.0]
-    window[2 * axis] = max(lo[axis] - 5 * t, lo_all[axis])
-    window[2 * axis + 1] = min(hi[axis] + 5 * t, hi_all[axis])
-    thin = window[2 * axis + 1] - window[2 * axis]
-    other = 1 - axis
-    middle = 0.5 * (lo[other] + hi[other])
-    half = min(1.5 * thin, 0.5 * span[other])
-    window[2 * other] = middle - half
-    window[2 * other + 1] = middle + half
-    return tuple(window)
+    _, thickness, centre = best
+    half = 5 * thickness  # the film and about four of its thicknesses of mesh beside it
+    return (centre[0] - half, centre[0] + half, centre[1] - half, centre[1] + half)
 
 
 def draw_cut(ax, polys, region_of, colours, window=None):

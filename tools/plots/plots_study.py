@@ -52,6 +52,8 @@ class StudyTables:
 
     def _quantity(self, fheader):
         k = fheader.index("exit_status") + 1
+        if k < len(fheader) and fheader[k] == "refined_status":  # [study.mesh_error]'s twins
+            k += 1
         if k >= len(fheader):
             return None
         name = fheader[k]
