@@ -247,6 +247,45 @@ TEST_F(Plots, StudyWithMeshErrorShowsErrorsAndFlaggedTrends) {
   fs::remove_all(dir);
 }
 
+/// A curve CSV of the fake study's sweep: Na-1e+15_model-masetti's anode
+/// current times `factor` at each of its four points.
+std::string reference_curve(double factor) {
+  std::string csv = "V(anode),V(cathode),I(anode),I(cathode),newton_iterations\n";
+  for (int p = 0; p < 4; ++p) {
+    const double v = 0.2 * p, i = factor * 1e-12 * std::exp(v / 0.026);
+    csv += std::to_string(v) + ",0," + std::to_string(i) + "," + std::to_string(-i) + ",3\n";
+  }
+  return csv;
+}
+
+// The main job's comparison (scripts/run): every variant against a finer
+// run, with the reference's own error from a second fine run.
+TEST_F(Plots, StudyAgainstAReferenceTabulatesEachVariantsDifference) {
+  const fs::path dir = fake_study("plots_study_ref", false);
+  write(dir / "ref.csv", reference_curve(1.1));
+  write(dir / "check.csv", reference_curve(1.1 * 1.01));
+  const auto r = shell(python() + " " + kScript + " study " + dir.string() + " --reference " +
+                       (dir / "ref.csv").string() + " --reference-check " +
+                       (dir / "check.csv").string() + " --reference-label fine");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto pngs = check_images(dir);
+  EXPECT_TRUE(pngs.count("plots/reference_iv_forward.png"));
+  EXPECT_TRUE(pngs.count("plots/reference_difference_forward.png"));
+  const std::string html = test::read_text(dir / "report.html");
+  EXPECT_NE(html.find("Against the fine"), std::string::npos);
+  // 1/1.1 - 1 = -9.09% for the variant the reference was made from, at
+  // every point; the check run is 1% off the reference.
+  EXPECT_NE(html.find("<td>-9.09</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<td>1.00</td>"), std::string::npos);
+  // A reference that is not a curve is refused.
+  write(dir / "bad.csv", "a,b\n1,2\n");
+  const auto bad = shell(python() + " " + kScript + " study " + dir.string() + " --reference " +
+                         (dir / "bad.csv").string());
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("not a tessera curve CSV"), std::string::npos) << bad.output;
+  fs::remove_all(dir);
+}
+
 TEST_F(Plots, ABadFolderIsANonZeroExitWithAMessage) {
   const fs::path missing = test::fresh_dir("plots_missing");
   auto r = plot_script("run", missing);
