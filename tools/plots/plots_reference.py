@@ -3,14 +3,20 @@
 
 The reference is a tessera curve CSV of one of the study's sweeps, run on a
 finer mesh (the main job's: the layered mesh at twice the refinement). Each
-variant's current is compared point by point with it; a second fine run
-(`--reference-check CSV`, e.g. the plain mesh at the same refinement) gives
-an estimate of how far the reference itself is from converged: the two
-fine runs' difference. A variant's difference to the reference is a mesh
-error only where it is larger than that.
+variant's current is compared point by point with it. A coarser run of the
+same kind (`--reference-check CSV`, the layered mesh at mc = 1) gives the
+Richardson estimate of how far the reference itself is from converged:
+|I_ref − I_check| / (r^p − 1), with r the ratio of cell sizes, taken from
+the node counts as (N_ref / N_check)^(1/3) when each CSV has its
+run_report.json beside it (same name, `.json`), and p = 1, the
+conservative order (docs/deck.md, "[study.mesh_error]"); without the node
+counts, the plain difference. A variant's difference to the reference is
+a mesh error only where it is larger than that.
 """
 
+import json
 import math
+import os
 
 from plots_common import (PlotError, curve_columns, esc, image, iv_figure, main_current, number,
                           read_csv, save_figure, table)
@@ -49,9 +55,11 @@ class Reference:
         self.contact = main_current(self.rows, self.swept, amps, args.contact)
         self.ref = {bias_key(r, volts): r[f"I({self.contact})"] for r in self.rows}
         self.check = None
+        self.richardson = 1.0  # 1 / (r^p - 1)
         if args.reference_check:
             _, check_rows = read_curve(args.reference_check)
             self.check = {bias_key(r, volts): r[f"I({self.contact})"] for r in check_rows}
+            self.richardson = richardson_factor(args.reference, args.reference_check)
         self.variants = {}
         for v in tables.variants:
             mine = [{h: number(r[h]) for h in tables.curve_header if h.startswith(("V(", "I("))}
@@ -65,10 +73,30 @@ class Reference:
         return key[self.volts.index(self.swept)]
 
     def reference_error(self, key):
-        """|reference − check| / |reference| in %, or NaN without a check."""
+        """The reference's Richardson error estimate in % of it, or NaN
+        without a check run."""
         if not self.check or key not in self.check:
             return math.nan
-        return abs(relative(self.check[key], self.ref[key]))
+        return abs(relative(self.check[key], self.ref[key])) * self.richardson
+
+
+def nodes_beside(csv_path):
+    """The node count in the run_report.json kept beside a curve CSV."""
+    report = os.path.splitext(csv_path)[0] + ".json"
+    try:
+        with open(report, encoding="utf-8") as f:
+            return float(json.load(f)["mesh"]["nodes"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+def richardson_factor(reference, check, order=1.0):
+    """1 / (r^p − 1), r the cell size ratio from the node counts; 1 (the
+    plain difference) when they are not known or not finer."""
+    fine, coarse = nodes_beside(reference), nodes_beside(check)
+    if not fine or not coarse or fine <= coarse:
+        return 1.0
+    return 1.0 / ((fine / coarse) ** (order / 3.0) - 1.0)
 
 
 def difference_plot(ref, plots_dir):
@@ -82,7 +110,7 @@ def difference_plot(ref, plots_dir):
     band = [ref.reference_error(k) for k in keys]
     if not all(math.isnan(b) for b in band):
         ax.fill_between(x, [-b for b in band], band, color="0.8",
-                        label=f"{ref.label}'s own error (vs check run)")
+                        label=f"{ref.label}'s own error (Richardson)")
     for v, curve in ref.variants.items():
         ax.plot(x, [relative(curve.get(k, math.nan), ref.ref[k]) for k in keys], marker="o",
                 markersize=3, label=v)
@@ -126,16 +154,44 @@ def difference_table(ref):
     return header, rows
 
 
+def findings(ref):
+    """Sentences for the report: at the first and the last point, how the
+    variants compare with each other and with the reference, and whether
+    each difference to the reference exceeds the reference's own error."""
+    keys = ref.points()
+    out = []
+    for key in dict.fromkeys([keys[0], keys[-1]]) if keys else []:
+        v = ref.swept_value(key)
+        err = ref.reference_error(key)
+        have = {name: c[key] for name, c in ref.variants.items() if key in c}
+        if len(have) >= 2:
+            (a, ia), (b, ib) = sorted(have.items(), key=lambda kv: -abs(kv[1]))[:2]
+            out.append(f"At V({ref.swept}) = {v:g} V, {a} carries {abs(ia / ib):.3g}× the current "
+                       f"of {b}.")
+        for name, i in have.items():
+            d = relative(i, ref.ref[key])
+            verdict = ("beyond the reference's own error, so a mesh error of that size"
+                       if math.isnan(err) or abs(d) > err else
+                       "within the reference's own error: not resolved by this reference")
+            out.append(f"At V({ref.swept}) = {v:g} V, {name} is {d:+.1f}% off the {ref.label}"
+                       + ("" if math.isnan(err) else f" (whose own error is ±{err:.1f}%)")
+                       + f": {verdict}.")
+    return out
+
+
 def reference_sections(tables, args, plots_dir):
     """The report's "Against the reference" sections."""
     sweep = args.reference_sweep or (tables.sweeps[0] if tables.sweeps else None)
     ref = Reference(tables, sweep, args)
     sections = [f"<h2>Against the {esc(ref.label)}</h2>",
                 f"<p>Reference: <code>{esc(args.reference)}</code>"
-                + (f"; its own error estimated from <code>{esc(args.reference_check)}</code> "
-                   "(the difference of the two fine runs)" if args.reference_check else "")
+                + (f"; its own error is the Richardson estimate from the coarser run "
+                   f"<code>{esc(args.reference_check)}</code>: their difference times "
+                   f"{ref.richardson:.2f} (1/(r − 1), r the cell size ratio from the node "
+                   "counts, first order)" if args.reference_check else "")
                 + ". A variant's difference to the reference is its mesh error where it exceeds "
                   "the reference's own error.</p>"]
+    sections.append("<ul>" + "".join(f"<li>{esc(line)}</li>" for line in findings(ref)) + "</ul>")
     header, rows = difference_table(ref)
     sections.append(table(header, rows))
     sections.append(image(overlay_plot(ref, plots_dir), f"{ref.sweep}: I({ref.contact}) of every "

@@ -165,8 +165,8 @@ def main(argv=None):
                         help="study: a curve CSV (a finer run of one sweep) to compare every "
                              "variant with")
     parser.add_argument("--reference-check", default=None,
-                        help="study: a second fine run; its difference to --reference is the "
-                             "reference's own error")
+                        help="study: a coarser run of the reference's kind, for the Richardson "
+                             "estimate of the reference's own error")
     parser.add_argument("--reference-label", default=None, help="study: the reference's name")
     parser.add_argument("--reference-sweep", default=None,
                         help="study: the sweep the reference is of (default: the first)")
