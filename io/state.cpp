@@ -2,7 +2,8 @@
 // The resume state: text header lines, then the sweep cursor's vectors as
 // raw doubles. Version 2 carries the whole cursor (the predictor's history
 // and the row start of nested sweeps), the rows committed per sweep and a
-// fingerprint of the mesh.
+// fingerprint of the mesh; version 3 adds where the LU carried across
+// solves and its analysis were taken (a version 2 file resumes without).
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -14,7 +15,8 @@ namespace tessera {
 
 namespace {
 
-constexpr const char* kMagic = "tessera-state 2";
+constexpr const char* kMagic = "tessera-state 3";
+constexpr const char* kMagicWithoutFactors = "tessera-state 2";
 
 /// FNV-1a, 64 bit: stable across runs and builds, unlike std::hash.
 std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ull) {
@@ -80,7 +82,9 @@ void write_resume_state(const std::filesystem::path& path, const ResumeState& s)
        << " " << c.row_start_voltages.size() << " " << c.row_start_state.size() << " "
        << c.history.size();
   for (const SweepAnchor& a : c.history) head << " " << a.x.size();
-  head << "\n";
+  head << "\n"
+       << c.analysed_voltages.size() << " " << c.analysed_state.size() << " "
+       << c.factored_voltages.size() << " " << c.factored_state.size() << "\n";
   std::string out = head.str();
   put_doubles(out, c.voltages);
   put_doubles(out, c.row_start_voltages);
@@ -89,6 +93,10 @@ void write_resume_state(const std::filesystem::path& path, const ResumeState& s)
     put_doubles(out, {a.v});
     put_doubles(out, a.x);
   }
+  put_doubles(out, c.analysed_voltages);
+  put_doubles(out, c.analysed_state);
+  put_doubles(out, c.factored_voltages);
+  put_doubles(out, c.factored_state);
   write_file_atomically(path, out);
 }
 
@@ -134,10 +142,12 @@ std::size_t count_from(std::istringstream& in, const StateReader& reader) {
 ResumeState read_resume_state(const std::filesystem::path& path) {
   StateReader reader(path);
   const std::string magic = reader.line();
-  if (magic.rfind("tessera-state ", 0) == 0 && magic != kMagic)
+  const bool with_factors = magic == kMagic;
+  if (magic.rfind("tessera-state ", 0) == 0 && !with_factors && magic != kMagicWithoutFactors)
     throw IoError(path.string() + ": saved by another version of tessera ('" + magic +
                   "'); rerun with --overwrite");
-  if (magic != kMagic) throw reader.damaged("not a tessera state file");
+  if (!with_factors && magic != kMagicWithoutFactors)
+    throw reader.damaged("not a tessera state file");
   ResumeState s;
   s.fingerprint = reader.line();
   s.mesh_hash = reader.line();
@@ -158,6 +168,15 @@ ResumeState read_resume_state(const std::filesystem::path& path) {
   std::vector<std::size_t> anchor_sizes(count_from(cursor, reader));
   if (anchor_sizes.size() > 2) throw reader.damaged("bad history");
   for (std::size_t& n : anchor_sizes) n = count_from(cursor, reader);
+  std::size_t n_analysed_voltages = 0, n_analysed_state = 0;
+  std::size_t n_factored_voltages = 0, n_factored_state = 0;
+  if (with_factors) {
+    std::istringstream factored(reader.line());
+    n_analysed_voltages = count_from(factored, reader);
+    n_analysed_state = count_from(factored, reader);
+    n_factored_voltages = count_from(factored, reader);
+    n_factored_state = count_from(factored, reader);
+  }
   c.voltages = reader.doubles(n_voltages);
   c.row_start_voltages = reader.doubles(n_row_voltages);
   c.row_start_state = reader.doubles(n_row_state);
@@ -165,6 +184,10 @@ ResumeState read_resume_state(const std::filesystem::path& path) {
     const double v = reader.doubles(1)[0];
     c.history.push_back({v, reader.doubles(n)});
   }
+  c.analysed_voltages = reader.doubles(n_analysed_voltages);
+  c.analysed_state = reader.doubles(n_analysed_state);
+  c.factored_voltages = reader.doubles(n_factored_voltages);
+  c.factored_state = reader.doubles(n_factored_state);
   if (!reader.at_end()) throw reader.damaged("trailing bytes");
   return s;
 }

@@ -2,12 +2,14 @@
 #include "solver/detail/linear_solver.hpp"
 
 #include <petscksp.h>
+#include <petscmat.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 namespace tessera::detail {
 
@@ -104,6 +106,8 @@ struct LinearSolver::Impl {
   int n = 0;
   NewtonOptions options;
   bool factored = false;  ///< the PC holds the LU of an earlier matrix
+  bool analysed = false;  ///< the PC has ordered and analysed A's pattern
+  long analyses = 0;
   CsrPlan plan;
   LinearStats stats;
   Mat A = nullptr;
@@ -118,6 +122,7 @@ struct LinearSolver::Impl {
 
   bool iterative() const { return options.linear == LinearMethod::iterative; }
   bool reuse() const { return !iterative() && options.reuse_factorization; }
+  bool carries() const { return reuse() && options.reuse_across_solves; }
 
   /// A fresh matrix of the plan's pattern (a new symbolic factorization),
   /// unless A has it already: a plan built again for triplets listed in
@@ -127,6 +132,7 @@ struct LinearSolver::Impl {
     pattern_generation = plan.generation;
     if (A && plan.row_start == pattern_rows && plan.csr_cols == pattern_cols) return true;
     if (A) MatDestroy(&A);
+    analysed = false;
     check(MatCreate(PETSC_COMM_SELF, &A), "MatCreate");
     check(MatSetSizes(A, n, n, n, n), "MatSetSizes");
     check(MatSetType(A, MATSEQAIJ), "MatSetType");
@@ -178,7 +184,24 @@ struct LinearSolver::Impl {
     check(KSPGetPC(with, &pc), "KSPGetPC");
     if (PCSetUp(pc)) return false;
     stats.seconds_factorization += seconds_since(t0);
+    note_mumps_ordering(pc);
+    if (!analysed) ++analyses;
+    analysed = true;
     return true;
+  }
+
+  /// Which ordering MUMPS's analysis chose (INFOG(7)); its default,
+  /// ICNTL(7) = 7, picks one by the matrix.
+  void note_mumps_ordering(PC pc) {
+    PCType type = nullptr;
+    MatSolverType solver = nullptr;
+    if (PCGetType(pc, &type) || !type || std::string(type) != PCLU) return;
+    if (PCFactorGetMatSolverType(pc, &solver) || !solver || std::string(solver) != MATSOLVERMUMPS)
+      return;
+    Mat factor = nullptr;
+    PetscInt ordering = -1;
+    if (!PCFactorGetMatrix(pc, &factor) && !MatMumpsGetInfog(factor, 7, &ordering))
+      stats.mumps_ordering = static_cast<int>(ordering);
   }
 
   /// One solve of A x = b on the direct path; `refactor`: a new LU of A
@@ -188,6 +211,7 @@ struct LinearSolver::Impl {
     check(KSPSetReusePreconditioner(ksp, refactor ? PETSC_FALSE : PETSC_TRUE),
           "KSPSetReusePreconditioner");
     if (refactor) {
+      factored = false;
       if (!set_up_preconditioner(ksp)) return false;
       ++stats.factorizations;
       factored = true;
@@ -220,10 +244,13 @@ struct LinearSolver::Impl {
     if (KSPSolve(with, b, x)) return false;
     KSPConvergedReason reason;
     KSPGetConvergedReason(with, &reason);
-    if (reason < 0) return false;
-    if (refined) return refine(with);
     PetscInt its = 0;
-    KSPGetIterationNumber(with, &its);
+    if (!refined) KSPGetIterationNumber(with, &its);
+    if (reason < 0) {
+      stats.krylov_iterations_discarded += its;
+      return false;
+    }
+    if (refined) return refine(with);
     stats.krylov_iterations += its;
     return true;
   }
@@ -238,14 +265,53 @@ struct LinearSolver::Impl {
     check(KSPGMRESSetRestart(with, restart), "KSPGMRESSetRestart");
   }
 
+  /// GMRES on an old LU that is converging too slowly to reach its
+  /// tolerance within the limit: stopped as soon as that shows, since a
+  /// fresh LU costs less than the iterations it would waste (on the oblique
+  /// nMOS at 7k nodes one LU is about 30 GMRES iterations on the old one).
+  struct StallTest {
+    void* converged_default = nullptr;
+    double tolerance = 0, first_norm = 0;
+    int max_iterations = 0;
+  };
+  static constexpr int kStallCheckFrom = 4;  ///< iterations before a rate is judged
+
+  static PetscErrorCode converged_or_stalled(KSP with, PetscInt it, PetscReal norm,
+                                             KSPConvergedReason* reason, void* context) {
+    auto* test = static_cast<StallTest*>(context);
+    PetscErrorCode code = KSPConvergedDefault(with, it, norm, reason, test->converged_default);
+    if (code) return code;
+    if (it == 0) test->first_norm = norm;
+    if (*reason != KSP_CONVERGED_ITERATING || it < kStallCheckFrom || !(test->first_norm > 0))
+      return 0;
+    // The mean rate so far, extrapolated: iterations to the tolerance.
+    const double fallen = norm / test->first_norm;
+    const double needed = fallen < 1 ? it * std::log(test->tolerance) / std::log(fallen) : 1e300;
+    if (needed > test->max_iterations) *reason = KSP_DIVERGED_ITS;
+    return 0;
+  }
+
+  static PetscErrorCode destroy_stall_test(void* context) {
+    auto* test = static_cast<StallTest*>(context);
+    KSPConvergedDefaultDestroy(test->converged_default);
+    delete test;
+    return 0;
+  }
+
   /// An LU by MUMPS, as GMRES's preconditioner with reuse, else alone.
   KSP create_direct_ksp(const char* prefix) {
     KSP with = nullptr;
     check(KSPCreate(PETSC_COMM_SELF, &with), "KSPCreate");
     if (prefix) check(KSPSetOptionsPrefix(with, prefix), "KSPSetOptionsPrefix");
-    if (reuse())
-      use_gmres(with, 1e-10, options.reuse_max_iterations, options.reuse_max_iterations);
-    else
+    if (reuse()) {
+      use_gmres(with, kReuseTolerance, options.reuse_max_iterations, options.reuse_max_iterations);
+      auto* test = new StallTest;
+      test->tolerance = kReuseTolerance;
+      test->max_iterations = options.reuse_max_iterations;
+      check(KSPConvergedDefaultCreate(&test->converged_default), "KSPConvergedDefaultCreate");
+      check(KSPSetConvergenceTest(with, converged_or_stalled, test, destroy_stall_test),
+            "KSPSetConvergenceTest");
+    } else
       check(KSPSetType(with, KSPPREONLY), "KSPSetType");
     PC pc;
     check(KSPGetPC(with, &pc), "KSPGetPC");
@@ -280,6 +346,7 @@ struct LinearSolver::Impl {
     return with;
   }
   static constexpr int kRestart = 100;
+  static constexpr double kReuseTolerance = 1e-10;
   /// As close to the LU's accuracy as GMRES gets: at 1e-10 the pn diode's
   /// currents below 1e-15 A end up to 7e-4 from the direct path's (the
   /// Newton iterates stop elsewhere inside the currents' rounding floor);
@@ -320,6 +387,38 @@ LinearSolver::~LinearSolver() {
 
 const LinearStats& LinearSolver::stats() const {
   return impl_->stats;
+}
+
+LinearStats LinearSolver::take_stats() {
+  LinearStats taken = impl_->stats;
+  impl_->stats = {};
+  impl_->stats.mumps_ordering = taken.mumps_ordering;
+  return taken;
+}
+
+bool LinearSolver::has_factors() const {
+  return impl_->reuse() && impl_->factored;
+}
+
+long LinearSolver::analyses() const {
+  return impl_->analyses;
+}
+
+bool LinearSolver::carries_factors() const {
+  return impl_->carries();
+}
+
+bool LinearSolver::factor(const Assembly& assembly) {
+  auto t0 = std::chrono::steady_clock::now();
+  impl_->load(assembly);
+  impl_->stats.seconds_matrix += seconds_since(t0);
+  check(KSPSetOperators(impl_->ksp, impl_->A, impl_->A), "KSPSetOperators");
+  check(KSPSetReusePreconditioner(impl_->ksp, PETSC_FALSE), "KSPSetReusePreconditioner");
+  impl_->factored = false;
+  if (!impl_->set_up_preconditioner(impl_->ksp)) return false;
+  ++impl_->stats.factorizations;
+  impl_->factored = true;
+  return true;
 }
 
 bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {

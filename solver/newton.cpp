@@ -34,7 +34,10 @@ void LinearStats::add(const LinearStats& o) {
   solves += o.solves;
   factorizations += o.factorizations;
   krylov_iterations += o.krylov_iterations;
+  krylov_iterations_discarded += o.krylov_iterations_discarded;
   direct_fallbacks += o.direct_fallbacks;
+  carried_across_solves += o.carried_across_solves;
+  if (o.mumps_ordering >= 0) mumps_ordering = o.mumps_ordering;
   seconds_assembly += o.seconds_assembly;
   seconds_matrix += o.seconds_matrix;
   seconds_factorization += o.seconds_factorization;
@@ -43,9 +46,16 @@ void LinearStats::add(const LinearStats& o) {
 
 NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
                           const NewtonOptions& options) {
+  detail::LinearSolver linear(system.n_unknowns(), options);
+  return detail::newton_solve(system, x, options, linear);
+}
+
+NewtonResult detail::newton_solve(const NonlinearSystem& system, std::vector<double>& x,
+                                  const NewtonOptions& options, LinearSolver& linear) {
   const auto t0 = std::chrono::steady_clock::now();
   NewtonResult result;
-  detail::LinearSolver linear(system.n_unknowns(), options);
+  const bool carried = linear.has_factors();
+  const bool record_factored = linear.carries_factors();
   Assembly assembly;
   std::vector<double> dx, trial = x;
   std::vector<double> currents = system.terminal_currents(trial).amperes;
@@ -59,7 +69,13 @@ NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
       if (options.verbose) std::fprintf(stderr, "    newton %2d  residual not finite\n", it);
       break;
     }
-    if (!linear.solve(assembly, dx)) {
+    const long factorizations = linear.stats().factorizations, analyses = linear.analyses();
+    const bool solved = linear.solve(assembly, dx);
+    const bool refactored = linear.stats().factorizations > factorizations;
+    if (refactored && record_factored) result.factored_at = trial;
+    if (linear.analyses() > analyses && record_factored) result.analysed_at = trial;
+    if (it == 1 && carried && !refactored && solved) ++result.linear.carried_across_solves;
+    if (!solved) {
       if (options.verbose) std::fprintf(stderr, "    newton %2d  linear solve failed\n", it);
       break;
     }
@@ -99,9 +115,10 @@ NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
       break;
     }
   }
-  const double assembly_seconds = result.linear.seconds_assembly;
-  result.linear = linear.stats();
-  result.linear.seconds_assembly = assembly_seconds;
+  const LinearStats own = result.linear;
+  result.linear = linear.take_stats();
+  result.linear.seconds_assembly = own.seconds_assembly;
+  result.linear.carried_across_solves = own.carried_across_solves;
   if (result.converged) {
     x = trial;
     result.currents = currents;

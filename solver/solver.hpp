@@ -17,11 +17,21 @@ namespace tessera {
 /// Where the linear solves' time goes, summed over solves.
 struct LinearStats {
   long solves = 0;
-  long factorizations = 0;      ///< numeric LU factorizations
-  long krylov_iterations = 0;   ///< GMRES iterations (reuse, iterative); 0 when direct
-  long direct_fallbacks = 0;    ///< iterative solves that did not converge and were redone by LU
-  double seconds_assembly = 0;  ///< residual and Jacobian entries (physics)
-  double seconds_matrix = 0;    ///< entries to the solver's matrix (sort, scale, copy)
+  long factorizations = 0;     ///< numeric LU factorizations
+  long krylov_iterations = 0;  ///< GMRES iterations (reuse, iterative); 0 when direct
+  /// GMRES iterations of solves given up (too slow on an old LU, so it was
+  /// refactored; or not converged on the iterative path, redone by LU).
+  long krylov_iterations_discarded = 0;
+  long direct_fallbacks = 0;  ///< iterative solves that did not converge and were redone by LU
+  /// Newton solves (continuation steps) whose first linear solve was
+  /// preconditioned by the LU of an earlier solve's Jacobian, carried over
+  /// (NewtonOptions::reuse_across_solves), without refactoring.
+  long carried_across_solves = 0;
+  /// The ordering MUMPS's analysis used (its INFOG(7): 0 AMD, 2 AMF,
+  /// 3 SCOTCH, 4 PORD, 5 METIS, 6 QAMD); -1: no MUMPS analysis ran.
+  int mumps_ordering = -1;
+  double seconds_assembly = 0;       ///< residual and Jacobian entries (physics)
+  double seconds_matrix = 0;         ///< entries to the solver's matrix (sort, scale, copy)
   double seconds_factorization = 0;  ///< symbolic and numeric LU (ILU on the iterative path)
   double seconds_solve = 0;          ///< triangular solves, refinement, GMRES
   void add(const LinearStats& other);
@@ -52,12 +62,18 @@ struct NewtonOptions {
   /// settled, seconds so far), so a long run never sits silent while a hard
   /// bias step fails; 0: never.
   double progress_after_seconds = 30;
-  /// Within one Newton solve, precondition GMRES (right) with the LU of an
-  /// earlier Jacobian, refactoring only when GMRES needs more than
-  /// reuse_max_iterations or fails. Off: a fresh LU every iteration. A
-  /// factorization never crosses solves, so a resumed run stays exact.
-  bool reuse_factorization = false;
+  /// Precondition GMRES (right) with the LU of an earlier Jacobian,
+  /// refactoring only when GMRES needs more than reuse_max_iterations or
+  /// fails. Off: a fresh LU every iteration, solved alone.
+  bool reuse_factorization = true;
   int reuse_max_iterations = 20;
+  /// With reuse_factorization, a sweep carries the LU from one Newton solve
+  /// (bias point, continuation step) to the next: the LU of the last point
+  /// preconditions the first iterations of the next. Off: each Newton solve
+  /// starts with a fresh LU. The sweep's cursor records the state whose
+  /// Jacobian was factored, so a resumed run factors the same matrix again
+  /// and stays exact.
+  bool reuse_across_solves = true;
   LinearMethod linear = LinearMethod::direct;
   int ilu_levels = 1;                  ///< fill levels of the iterative path's ILU
   int iterative_max_iterations = 300;  ///< GMRES iterations before falling back to LU
@@ -70,6 +86,11 @@ struct NewtonResult {
   std::vector<double> currents;
   double seconds = 0;
   LinearStats linear;
+  /// When the LU is carried to the next solve (reuse_across_solves): the
+  /// unknowns whose Jacobian the last LU of this solve was taken at, and
+  /// those of the one the ordering and analysis were done on if this solve
+  /// did them; empty if it did not.
+  std::vector<double> factored_at, analysed_at;
 };
 
 struct SolverOptions {
@@ -172,6 +193,13 @@ struct SweepCursor {
   /// The last (at most two) converged states, continuation steps included:
   /// the predictor extrapolates from them. history.back().x is the state.
   std::vector<SweepAnchor> history;
+  /// With a factorization carried across solves: the contact voltages and
+  /// the solved system's unknowns whose Jacobian the ordering and analysis
+  /// were done on, and those whose Jacobian the carried LU is of, so that a
+  /// resumed run factors the same matrices first and holds the same
+  /// factors. Empty: none.
+  std::vector<double> analysed_voltages, analysed_state;
+  std::vector<double> factored_voltages, factored_state;
   const std::vector<double>& state() const { return history.back().x; }
 };
 

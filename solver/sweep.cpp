@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "solver/detail/linear_solver.hpp"
 #include "solver/solver.hpp"
 
 namespace tessera {
@@ -67,7 +68,38 @@ class Continuation {
         options_(options),
         min_step_(min_step),
         system_(equilibrium ? make_equilibrium_poisson(model) : make_drift_diffusion(model)),
-        equilibrium_(equilibrium) {}
+        equilibrium_(equilibrium) {
+    auto linear = std::make_unique<detail::LinearSolver>(system_->n_unknowns(), options.newton);
+    if (linear->carries_factors()) linear_ = std::move(linear);
+  }
+
+  /// A resumed sweep's carried LU: the Jacobians the interrupted run had
+  /// analysed (MUMPS's ordering and scaling depend on the values) and
+  /// factored, at the cursor's states and voltages, factored again in that
+  /// order, so that the run goes on with the same factors and numbers.
+  void take_factors_from(const SweepCursor& cursor) {
+    if (!linear_ || !fits(cursor.analysed_voltages, cursor.analysed_state) ||
+        !fits(cursor.factored_voltages, cursor.factored_state))
+      return;
+    const bool one_matrix = cursor.analysed_voltages == cursor.factored_voltages &&
+                            cursor.analysed_state == cursor.factored_state;
+    if (factor_at(cursor.analysed_voltages, cursor.analysed_state) &&
+        (one_matrix || factor_at(cursor.factored_voltages, cursor.factored_state))) {
+      analysed_voltages_ = cursor.analysed_voltages;
+      analysed_state_ = cursor.analysed_state;
+      factored_voltages_ = cursor.factored_voltages;
+      factored_state_ = cursor.factored_state;
+    }
+  }
+
+  /// Where the carried LU and its analysis were taken, for the cursor
+  /// (empty: none).
+  void put_factors_into(SweepCursor& cursor) const {
+    cursor.analysed_voltages = analysed_voltages_;
+    cursor.analysed_state = analysed_state_;
+    cursor.factored_voltages = factored_voltages_;
+    cursor.factored_state = factored_state_;
+  }
 
   /// Moves every contact from its present voltage to `target`. On success
   /// `history` ends with the converged state at the target.
@@ -135,6 +167,22 @@ class Continuation {
     return true;
   }
 
+  bool fits(const std::vector<double>& voltages, const std::vector<double>& state) const {
+    return voltages.size() == model_.contact_voltage.size() &&
+           state.size() == static_cast<size_t>(system_->n_unknowns());
+  }
+
+  /// Factors the Jacobian at `state` and `voltages` (the model's voltages
+  /// stay as they are).
+  bool factor_at(const std::vector<double>& voltages, const std::vector<double>& state) {
+    const std::vector<double> now = model_.contact_voltage;
+    model_.contact_voltage = voltages;
+    Assembly assembly;
+    system_->assemble(state, assembly);
+    model_.contact_voltage = now;
+    return linear_->factor(assembly);
+  }
+
   /// Leaves the contacts at the last converged step toward `target`.
   void give_up(const std::vector<double>& from, const std::vector<double>& target, double t) {
     for (size_t c = 0; c < target.size(); ++c)
@@ -145,12 +193,31 @@ class Continuation {
   /// sweep solves Poisson with Boltzmann carriers at the common Fermi
   /// level, and rebuilds the densities from ψ; no current flows.
   NewtonResult solve(std::vector<double>& x) {
-    if (!equilibrium_) return newton_solve(*system_, x, options_.newton);
+    if (!equilibrium_) return newton(x);
     std::vector<double> psi(x.begin(), x.begin() + model_.mesh.n_nodes);
-    NewtonResult r = newton_solve(*system_, psi, options_.newton);
+    NewtonResult r = newton(psi);
     if (r.converged) {
       x = drift_diffusion_state_from_potential(model_, psi);
       r.currents.assign(model_.contact_names.size(), 0.0);
+    }
+    return r;
+  }
+
+  /// A Newton solve on the sweep's own linear solver when it carries its
+  /// LU from solve to solve, else on a fresh one.
+  NewtonResult newton(std::vector<double>& x) {
+    if (!linear_) return newton_solve(*system_, x, options_.newton);
+    NewtonResult r = detail::newton_solve(*system_, x, options_.newton, *linear_);
+    if (!r.analysed_at.empty()) {
+      analysed_voltages_ = model_.contact_voltage;
+      analysed_state_ = std::move(r.analysed_at);
+    }
+    if (!linear_->has_factors()) {
+      factored_voltages_.clear();
+      factored_state_.clear();
+    } else if (!r.factored_at.empty()) {
+      factored_voltages_ = model_.contact_voltage;
+      factored_state_ = std::move(r.factored_at);
     }
     return r;
   }
@@ -160,6 +227,10 @@ class Continuation {
   double min_step_;
   std::unique_ptr<NonlinearSystem> system_;
   bool equilibrium_;
+  /// With reuse_across_solves: the linear solver every Newton solve of the
+  /// sweep shares, and where its LU was taken.
+  std::unique_ptr<detail::LinearSolver> linear_;
+  std::vector<double> analysed_voltages_, analysed_state_, factored_voltages_, factored_state_;
 };
 
 /// The requested bias points of a (possibly nested) sweep, row by row:
@@ -282,6 +353,7 @@ SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, SweepCursor& c
   result.points_failed = cursor.points_failed;
   Continuation continuation(model, options, sweep.min_step, sweep.equilibrium);
   model.contact_voltage = cursor.voltages;
+  continuation.take_factors_from(cursor);
   int done_here = 0;  // points reached in this session, for the time to go
   // Each row starts from the first point of the row before, so the outer
   // contact moves alone; a row that fails does not stop the next one.
@@ -313,6 +385,7 @@ SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, SweepCursor& c
       continue;
     }
     cursor.voltages = model.contact_voltage;
+    continuation.put_factors_into(cursor);
     if (k == 0 || new_row) {
       cursor.row_start_state = cursor.state();
       cursor.row_start_voltages = model.contact_voltage;

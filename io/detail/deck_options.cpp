@@ -17,6 +17,8 @@ SolverOptions read_solver(TableReader& root) {
   solver.number_into("current_tolerance", options.newton.current_relative, Bound::positive);
   if (std::optional<bool> reuse = solver.boolean("reuse_factorization"))
     options.newton.reuse_factorization = *reuse;
+  if (std::optional<bool> across = solver.boolean("reuse_across_points"))
+    options.newton.reuse_across_solves = *across;
   if (std::optional<int> its = solver.integer_in("reuse_max_iterations", 1, 500))
     options.newton.reuse_max_iterations = *its;
   if (std::optional<std::size_t> linear =

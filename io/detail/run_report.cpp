@@ -94,7 +94,16 @@ Json parameters_object(const Deck& deck, const DeviceModel& model) {
 Json solver_object(const SolverOptions& solver) {
   return {{"newton_max_iterations", solver.newton.max_iterations},
           {"newton_current_relative", solver.newton.current_relative},
+          {"reuse_factorization", solver.newton.reuse_factorization},
+          {"reuse_across_points", solver.newton.reuse_across_solves},
           {"petsc_options", solver.petsc_options}};
+}
+
+/// MUMPS's INFOG(7), the ordering its analysis used; null if none ran.
+Json mumps_ordering_name(int infog7) {
+  static const char* const names[] = {"AMD", "user", "AMF", "SCOTCH", "PORD", "METIS", "QAMD"};
+  if (infog7 < 0 || infog7 > 6) return nullptr;
+  return names[infog7];
 }
 
 const SweepSpec* find_spec(const std::vector<SweepSpec>& specs, const std::string& name) {
@@ -136,7 +145,10 @@ Json sweep_object(const SweepSummary& summary, const SweepSpec* spec) {
   out["linear"] = {{"solves", l.solves},
                    {"factorizations", l.factorizations},
                    {"krylov_iterations", l.krylov_iterations},
+                   {"krylov_iterations_discarded", l.krylov_iterations_discarded},
                    {"direct_fallbacks", l.direct_fallbacks},
+                   {"factorizations_carried_across_solves", l.carried_across_solves},
+                   {"mumps_ordering", mumps_ordering_name(l.mumps_ordering)},
                    {"seconds_assembly", l.seconds_assembly},
                    {"seconds_matrix", l.seconds_matrix},
                    {"seconds_factorization", l.seconds_factorization},

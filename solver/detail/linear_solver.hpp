@@ -4,7 +4,8 @@
 // row-equilibrated AIJ matrix, solved by a direct LU factorization unless
 // the PETSc options say otherwise. The symbolic factorization is reused
 // while the sparsity pattern stays the same; with reuse, GMRES is
-// preconditioned by the last LU until it needs too many iterations. The
+// preconditioned by the last LU until it needs too many iterations, and a
+// solver kept across Newton solves carries that LU to the next one. The
 // iterative path (LinearMethod::iterative) also scales the columns and
 // solves by GMRES with ILU, redoing a solve that does not converge by LU.
 #include <memory>
@@ -28,12 +29,33 @@ class LinearSolver {
   /// Solves J dx = -F for the assembled J and F. Returns false if PETSc
   /// reports a failure (e.g. a zero pivot).
   bool solve(const Assembly& assembly, std::vector<double>& dx);
+  /// Factors the assembled J alone (no solve), so that the next solve is
+  /// preconditioned by it: a resumed sweep's carried LU. False if PETSc
+  /// fails.
+  bool factor(const Assembly& assembly);
+  /// Whether the next solve may use an LU of an earlier matrix.
+  bool has_factors() const;
+  /// How many orderings and analyses (symbolic factorizations) have run:
+  /// one per sparsity pattern, on the first matrix factored with it.
+  long analyses() const;
+  /// Whether this solver keeps its LU from one Newton solve to the next
+  /// (reuse_factorization and reuse_across_solves on the direct path).
+  bool carries_factors() const;
   /// Solves, factorizations and where their time went (assembly excluded).
   const LinearStats& stats() const;
+  /// The stats so far, which start again from zero.
+  LinearStats take_stats();
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// newton_solve with a linear solver that outlives it: with
+/// carries_factors(), the LU of an earlier solve preconditions this one's
+/// first iterations, and NewtonResult::factored_at says where the LU this
+/// solve leaves behind was taken. NewtonResult::linear: this solve's share.
+NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
+                          const NewtonOptions& options, LinearSolver& linear);
 
 }  // namespace tessera::detail

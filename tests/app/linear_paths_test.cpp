@@ -4,7 +4,9 @@
 // factorization (GMRES preconditioned by an earlier Jacobian's LU, [solver]
 // reuse_factorization) with fewer factorizations than linear solves, and
 // the iterative path (GMRES with ILU, linear_solver = "iterative") with no
-// LU at all. run_report.json says where the linear solves' time went.
+// LU at all. run_report.json says where the linear solves' time went. A
+// reused LU carried across bias points (the default) factors less than one
+// kept within each Newton solve.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,18 +38,26 @@ struct Path {
   std::function<void(const nlohmann::json& linear)> check;
 };
 
-void expect_same_currents(const Case& c, const Path& path) {
+/// The direct path: a fresh LU of every Jacobian, solved alone.
+const std::string kDirect = "--set solver.reuse_factorization=false";
+
+/// Runs the direct path and `path`; expects the same currents and the
+/// reports `path.check` wants. Returns the other path's linear report.
+nlohmann::json expect_same_currents(const Case& c, const Path& path) {
   SCOPED_TRACE(c.deck + " " + path.name);
   const fs::path root = test::fresh_dir(path.name + "_" + c.sweep);
   const std::string base =
       "run " + test::deck_path(c.deck) + " --set output.fields=false " + c.sets;
-  const auto direct = test::run_tessera(base + " -o " + (root / "direct").string());
-  ASSERT_EQ(direct.status, 0) << direct.output;
+  const auto direct = test::run_tessera(base + " " + kDirect + " -o " + (root / "direct").string());
+  EXPECT_EQ(direct.status, 0) << direct.output;
+  if (direct.status != 0) return {};
   const auto other = test::run_tessera(base + " " + path.sets + " -o " + (root / "other").string());
-  ASSERT_EQ(other.status, 0) << other.output;
+  EXPECT_EQ(other.status, 0) << other.output;
+  if (other.status != 0) return {};
   const CurveTable a = read_curve_csv(root / "direct" / (c.sweep + ".csv"));
   const CurveTable b = read_curve_csv(root / "other" / (c.sweep + ".csv"));
-  ASSERT_EQ(a.rows.size(), b.rows.size());
+  EXPECT_EQ(a.rows.size(), b.rows.size());
+  if (a.rows.size() != b.rows.size()) return {};
   const size_t n_contacts = (a.columns.size() - 1) / 2;
   for (size_t r = 0; r < a.rows.size(); ++r) {
     double largest = 0;
@@ -64,14 +74,28 @@ void expect_same_currents(const Case& c, const Path& path) {
   EXPECT_EQ(direct_linear["krylov_iterations"], 0);
   EXPECT_EQ(direct_linear["direct_fallbacks"], 0);
   EXPECT_GT(direct_linear["seconds_factorization"].get<double>(), 0);
-  path.check(linear_report(root / "other", c.sweep));
+  EXPECT_EQ(direct_linear["factorizations_carried_across_solves"], 0);
+  const nlohmann::json other_linear = linear_report(root / "other", c.sweep);
+  path.check(other_linear);
   fs::remove_all(root);
+  return other_linear;
 }
 
-const Path kReuse{"reuse", "--set solver.reuse_factorization=true", [](const nlohmann::json& l) {
+/// Reuse as it was first built: the LU never leaves its Newton solve.
+const Path kReuse{"reuse",
+                  "--set solver.reuse_factorization=true --set solver.reuse_across_points=false",
+                  [](const nlohmann::json& l) {
                     EXPECT_LT(l["factorizations"].get<long>(), l["solves"].get<long>());
                     EXPECT_GT(l["krylov_iterations"].get<long>(), 0);
+                    EXPECT_EQ(l["factorizations_carried_across_solves"], 0);
                   }};
+
+/// The default: the LU carried from one bias point to the next.
+const Path kReuseAcross{"reuse_across", "", [](const nlohmann::json& l) {
+                          EXPECT_LT(l["factorizations"].get<long>(), l["solves"].get<long>());
+                          EXPECT_GT(l["krylov_iterations"].get<long>(), 0);
+                          EXPECT_GT(l["factorizations_carried_across_solves"].get<long>(), 0);
+                        }};
 
 // No solve may fall back to LU here: then the currents would be the direct
 // path's by construction.
@@ -100,6 +124,22 @@ TEST(ReuseFactorization, PnDiodeCurrentsMatchTheDirectPath) {
 
 TEST(ReuseFactorization, ShortNmosCurrentsMatchTheDirectPath) {
   expect_same_currents(kShortNmos, kReuse);
+}
+
+TEST(ReuseFactorization, CarriedAcrossPointsFactorsLessThanWithinEachSolve) {
+  // Three bias points of the short nMOS at CI size.
+  const Case three{"nmos_idvg.toml", "idvg",
+                   "--set sweep.idvg.step=0.5 --set sweep.idvg.stop=1.0 --set mc=0.5 "
+                   "--set 'sweep.idvg.outer.values=[\"Vd_low\"]'"};
+  const nlohmann::json across = expect_same_currents(three, kReuseAcross);
+  const nlohmann::json within = expect_same_currents(three, kReuse);
+  ASSERT_FALSE(across.is_null());
+  ASSERT_FALSE(within.is_null());
+  EXPECT_LT(across["factorizations"].get<long>(), within["factorizations"].get<long>());
+}
+
+TEST(ReuseFactorization, PnDiodeCarriedAcrossPointsMatchesTheDirectPath) {
+  expect_same_currents(kPnDiode, kReuseAcross);
 }
 
 TEST(IterativeSolver, PnDiodeCurrentsMatchTheDirectPath) {
