@@ -166,10 +166,13 @@ def findings(ref):
         have = {name: c[key] for name, c in ref.variants.items() if key in c}
         if len(have) >= 2:
             (a, ia), (b, ib) = sorted(have.items(), key=lambda kv: -abs(kv[1]))[:2]
-            out.append(f"At V({ref.swept}) = {v:g} V, {a} carries {abs(ia / ib):.3g}× the current "
-                       f"of {b}.")
+            if ib != 0:
+                out.append(f"At V({ref.swept}) = {v:g} V, {a} carries {abs(ia / ib):.3g}× the "
+                           f"current of {b}.")
         for name, i in have.items():
             d = relative(i, ref.ref[key])
+            if math.isnan(d):  # a reference current of 0 has no relative difference
+                continue
             verdict = ("beyond the reference's own error, so a mesh error of that size"
                        if math.isnan(err) or abs(d) > err else
                        "within the reference's own error: not resolved by this reference")
