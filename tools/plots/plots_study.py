@@ -247,6 +247,7 @@ def study_report(folder, args):
         ["finished", sum(f["status"] == "finished" for f in tables.figures)],
         ["quantity", tables.quantity or "none (the deck's [study] has no quantity)"],
         ["mesh error", "estimated (mesh_error.csv)" if tables.mesh_error or tables.error
+                       else "against the reference below" if getattr(args, "reference", None)
                        else "not estimated"]])]
     sections.append("<h2>Parameters varied</h2>")
     sections.append(table(["parameter", "values"], [
