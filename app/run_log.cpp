@@ -20,7 +20,7 @@
 #include <initializer_list>
 #include <vector>
 
-#include "io/io.hpp"
+#include "io/errors.hpp"
 
 namespace tessera::app {
 

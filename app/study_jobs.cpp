@@ -13,7 +13,7 @@
 #include <cstring>
 #include <thread>
 
-#include "io/io.hpp"
+#include "io/errors.hpp"
 
 extern char** environ;
 

@@ -9,7 +9,7 @@
 #include <system_error>
 
 #include "io/detail/atomic.hpp"
-#include "io/io.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 namespace detail {

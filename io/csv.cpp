@@ -9,7 +9,8 @@
 #include <system_error>
 
 #include "io/detail/curve_columns.hpp"
-#include "io/io.hpp"
+#include "io/run_state.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 namespace {

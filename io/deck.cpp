@@ -7,13 +7,13 @@
 
 #include <toml++/toml.h>
 
+#include "io/deck.hpp"
 #include "io/detail/deck_overrides.hpp"
 #include "io/detail/deck_parameters.hpp"
 #include "io/detail/deck_plausibility.hpp"
 #include "io/detail/deck_problems.hpp"
 #include "io/detail/deck_sections.hpp"
 #include "io/detail/deck_study.hpp"
-#include "io/io.hpp"
 
 namespace tessera {
 

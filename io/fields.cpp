@@ -9,7 +9,8 @@
 #include <string>
 #include <utility>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 

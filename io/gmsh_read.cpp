@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "io/detail/gmsh.hpp"
-#include "io/io.hpp"
+#include "io/mesh_files.hpp"
 
 namespace tessera {
 

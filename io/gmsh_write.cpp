@@ -8,7 +8,8 @@
 
 #include "io/detail/mesh_import.hpp"
 #include "io/detail/mesh_text.hpp"
-#include "io/io.hpp"
+#include "io/mesh_files.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 

@@ -27,7 +27,7 @@
 #include "io/detail/atomic.hpp"
 #include "io/detail/curve_columns.hpp"
 #include "io/detail/hdf5_file.hpp"
-#include "io/io.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 namespace {

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <system_error>
 
-#include "io/io.hpp"
+#include "io/run_state.hpp"
 
 namespace tessera {
 

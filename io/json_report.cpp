@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "io/detail/json_report.hpp"
-#include "io/io.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 namespace detail {

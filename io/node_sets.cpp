@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <iterator>
 
-#include "io/io.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 

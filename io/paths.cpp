@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "io/io.hpp"
+#include "io/paths.hpp"
 
 namespace tessera {
 

@@ -9,7 +9,8 @@
 
 #include "io/detail/mesh_text.hpp"
 #include "io/detail/plc_interior.hpp"
-#include "io/io.hpp"
+#include "io/mesh_files.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 

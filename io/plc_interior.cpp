@@ -11,7 +11,7 @@
 #include <numeric>
 
 #include "io/detail/plc_interior.hpp"
-#include "io/io.hpp"
+#include "io/mesh_files.hpp"
 
 namespace tessera {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "io/detail/curve_columns.hpp"
-#include "io/io.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 namespace {

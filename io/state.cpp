@@ -9,7 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/io.hpp"
+#include "io/run_state.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 

@@ -7,9 +7,10 @@
 #include <cmath>
 #include <map>
 
+#include "io/deck.hpp"
 #include "io/detail/curve_columns.hpp"
 #include "io/detail/study_csv.hpp"
-#include "io/io.hpp"
+#include "io/study_results.hpp"
 
 namespace tessera {
 

@@ -10,7 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "io/detail/split.hpp"
-#include "io/io.hpp"
+#include "io/paths.hpp"
+#include "io/run_state.hpp"
+#include "io/study_results.hpp"
 
 namespace tessera {
 

@@ -11,7 +11,7 @@
 
 #include "io/detail/mesh_import.hpp"
 #include "io/detail/mesh_text.hpp"
-#include "io/io.hpp"
+#include "io/mesh_files.hpp"
 
 namespace tessera {
 

@@ -20,7 +20,7 @@
 #include <string>
 
 #include "io/detail/atomic.hpp"
-#include "io/io.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 namespace {

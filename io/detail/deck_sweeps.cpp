@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "io/detail/deck_suggest.hpp"
-#include "io/io.hpp"
+#include "io/paths.hpp"
 
 namespace tessera::io_detail {
 

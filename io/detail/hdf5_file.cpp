@@ -3,7 +3,7 @@
 
 #include <utility>
 
-#include "io/io.hpp"
+#include "io/errors.hpp"
 
 namespace tessera::detail {
 namespace {

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <numeric>
 
-#include "io/io.hpp"
+#include "io/errors.hpp"
 
 namespace tessera::io_detail {
 

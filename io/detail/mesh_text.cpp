@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/io.hpp"
+#include "io/errors.hpp"
 
 namespace tessera::io_detail {
 

@@ -4,8 +4,9 @@
 #include <string>
 
 #include "device/build_info.hpp"
+#include "io/deck.hpp"
 #include "io/detail/json_report.hpp"
-#include "io/io.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 namespace {

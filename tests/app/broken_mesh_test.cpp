@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "io/io.hpp"
+#include "io/run_state.hpp"
 #include "tests/common/inspect_output.hpp"
 #include "tests/common/run_tessera.hpp"
 

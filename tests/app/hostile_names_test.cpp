@@ -8,7 +8,7 @@
 #include <fstream>
 #include <set>
 
-#include "io/io.hpp"
+#include "io/paths.hpp"
 #include "tests/common/run_tessera.hpp"
 
 namespace tessera {

@@ -17,7 +17,8 @@
 #include <random>
 #include <thread>
 
-#include "io/io.hpp"
+#include "io/run_state.hpp"
+#include "io/writers.hpp"
 #include "tests/common/run_tessera.hpp"
 
 namespace tessera {

@@ -13,7 +13,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "io/io.hpp"
+#include "io/run_state.hpp"
 #include "tests/common/run_tessera.hpp"
 
 namespace tessera {

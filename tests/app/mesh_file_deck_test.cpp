@@ -7,7 +7,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "io/io.hpp"
+#include "io/run_state.hpp"
 #include "tests/common/run_tessera.hpp"
 
 namespace tessera {

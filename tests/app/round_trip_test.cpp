@@ -12,7 +12,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "io/io.hpp"
+#include "io/mesh_files.hpp"
 #include "tests/common/inspect_output.hpp"
 #include "tests/common/run_tessera.hpp"
 #include "tests/common/tetgen_check.hpp"

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "io/io.hpp"
+#include "io/run_state.hpp"
 #include "tests/common/drain_currents.hpp"
 #include "tests/common/run_tessera.hpp"
 

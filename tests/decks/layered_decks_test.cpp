@@ -13,7 +13,8 @@
 #include <map>
 #include <set>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
+#include "io/run_state.hpp"
 #include "mesher/detail/topology.hpp"
 #include "mesher/detail/vec.hpp"
 #include "tests/common/drain_currents.hpp"

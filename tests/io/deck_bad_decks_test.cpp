@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
 #include "tests/common/bad_decks.hpp"
 
 namespace tessera {

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
 #include "tests/common/deck_testing.hpp"
 
 namespace tessera {

@@ -2,7 +2,7 @@
 // decks/pn_diode.toml loads and every value lands in its stage's options.
 #include <gtest/gtest.h>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
 
 namespace tessera {
 namespace {

@@ -5,7 +5,7 @@
 // mistake gives its message at its place.
 #include <gtest/gtest.h>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
 #include "tests/common/deck_testing.hpp"
 
 namespace tessera {

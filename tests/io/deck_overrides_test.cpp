@@ -2,7 +2,7 @@
 // --set KEY=VALUE overrides, applied to decks/pn_diode.toml.
 #include <gtest/gtest.h>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
 #include "tests/common/deck_testing.hpp"
 
 namespace tessera {

@@ -3,7 +3,7 @@
 // region's box set to the prism's bounding box; mistakes are located.
 #include <gtest/gtest.h>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
 #include "tests/common/deck_testing.hpp"
 
 namespace tessera {

@@ -5,7 +5,7 @@
 // make a folder name leading out of the study's folder.
 #include <gtest/gtest.h>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
 #include "tests/common/deck_testing.hpp"
 
 namespace tessera {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "fuzz/deck_mesh.hpp"
-#include "io/io.hpp"
+#include "io/deck.hpp"
 
 namespace tessera {
 namespace {

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/io.hpp"
+#include "io/mesh_files.hpp"
 #include "tests/common/bad_meshes.hpp"
 #include "tests/common/devices.hpp"
 

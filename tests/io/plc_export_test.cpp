@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/io.hpp"
+#include "io/mesh_files.hpp"
 #include "tests/common/devices.hpp"
 #include "tests/common/prisms.hpp"
 #include "tests/common/tetgen_check.hpp"

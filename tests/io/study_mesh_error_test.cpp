@@ -4,7 +4,8 @@
 // beside the quantity in figures.csv, and the trends smaller than it.
 #include <gtest/gtest.h>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
+#include "io/study_results.hpp"
 
 namespace tessera {
 namespace {

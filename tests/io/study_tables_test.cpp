@@ -4,7 +4,8 @@
 // columns lined up by name and empty cells for what a variant lacks.
 #include <gtest/gtest.h>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
+#include "io/study_results.hpp"
 
 namespace tessera {
 namespace {

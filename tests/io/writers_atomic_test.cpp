@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/io.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/io.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 namespace {

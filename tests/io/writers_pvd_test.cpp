@@ -10,7 +10,7 @@
 #include <regex>
 #include <sstream>
 
-#include "io/io.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 namespace {

@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 namespace {

@@ -16,7 +16,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "io/io.hpp"
+#include "io/writers.hpp"
 
 namespace tessera {
 namespace {
