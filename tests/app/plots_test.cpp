@@ -42,8 +42,9 @@ bool have_matplotlib() {
   return shell(python() + " -c 'import matplotlib, h5py, numpy'").status == 0;
 }
 
-test::CommandResult plot_script(const std::string& mode, const fs::path& dir) {
-  return shell(python() + " " + kScript + " " + mode + " " + dir.string());
+test::CommandResult plot_script(const std::string& mode, const fs::path& dir,
+                                const std::string& options = "") {
+  return shell(python() + " " + kScript + " " + mode + " " + dir.string() + options);
 }
 
 void write(const fs::path& path, const std::string& text) {
@@ -264,9 +265,9 @@ TEST_F(Plots, StudyAgainstAReferenceTabulatesEachVariantsDifference) {
   const fs::path dir = fake_study("plots_study_ref", false);
   write(dir / "ref.csv", reference_curve(1.1));
   write(dir / "check.csv", reference_curve(1.1 * 1.01));
-  const auto r = shell(python() + " " + kScript + " study " + dir.string() + " --reference " +
-                       (dir / "ref.csv").string() + " --reference-check " +
-                       (dir / "check.csv").string() + " --reference-label fine");
+  const auto r = plot_script("study", dir,
+                             " --reference " + (dir / "ref.csv").string() + " --reference-check " +
+                                 (dir / "check.csv").string() + " --reference-label fine");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto pngs = check_images(dir);
   EXPECT_TRUE(pngs.count("plots/reference_iv_forward.png"));
@@ -279,8 +280,7 @@ TEST_F(Plots, StudyAgainstAReferenceTabulatesEachVariantsDifference) {
   EXPECT_NE(html.find("<td>1.00</td>"), std::string::npos);
   // A reference that is not a curve is refused.
   write(dir / "bad.csv", "a,b\n1,2\n");
-  const auto bad = shell(python() + " " + kScript + " study " + dir.string() + " --reference " +
-                         (dir / "bad.csv").string());
+  const auto bad = plot_script("study", dir, " --reference " + (dir / "bad.csv").string());
   EXPECT_EQ(bad.status, 2) << bad.output;
   EXPECT_NE(bad.output.find("not a tessera curve CSV"), std::string::npos) << bad.output;
   fs::remove_all(dir);

@@ -18,8 +18,8 @@ import json
 import math
 import os
 
-from plots_common import (PlotError, curve_columns, esc, image, iv_figure, main_current, number,
-                          read_csv, save_figure, table)
+from plots_common import (PlotError, curve_columns, esc, image, iv_figure, main_current,
+                          parse_rows, read_csv, save_figure, table)
 
 
 def read_curve(path):
@@ -27,7 +27,7 @@ def read_curve(path):
     header, body = read_csv(path)
     if not any(h.startswith("I(") for h in header):
         raise PlotError(f"{path}: no I(<contact>) column: not a tessera curve CSV")
-    return header, [{h: number(v) for h, v in zip(header, row)} for row in body]
+    return header, parse_rows(header, body)
 
 
 def bias_key(row, volts):
@@ -47,11 +47,10 @@ class Reference:
         self.header, self.rows = read_curve(args.reference)
         volts, amps = curve_columns(self.header)
         self.volts = volts
-        rows = [r for r in tables.curves if r["sweep"] == sweep]
+        rows = tables.parsed_rows(sweep)
         if not rows:
             raise PlotError(f"--reference-sweep {sweep}: no such sweep in study.csv")
-        self.swept = tables.swept_contact(sweep, [
-            {h: number(r[h]) for h in tables.curve_header if h.startswith("V(")} for r in rows])
+        self.swept = tables.swept_contact(sweep, rows)
         self.contact = main_current(self.rows, self.swept, amps, args.contact)
         self.ref = {bias_key(r, volts): r[f"I({self.contact})"] for r in self.rows}
         self.check = None
@@ -62,9 +61,8 @@ class Reference:
             self.richardson = richardson_factor(args.reference, args.reference_check)
         self.variants = {}
         for v in tables.variants:
-            mine = [{h: number(r[h]) for h in tables.curve_header if h.startswith(("V(", "I("))}
-                    for r in rows if r["variant"] == v]
-            self.variants[v] = {bias_key(r, volts): r[f"I({self.contact})"] for r in mine}
+            self.variants[v] = {bias_key(r, volts): r[f"I({self.contact})"]
+                                for r in rows if r["variant"] == v}
 
     def points(self):
         return sorted(self.ref, key=lambda k: k[self.volts.index(self.swept)])

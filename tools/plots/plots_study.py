@@ -76,6 +76,12 @@ class StudyTables:
         volts, _ = curve_columns(self.curve_header)
         return max(volts, key=lambda c: len({row[f"V({c})"] for row in rows}))
 
+    def parsed_rows(self, sweep):
+        """study.csv's rows of `sweep`: the V(...) and I(...) cells as
+        numbers, and `variant`."""
+        return [dict({h: number(r[h]) for h in self.curve_header if h.startswith(("V(", "I("))},
+                     variant=r["variant"]) for r in self.curves if r["sweep"] == sweep]
+
     def varying(self):
         return [p for p in self.params if len({f[p] for f in self.figures}) > 1]
 
@@ -93,12 +99,10 @@ LINESTYLES = ["-", "--", ":", "-."]
 
 
 def study_iv_plot(tables, sweep, plots_dir, chosen=None):
-    rows = [r for r in tables.curves if r["sweep"] == sweep]
-    if not rows:
+    parsed = tables.parsed_rows(sweep)
+    if not parsed:
         return None, f"{sweep}: no converged point in study.csv"
     volts, amps = curve_columns(tables.curve_header)
-    parsed = [dict({h: number(r[h]) for h in tables.curve_header if h.startswith(("V(", "I("))},
-                   variant=r["variant"]) for r in rows]
     swept = tables.swept_contact(sweep, parsed)
     contact = main_current(parsed, swept, amps, chosen)
     held = [c for c in volts if c != swept]
