@@ -128,22 +128,21 @@ void SweepRecorder::adopt_previous() {
 namespace {
 
 /// The contact whose current the figures describe: the outer contact of a
-/// nested gate sweep (the drain), else the held ohmic contact with the
-/// largest bias. -1 if the sweep is not a transfer curve.
-int output_contact(const DeviceModel& model, const SweepSpec& sweep) {
+/// nested gate sweep (the drain), else of the biased held ohmic contacts
+/// the one carrying the largest current (solver/extract.hpp). -1 if the
+/// sweep is not a transfer curve.
+int output_contact(const DeviceModel& model, const SweepSpec& sweep, const SweepResult& result) {
   const int swept = model.contact_index(sweep.contact);
   if (swept < 0 || model.contact_kind[swept] != ContactKind::gate) return -1;
   if (!sweep.outer_contact.empty()) return model.contact_index(sweep.outer_contact);
-  int best = -1;
-  double largest = 0;
+  std::vector<int> biased;
   for (const auto& [name, v] : sweep.hold) {
     const int c = model.contact_index(name);
-    if (c >= 0 && model.contact_kind[c] == ContactKind::ohmic && std::abs(v) > largest) {
-      largest = std::abs(v);
-      best = c;
-    }
+    if (c >= 0 && model.contact_kind[c] == ContactKind::ohmic && v != 0) biased.push_back(c);
   }
-  return best;
+  std::vector<std::vector<double>> currents;
+  for (const BiasPoint& p : result.points) currents.push_back(p.currents);
+  return transfer_output_contact(biased, currents);
 }
 
 void put(std::map<std::string, double>& out, const std::string& key, std::optional<double> v) {
@@ -154,7 +153,7 @@ void put(std::map<std::string, double>& out, const std::string& key, std::option
 
 std::map<std::string, double> SweepRecorder::figures(const SweepResult& result) const {
   std::map<std::string, double> out;
-  const int out_c = output_contact(model_, sweep_);
+  const int out_c = output_contact(model_, sweep_, result);
   if (out_c < 0) return out;
   const int gate = model_.contact_index(sweep_.contact);
   // One transfer curve per drain bias (per outer row).

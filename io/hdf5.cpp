@@ -93,7 +93,13 @@ void write_mesh(H5Writer& h5, const Mesh& mesh, const std::filesystem::path& pat
   H5Id group = h5.create_group(h5.root(), "mesh");
   h5.write_doubles(group.get(), "points", reinterpret_cast<const double*>(mesh.points.data()),
                    {mesh.points.size(), 3});
+  // docs/results.md puts the unit on the dataset, where a reader looks;
+  // the group keeps it too, as format 2 files had it only there.
   h5.attribute_string(group.get(), "units", "um");
+  {
+    H5Id points = h5.open_dataset(group.get(), "points");
+    h5.attribute_string(points.get(), "units", "um");
+  }
   h5.write_ints(group.get(), "tetrahedra", reinterpret_cast<const int*>(mesh.tets.data()),
                 {mesh.tets.size(), 4});
   h5.write_ints(group.get(), "tet_region", mesh.tet_region.data(), {mesh.tet_region.size()});

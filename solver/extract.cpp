@@ -201,4 +201,19 @@ std::optional<double> off_current(std::span<const double> vg, std::span<const do
   return std::nullopt;
 }
 
+int transfer_output_contact(std::span<const int> candidates,
+                            const std::vector<std::vector<double>>& currents) {
+  int best = -1;
+  double largest = -1;
+  for (const int c : candidates) {
+    double peak = 0;
+    for (const auto& point : currents) peak = std::max(peak, std::abs(point.at(c)));
+    if (!currents.empty() && peak > largest) {
+      largest = peak;
+      best = c;
+    }
+  }
+  return best;
+}
+
 }  // namespace tessera

@@ -18,6 +18,7 @@
 //    points, criterion never met, zero transconductance) is std::nullopt.
 #include <optional>
 #include <span>
+#include <vector>
 
 namespace tessera {
 
@@ -96,5 +97,14 @@ std::optional<double> on_current(std::span<const double> vg, std::span<const dou
 /// v_off lies outside the sampled range.
 std::optional<double> off_current(std::span<const double> vg, std::span<const double> id,
                                   double v_off);
+
+/// Which contact a transfer curve's figures describe, when no outer sweep
+/// names the drain: of the `candidates` (the biased ohmic contacts, by
+/// index), the one whose |current| is largest at any point. The drain, not
+/// a substrate held at a larger reverse bias, which carries only junction
+/// leakage. `currents[k][c]` is point k's current of contact c. -1 when
+/// there is no candidate or no point.
+int transfer_output_contact(std::span<const int> candidates,
+                            const std::vector<std::vector<double>>& currents);
 
 }  // namespace tessera

@@ -20,31 +20,15 @@ namespace fs = std::filesystem;
 
 const std::string kScript = std::string(TESSERA_SOURCE_DIR) + "/tools/plots/tessera_plots.py";
 
-/// The interpreter tessera's --plots uses (app/plots.hpp).
-std::string python() {
-  if (const char* p = std::getenv("TESSERA_PYTHON"); p && *p) return p;
-  return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-}
-
-test::CommandResult shell(const std::string& command) {
-  test::CommandResult r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+using test::python;
 
 bool have_matplotlib() {
-  return shell(python() + " -c 'import matplotlib, h5py, numpy'").status == 0;
+  return test::run_command(python() + " -c 'import matplotlib, h5py, numpy'").status == 0;
 }
 
 test::CommandResult plot_script(const std::string& mode, const fs::path& dir,
                                 const std::string& options = "") {
-  return shell(python() + " " + kScript + " " + mode + " " + dir.string() + options);
+  return test::run_command(python() + " " + kScript + " " + mode + " " + dir.string() + options);
 }
 
 void write(const fs::path& path, const std::string& text) {
@@ -128,7 +112,7 @@ TEST_F(Plots, AFailingPlotStepKeepsTheResultsAndTheExitStatus) {
   write(failing, "import sys\nprint('plot script broke', file=sys.stderr)\nsys.exit(5)\n");
   for (const std::string& script : {failing.string(), std::string("/nonexistent/plots.py")}) {
     // --resume of a finished run exits 0 at once; then the plots run.
-    const auto r = shell(
+    const auto r = test::run_command(
         "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
         "TESSERA_PLOTS_SCRIPT=" +
         script + " " + TESSERA_BINARY + " run " + TESSERA_SOURCE_DIR +
@@ -156,7 +140,7 @@ void write_tiny_mesh(const fs::path& path) {
       "f['mesh/region_materials'] = [b'Si', b'SiO2']\n";
   const fs::path py = path.parent_path() / "make_mesh.py";
   write(py, script);
-  ASSERT_EQ(shell(python() + " " + py.string() + " " + path.string()).status, 0);
+  ASSERT_EQ(test::run_command(python() + " " + py.string() + " " + path.string()).status, 0);
   fs::remove(py);
 }
 

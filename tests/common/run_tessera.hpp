@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,12 +19,10 @@ struct CommandResult {
   std::string output;  ///< stdout and stderr together
 };
 
-inline CommandResult run_tessera(const std::string& args) {
-  const std::string command =
-      std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + TESSERA_BINARY +
-      " " + args + " 2>&1";
+/// Runs `command` in a shell, stdout and stderr together.
+inline CommandResult run_command(const std::string& command) {
   CommandResult r;
-  FILE* pipe = popen(command.c_str(), "r");
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buffer;
   size_t n;
@@ -31,6 +30,18 @@ inline CommandResult run_tessera(const std::string& args) {
   const int raw = pclose(pipe);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+
+inline CommandResult run_tessera(const std::string& args) {
+  return run_command(std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
+                     TESSERA_BINARY + " " + args);
+}
+
+/// The interpreter tessera's --plots uses (app/plots.hpp): $TESSERA_PYTHON,
+/// else /usr/bin/python3 when it exists, else python3 on the PATH.
+inline std::string python() {
+  if (const char* p = std::getenv("TESSERA_PYTHON"); p && *p) return p;
+  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
 }
 
 /// Starts `tessera ARGS` in the background, waits until `csv` has `lines`

@@ -28,6 +28,8 @@ const std::map<std::string, std::string> kCiOverrides{
     {"nmos_long", "--set sweep.idvg.step=1.1 --set h_x=1.0 --set sweep.idvg.outer.values=[0,-1]"},
     {"nmos_layers", "--set sweep.idvg.step=0.75 --set mc=0.5"},
     {"nmos_oblique", "--set sweep.idvg.step=1.5 --set sweep.idvg.outer.values=[0.05]"},
+    {"nmos_locos", "--set sweep.idvg.step=1.5 --set mc=0.7"},
+    {"nmos_recessed_locos", "--set sweep.idvg.step=1.5 --set mc=0.7"},
 };
 
 std::vector<fs::path> decks_in_repository() {

@@ -221,5 +221,19 @@ TEST(ThresholdMaxGmSaturation, TooShortOrFlatCurvesGiveNothing) {
   EXPECT_FALSE(threshold_max_gm_for_bias(flat_vg, flat_id, 1.0));
 }
 
+// A transfer curve at Vd = 0.2 V with the substrate at -0.5 V: the figures
+// describe the drain (contact 1, up to 1e-5 A), not the body (contact 3,
+// the larger bias, 3e-15 A of junction leakage), whatever the order.
+TEST(TransferOutputContact, IsTheBiasedContactWithTheLargestCurrentNotTheLargestBias) {
+  const std::vector<std::vector<double>> currents{{-1e-13, 1e-13, 0, -3e-15},
+                                                  {-1e-5, 1e-5, 0, -3e-15}};
+  const std::vector<int> body_first{3, 1}, drain_first{1, 3};
+  EXPECT_EQ(transfer_output_contact(body_first, currents), 1);
+  EXPECT_EQ(transfer_output_contact(drain_first, currents), 1);
+  EXPECT_EQ(transfer_output_contact(std::vector<int>{3}, currents), 3);
+  EXPECT_EQ(transfer_output_contact(std::vector<int>{}, currents), -1);
+  EXPECT_EQ(transfer_output_contact(body_first, {}), -1);
+}
+
 }  // namespace
 }  // namespace tessera
