@@ -36,6 +36,12 @@ void Triangulator::add_layers() {
         if (!where) break;
         placed_.emplace(p, *where);
         placed_at_.insert(*where);
+        // A stacked film's end row, placed before the stacks that split
+        // its far face's edges there: kept though it encroaches them yet.
+        if (end_rows_.count(s.base)) {
+          end_rows_.insert(*where);
+          wedge_points_.insert(*where);
+        }
         added = true;
       }
     }

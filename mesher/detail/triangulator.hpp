@@ -90,7 +90,10 @@ class Triangulator {
     /// A sharp wedge's tip, whose rows follow from its spacing, angle and
     /// cell (wedge_rows); a thin film's sheared end, or a face across a
     /// layered wall, whose rows are given.
-    enum class Kind { tip, film_end, layered_wall };
+    /// A stacked film's overhanging end (add_overhang_rows): one row on
+    /// the strip and one on the far face of the film below, given as
+    /// offsets.
+    enum class Kind { tip, film_end, layered_wall, stacked_end };
     Kind kind = Kind::tip;
     int edge = -1;
     int region = -1;  ///< the wedge's; -1 for a film's end
@@ -169,6 +172,27 @@ class Triangulator {
   /// mitre of a bend) whose plane has the normal `n_strip`; `strip` is
   /// that polygon (the other leader at a bend).
   void add_film_end(const ThinFilm& film, int e, const Vec3& n_strip, int strip);
+
+  /// Where a strip overhangs the leader of stacked films, each upper
+  /// film's top corner lies beyond the edge by the overhang of the films
+  /// below (their tops times the tangent), and its leader's first point
+  /// inside is the lifted first row, farther still: that film's prisms
+  /// from its corner are sheared by its own thickness times the tangent
+  /// and wider than its thickness over the tangent, so their circumcentres
+  /// leave it, whatever the lowest leader's rows (t1 tan > t2 / tan: 24
+  /// tetrahedra up to 1.7 nm outside the cap on stacked_films seeds 2, 4,
+  /// 9). So the film below gets a row of its own under the corner: a point
+  /// on its far face (the upper film's leader, whose stacks lift it) within
+  /// that width of the corner, and its foot along the film's normal on the
+  /// strip, so that the film below keeps a right triangle there. `into`
+  /// points into the leader from `e`, `tops` are film_tops(film).
+  void add_overhang_rows(const ThinFilm& film, int e, int strip, const Vec3& into,
+                         const std::vector<double>& tops, const std::vector<double>& corners);
+
+  /// The heights over the leader, strictly inside the film, of the edges
+  /// parallel to `e` on the film's strips in the plane of `strip`: other
+  /// films' top corners on it (two films meeting on a face).
+  std::vector<double> strip_corners(const ThinFilm& film, int e, int strip) const;
 
   /// Where a film bends (film_bends), the stacks of the leaders' common
   /// edge run in the mitre, the plane half way between the two faces, not
@@ -503,6 +527,7 @@ class Triangulator {
   std::vector<SliverEnd> slivers_;
   std::set<std::pair<int, int>> banded_;   ///< (wedge, tip chain point) with rows
   std::set<Vec3> wedge_points_;            ///< the rows' points: never dropped
+  std::set<Vec3> end_rows_;  ///< stacked_end bands' points and their stacks' (add_overhang_rows)
   std::optional<WallLines> lines_;         ///< once the polygons' frames exist
   long repair_budget_ = kMinRepairBudget;  ///< repair points allowed in all
   PointRegistry registry_;

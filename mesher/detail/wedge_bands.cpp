@@ -194,9 +194,27 @@ void Triangulator::add_film_end(const ThinFilm& film, int e, const Vec3& n_strip
     const double room = (tops[k] - tops[k - 1]) / tangent - tops[k - 1] * overhang;
     if (room > 0) first = std::min(first, std::exp2(std::floor(std::log2(room))));
   }
+  const bool at_strip = std::count(film.strips.begin(), film.strips.end(), strip) > 0;
+  const std::vector<double> corners =
+      at_strip ? strip_corners(film, e, strip) : std::vector<double>{};
+  if (overhang > 0 && at_strip) add_overhang_rows(film, e, strip, into, tops, corners);
   std::vector<double> rows = lean_rows(film, e, n_strip);
   size_t kept = 1;
-  if (!rows.empty()) {
+  if (overhang < 0 && !corners.empty()) {
+    // Another film's corner on the strip (two films meeting on a face
+    // that leans over this thicker one): a row where the stacks meet the
+    // strip at that corner, so that the leader's triangle from the edge
+    // to the corner is right-angled, not obtuse with its circumcentre
+    // below the leader (films_side_by_side seed 11, 56 deg, 0.60 nm beside
+    // 2.46 nm: 5077 faces outside).
+    for (double h : corners) rows.push_back(-overhang * h);
+    std::sort(rows.begin(), rows.end());
+    kept = rows.size();
+    if (rows.back() < first)
+      for (double r = first; r < spacing; r *= 2) rows.push_back(r);
+    else
+      for (double r = 2 * rows.back(); r < spacing; r *= 2) rows.push_back(r);
+  } else if (!rows.empty()) {
     // The strip leans over the leader so far (above 35 degrees) that
     // the stacks of rows nearer the edge than `lean` would leave the
     // film. The first row goes where its stack meets the strip at the
@@ -228,6 +246,90 @@ void Triangulator::add_film_end(const ThinFilm& film, int e, const Vec3& n_strip
     band.depth[1] = depth(q, end, into_q);
   }
   wedges_.push_back(std::move(band));
+}
+
+std::vector<double> Triangulator::strip_corners(const ThinFilm& film, int e, int strip) const {
+  const Vec3 n_strip = work_[strip].frame.normal, n_film = into_film(film);
+  const Vec3 from = registry_.at(edges_[e].chain.front());
+  const Vec3 along = normalized(registry_.at(edges_[e].chain.back()) - from);
+  std::vector<double> out;
+  for (int q : film.strips) {
+    if (std::abs(dot(work_[q].frame.normal, n_strip)) < 1 - 1e-9 ||
+        std::abs(work_[strip].frame.height(plc_.polygons[q].vertices.front())) >
+            1e-9 * film.thickness)
+      continue;
+    for (const auto& loop : work_[q].loops)
+      for (const LoopEdge& le : loop) {
+        const std::vector<int>& chain = edges_[le.edge].chain;
+        const Vec3 a = registry_.at(chain.front()), b = registry_.at(chain.back());
+        if (norm(cross(normalized(b - a), along)) > 1e-9) continue;
+        const double h = dot(a - from, n_film);
+        if (h > 1e-6 * film.thickness && h < (1 - 1e-6) * film.thickness &&
+            std::none_of(out.begin(), out.end(),
+                         [&](double x) { return std::abs(x - h) <= 1e-6 * film.thickness; }))
+          out.push_back(h);
+      }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void Triangulator::add_overhang_rows(const ThinFilm& film, int e, int strip, const Vec3& into,
+                                     const std::vector<double>& tops,
+                                     const std::vector<double>& corners) {
+  const Vec3 n_strip = work_[strip].frame.normal;
+  const double tangent = end_tangent(film, n_strip);
+  const double overhang = -lean_over_leader(film, n_strip, into);
+  // Up the strip from the edge, rising by 1 along the film's normal: the
+  // way the edge's stacks run, through every film's top corner.
+  const Vec3 up = into_film(film) - overhang * into;
+  // Another film's corner on the strip (two films meeting on a face, the
+  // thinner one's top corner below this one's): a row on the far face
+  // over it along the normal, so that the triangle from that corner to
+  // the top corner is right-angled there; else it is obtuse, and its
+  // circumcentre lies above the film (films_side_by_side seeds 1, 5:
+  // 0.4-0.5 nm between the corners).
+  for (double h : corners) {
+    Wedge band;
+    band.kind = Wedge::Kind::stacked_end;
+    band.edge = e;
+    band.faces = {film.follower, -1};
+    const Vec3 over = h * up + (film.thickness - h) * into_film(film);
+    band.rows = {norm(over)};
+    band.offsets = {{quantized(over, cells_.quantum()), Vec3{0, 0, 0}}};
+    wedges_.push_back(std::move(band));
+  }
+  const ThinFilm* below = &film;
+  int below_strip = strip;
+  for (size_t k = 1; k < tops.size() && below; ++k) {
+    const double t = tops[k] - tops[k - 1], under = tops[k - 1] - (k > 1 ? tops[k - 2] : 0);
+    const ThinFilm* above = nullptr;
+    for (const ThinFilm& f : films_)
+      if (f.leader == below->follower && f.region != below->region) above = &f;
+    if (!above) break;
+    // Within the width the upper film's sheared prisms may have, and so
+    // that the row's foot lies on the strip of the film below.
+    const double w = std::exp2(std::floor(std::log2(t / tangent)));
+    const double room = t / tangent - tops[k - 1] * overhang;
+    if (room <= 0 && w / tangent < (1 - 1e-6) * under && below_strip >= 0) {
+      Wedge band;
+      band.kind = Wedge::Kind::stacked_end;
+      band.edge = e;
+      band.faces = {below_strip, below->follower};
+      const Vec3 on_top = tops[k - 1] * up + w * into;
+      const Vec3 foot = (tops[k - 1] - w / tangent) * up;
+      band.rows = {norm(on_top)};
+      band.offsets = {{quantized(foot, cells_.quantum()), quantized(on_top, cells_.quantum())}};
+      wedges_.push_back(std::move(band));
+    }
+    // The next film's strip in the same plane, for the film above it.
+    const Vec3 corner = registry_.at(edges_[e].chain.front()) + tops[k] * up;
+    below_strip = -1;
+    for (int q : above->strips)
+      if (std::abs(dot(work_[q].frame.normal, n_strip)) > 1 - 1e-9 && lies_on(q, corner))
+        below_strip = q;
+    below = above;
+  }
 }
 
 void Triangulator::add_layer_edges(const LayeredInterface& li) {
@@ -388,9 +490,13 @@ void Triangulator::fit_wedge_rows() {
   std::map<int, int> wedges_on;
   for (const Wedge& w : wedges_)
     for (int f : w.faces)
-      if (f >= 0) ++wedges_on[f];
+      if (f >= 0 && w.kind != Wedge::Kind::stacked_end) ++wedges_on[f];
   std::vector<Wedge> kept;
   for (Wedge& w : wedges_) {
+    if (w.kind == Wedge::Kind::stacked_end) {  // its offsets are given
+      kept.push_back(std::move(w));
+      continue;
+    }
     double reach = w.depth[0] + w.depth[1];
     for (int f = 0; f < 2; ++f)
       if (w.faces[f] >= 0)
@@ -509,8 +615,15 @@ bool Triangulator::add_wedge_bands() {
         for (size_t i = 0; i < row.size(); ++i) {
           std::vector<int> targets{row[i].second};
           if (beyond[i] >= 0) targets.push_back(beyond[i]);
-          if (const auto where = place_on_boundary(row[i].first, targets, walls))
+          if (const auto where = place_on_boundary(row[i].first, targets, walls)) {
             wedge_points_.insert(*where);
+            // On a strip and a film's far face, among the stacks' points:
+            // kept when the stacks' bands are cleared.
+            if (w.kind == Wedge::Kind::stacked_end) {
+              placed_at_.insert(*where);
+              end_rows_.insert(*where);
+            }
+          }
         }
         added = true;
       }
