@@ -270,7 +270,8 @@ long Triangulator::refine_triangles(const Snapshot& snap, const std::set<int>& t
 void Triangulator::add_requested() {
   std::vector<PolygonPoint> pending;
   for (const PolygonPoint& r : requested_)
-    if (!follower_[r.polygon]) pending.push_back({r.polygon, quantized(r.point, cells_.quantum())});
+    if (const auto on = onto_leader(r))
+      pending.push_back({on->polygon, quantized(on->point, cells_.quantum())});
   for (int cascade = 0; cascade < kMaxRequestCascade && !pending.empty(); ++cascade) {
     std::map<int, std::set<int>> splits;
     std::vector<PolygonPoint> split_for;
@@ -279,6 +280,18 @@ void Triangulator::add_requested() {
     apply_splits(splits, result_.repair_points);
     pending = std::move(split_for);
   }
+}
+
+std::optional<PolygonPoint> Triangulator::onto_leader(PolygonPoint r) const {
+  for (size_t n = 0; n <= films_.size() && follower_[r.polygon]; ++n) {
+    const auto film = std::find_if(films_.begin(), films_.end(),
+                                   [&](const ThinFilm& f) { return f.follower == r.polygon; });
+    if (film == films_.end()) return std::nullopt;  // a strip: its points are the stacks'
+    const PlaneFrame& leader = work_[film->leader].frame;
+    r = {film->leader, r.point - leader.height(r.point) * leader.normal};
+  }
+  if (follower_[r.polygon] || !lies_on(r.polygon, r.point)) return std::nullopt;
+  return r;
 }
 
 bool Triangulator::place_repair_point(PolygonWork& w, const Vec3& p,

@@ -194,6 +194,15 @@ class Triangulator {
   /// films' top corners on it (two films meeting on a face).
   std::vector<double> strip_corners(const ThinFilm& film, int e, int strip) const;
 
+  /// The rows of add_overhang_rows and of a corner on the strip make right
+  /// triangles with a strip's subsegment as the hypotenuse, whose third
+  /// vertex then lies on that subsegment's diametral sphere: a tie that
+  /// the Delaunay step may break against the strip (films_side_by_side
+  /// seed 37: 6 strip faces missing). They go 2% farther from the
+  /// corner, outside the sphere; measured on the films' cross-sections,
+  /// as good as the right angle (tilts 3-60 degrees, films 0.5-5 nm).
+  static constexpr double kPastRightAngle = 1.02;
+
   /// Where a film bends (film_bends), the stacks of the leaders' common
   /// edge run in the mitre, the plane half way between the two faces, not
   /// along either face's normal: the prisms of the triangles at that edge
@@ -459,6 +468,17 @@ class Triangulator {
   /// all split it once, so without this they add nothing and the repair
   /// stalls (the beak's 64-degree base corners of stress seed 29).
   void add_requested();
+
+  /// A point asked for on a thin film's far face, dropped along the film's
+  /// normal onto its leader (through the films under a stacked one), whose
+  /// stacks lift it back: the far face follows its leader, and a
+  /// triangle's circumcentre there is its leader triangle's lifted. A face
+  /// over an obtuse leader triangle at a film's cap edge (a cell plane
+  /// crossing that edge with no point beside it inside) has its
+  /// circumcentre above the film, and the path to it crosses the far face
+  /// first (tilted_film seed 32, 70 deg: 4 faces 0.29 nm outside). Nothing
+  /// for a strip, or a point not over the leader.
+  std::optional<PolygonPoint> onto_leader(PolygonPoint r) const;
 
   /// A repair point joins its polygon, or, where it lies in a subsegment's
   /// diametral circle, that subsegment is marked for splitting instead

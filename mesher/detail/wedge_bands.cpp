@@ -207,7 +207,7 @@ void Triangulator::add_film_end(const ThinFilm& film, int e, const Vec3& n_strip
     // to the corner is right-angled, not obtuse with its circumcentre
     // below the leader (films_side_by_side seed 11, 56 deg, 0.60 nm beside
     // 2.46 nm: 5077 faces outside).
-    for (double h : corners) rows.push_back(-overhang * h);
+    for (double h : corners) rows.push_back(kPastRightAngle * -overhang * h);
     std::sort(rows.begin(), rows.end());
     kept = rows.size();
     if (rows.back() < first)
@@ -294,7 +294,8 @@ void Triangulator::add_overhang_rows(const ThinFilm& film, int e, int strip, con
     band.kind = Wedge::Kind::stacked_end;
     band.edge = e;
     band.faces = {film.follower, -1};
-    const Vec3 over = h * up + (film.thickness - h) * into_film(film);
+    const Vec3 over = h * up + (film.thickness - h) * into_film(film) +
+                      (kPastRightAngle - 1) * (film.thickness - h) * tangent * into;
     band.rows = {norm(over)};
     band.offsets = {{quantized(over, cells_.quantum()), Vec3{0, 0, 0}}};
     wedges_.push_back(std::move(band));
@@ -317,7 +318,7 @@ void Triangulator::add_overhang_rows(const ThinFilm& film, int e, int strip, con
       band.edge = e;
       band.faces = {below_strip, below->follower};
       const Vec3 on_top = tops[k - 1] * up + w * into;
-      const Vec3 foot = (tops[k - 1] - w / tangent) * up;
+      const Vec3 foot = (tops[k - 1] - w / tangent / kPastRightAngle) * up;
       band.rows = {norm(on_top)};
       band.offsets = {{quantized(foot, cells_.quantum()), quantized(on_top, cells_.quantum())}};
       wedges_.push_back(std::move(band));
