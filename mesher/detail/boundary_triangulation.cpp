@@ -112,9 +112,18 @@ void Triangulator::split_edges() {
         if (std::count(on.begin(), on.end(), film.leader) == 0 ||
             std::count(on.begin(), on.end(), strip) == 0)
           continue;
-        const std::vector<double> rows =
-            lean_rows(film, static_cast<int>(e), work_[strip].frame.normal);
+        std::vector<double> rows = lean_rows(film, static_cast<int>(e), work_[strip].frame.normal);
+        // And its rows under other films' corners in the strip's plane
+        // (add_film_end): a split nearer than them would lie in the
+        // spheres of the face between the corners (films_side_by_side seed
+        // 23: the face missing).
+        const double lean =
+            lean_over_leader(film, work_[strip].frame.normal, into_polygon(film.leader, e));
+        if (lean > 0 && !follower_[film.leader])
+          for (double h : strip_corners(film, static_cast<int>(e), strip))
+            rows.push_back(kPastRightAngle * lean * h);
         if (rows.empty()) continue;
+        const double last = *std::max_element(rows.begin(), rows.end());
         const std::vector<int>& from = edges_[e].chain;
         for (const auto& loop : work_[film.leader].loops)
           for (const LoopEdge& le : loop) {
@@ -123,7 +132,7 @@ void Triangulator::split_edges() {
             for (int end : {from.front(), from.back()})
               if (c.front() == end || c.back() == end) {
                 double& d = lean_out[{le.edge, end}];
-                d = std::max(d, rows.back());
+                d = std::max(d, last);
               }
           }
       }

@@ -189,9 +189,11 @@ class Triangulator {
   void add_overhang_rows(const ThinFilm& film, int e, int strip, const Vec3& into,
                          const std::vector<double>& tops, const std::vector<double>& corners);
 
-  /// The heights over the leader, strictly inside the film, of the edges
-  /// parallel to `e` on the film's strips in the plane of `strip`: other
-  /// films' top corners on it (two films meeting on a face).
+  /// The heights over the leader of the edges parallel to `e` on the
+  /// film's strips in the plane of `strip`, and on the polygons in that
+  /// plane beside them: other films' top corners (two films meeting on a
+  /// face), below or above this film's top (itself and the tops of films
+  /// stacked on it left out).
   std::vector<double> strip_corners(const ThinFilm& film, int e, int strip) const;
 
   /// The rows of add_overhang_rows and of a corner on the strip make right

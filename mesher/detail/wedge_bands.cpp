@@ -201,16 +201,30 @@ void Triangulator::add_film_end(const ThinFilm& film, int e, const Vec3& n_strip
   std::vector<double> rows = lean_rows(film, e, n_strip);
   size_t kept = 1;
   if (overhang < 0 && !corners.empty()) {
-    // Another film's corner on the strip (two films meeting on a face
-    // that leans over this thicker one): a row where the stacks meet the
-    // strip at that corner, so that the leader's triangle from the edge
-    // to the corner is right-angled, not obtuse with its circumcentre
-    // below the leader (films_side_by_side seed 11, 56 deg, 0.60 nm beside
-    // 2.46 nm: 5077 faces outside).
-    for (double h : corners) rows.push_back(kPastRightAngle * -overhang * h);
+    // Another film's corner in the plane of the strip (two films meeting
+    // on a face that leans over this one): a row where the stacks meet
+    // that plane at the corner. Below this film's top corner (the film
+    // beside is thinner), the leader's triangle from the edge to that
+    // corner is then right-angled, not obtuse with its circumcentre below
+    // the leader (films_side_by_side seed 11, 56 deg, 0.60 nm beside
+    // 2.46 nm: 5077 faces outside). Above it (the film beside is
+    // thicker), this film's top points nearer its corner than the row
+    // lie in the spheres of the face between the two corners, which then
+    // goes missing (seed 37, 33 deg, 3.63 nm beside 1.66 nm): no row
+    // between this film's own corner row and that one.
+    const double lean = -overhang;
+    bool above = false;
+    for (double h : corners) {
+      rows.push_back(kPastRightAngle * lean * h);
+      above = above || h > film.thickness;
+    }
+    if (above) rows.push_back(lean * film.thickness);
     std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end(),
+                           [](double a, double b) { return b <= a * (1 + 1e-9); }),
+               rows.end());
     kept = rows.size();
-    if (rows.back() < first)
+    if (!above && rows.back() < first)
       for (double r = first; r < spacing; r *= 2) rows.push_back(r);
     else
       for (double r = 2 * rows.back(); r < spacing; r *= 2) rows.push_back(r);
@@ -252,21 +266,35 @@ std::vector<double> Triangulator::strip_corners(const ThinFilm& film, int e, int
   const Vec3 n_strip = work_[strip].frame.normal, n_film = into_film(film);
   const Vec3 from = registry_.at(edges_[e].chain.front());
   const Vec3 along = normalized(registry_.at(edges_[e].chain.back()) - from);
+  const auto coplanar = [&](int q) {
+    return std::abs(dot(work_[q].frame.normal, n_strip)) > 1 - 1e-9 &&
+           std::abs(work_[strip].frame.height(plc_.polygons[q].vertices.front())) <=
+               1e-9 * film.thickness;
+  };
+  // The film's strips in the plane, and the polygons in it that share an
+  // edge with them (the face from the film's corner to a thicker film's).
+  std::set<int> in_plane;
+  for (int q : film.strips)
+    if (coplanar(q)) in_plane.insert(q);
+  for (int q : std::set<int>(in_plane))
+    for (const auto& loop : work_[q].loops)
+      for (const LoopEdge& le : loop)
+        for (int r : edges_[le.edge].polygons)
+          if (coplanar(r)) in_plane.insert(r);
+  // The films' own top corners (stacked films') have rows of their own
+  // (lean_rows).
+  const std::vector<double> tops = film_tops(film);
   std::vector<double> out;
-  for (int q : film.strips) {
-    if (std::abs(dot(work_[q].frame.normal, n_strip)) < 1 - 1e-9 ||
-        std::abs(work_[strip].frame.height(plc_.polygons[q].vertices.front())) >
-            1e-9 * film.thickness)
-      continue;
+  for (int q : in_plane) {
     for (const auto& loop : work_[q].loops)
       for (const LoopEdge& le : loop) {
         const std::vector<int>& chain = edges_[le.edge].chain;
         const Vec3 a = registry_.at(chain.front()), b = registry_.at(chain.back());
         if (norm(cross(normalized(b - a), along)) > 1e-9) continue;
         const double h = dot(a - from, n_film);
-        if (h > 1e-6 * film.thickness && h < (1 - 1e-6) * film.thickness &&
-            std::none_of(out.begin(), out.end(),
-                         [&](double x) { return std::abs(x - h) <= 1e-6 * film.thickness; }))
+        const auto near = [&](double x) { return std::abs(x - h) <= 1e-6 * film.thickness; };
+        if (h > 1e-6 * film.thickness && std::none_of(tops.begin(), tops.end(), near) &&
+            std::none_of(out.begin(), out.end(), near))
           out.push_back(h);
       }
   }
@@ -290,6 +318,7 @@ void Triangulator::add_overhang_rows(const ThinFilm& film, int e, int strip, con
   // circumcentre lies above the film (films_side_by_side seeds 1, 5:
   // 0.4-0.5 nm between the corners).
   for (double h : corners) {
+    if (h > film.thickness) continue;  // nothing over the top corner
     Wedge band;
     band.kind = Wedge::Kind::stacked_end;
     band.edge = e;

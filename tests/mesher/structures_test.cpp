@@ -131,5 +131,33 @@ TEST(Structures, StackedFilmsAreWellFitted) {
   expect_well_fitted("stacked_films", {5u, 1u, 3u, 8u});
 }
 
+// Stacked films whose end face overhangs the lowest leader so far that the
+// upper film's sheared prisms from its top corner could not be narrow
+// enough (t1 tan > t2 / tan: seeds 9, 2 and 23 at 40.0, 57.4 and 55.9
+// degrees, 2 with layers): the film below takes a row on its far face
+// within that width of the corner, and its foot on the end face
+// (add_overhang_rows). Before, 24 tetrahedra up to 1.7 nm outside the cap.
+TEST(Structures, StackedFilmsOverhangingTheirEndAreWellFitted) {
+  expect_well_fitted("stacked_films", {9u, 2u, 23u});
+}
+
+// Two films meeting on a vertical face, the thinner one's top corner on
+// it: the thicker film's far face takes a row over that corner (seeds 1
+// and 17: 3.65 beside 3.23 nm at 33.6 degrees, 3.92 beside 2.88 at 2.7),
+// or the thicker one's leader a row under the thinner one's corner (seed
+// 11: 0.60 beside 2.46 nm at 56.1 degrees; 19,567 nodes, 5,077 faces
+// outside and 13.8 s before, now 3,655 nodes in 0.4 s).
+TEST(Structures, FilmsMeetingOnAVerticalFaceAreWellFitted) {
+  expect_well_fitted("films_side_by_side", {1u, 17u, 11u});
+}
+
+// A point centre repair asks for on a thin film's far face goes to its
+// leader (the far face follows it): a face over an obtuse leader triangle
+// at the film's cap edge had its circumcentre 0.29 nm above the film
+// (tilted_film seed 32, 70.3 degrees, 0.57 nm).
+TEST(Structures, RepairOnAFilmsFarFaceRefinesItsLeader) {
+  expect_well_fitted("tilted_film", {32u});
+}
+
 }  // namespace
 }  // namespace tessera
