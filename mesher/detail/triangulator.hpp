@@ -187,7 +187,18 @@ class Triangulator {
   /// strip, so that the film below keeps a right triangle there. `into`
   /// points into the leader from `e`, `tops` are film_tops(film).
   void add_overhang_rows(const ThinFilm& film, int e, int strip, const Vec3& into,
-                         const std::vector<double>& tops, const std::vector<double>& corners);
+                         const std::vector<double>& tops, const std::vector<double>& corners,
+                         double first);
+
+  /// At a film's end whose strip leans over its leader by `lean` per unit
+  /// thickness, rows where the stacks meet the strip's plane at other
+  /// films' corners there (heights `corners`), where the film's own rows
+  /// would leave an obtuse triangle or a point in a strip's sphere (two
+  /// films meeting on a face; the comments inside say which). `rows` are
+  /// sorted; returns how many of the first rows now never give way to a
+  /// cap split (Wedge::kept_rows).
+  static size_t add_corner_rows(std::vector<double>& rows, size_t kept,
+                                const std::vector<double>& corners, double lean, double thickness);
 
   /// The heights over the leader of the edges parallel to `e` on the
   /// film's strips in the plane of `strip`, and on the polygons in that
@@ -547,8 +558,8 @@ class Triangulator {
   std::vector<ThinFilm> films_;
   std::vector<Wedge> wedges_;
   std::vector<SliverEnd> slivers_;
-  std::set<std::pair<int, int>> banded_;   ///< (wedge, tip chain point) with rows
-  std::set<Vec3> wedge_points_;            ///< the rows' points: never dropped
+  std::set<std::pair<int, int>> banded_;  ///< (wedge, tip chain point) with rows
+  std::set<Vec3> wedge_points_;           ///< the rows' points: never dropped
   std::set<Vec3> end_rows_;  ///< stacked_end bands' points and their stacks' (add_overhang_rows)
   std::optional<WallLines> lines_;         ///< once the polygons' frames exist
   long repair_budget_ = kMinRepairBudget;  ///< repair points allowed in all

@@ -197,38 +197,10 @@ void Triangulator::add_film_end(const ThinFilm& film, int e, const Vec3& n_strip
   const bool at_strip = std::count(film.strips.begin(), film.strips.end(), strip) > 0;
   const std::vector<double> corners =
       at_strip ? strip_corners(film, e, strip) : std::vector<double>{};
-  if (overhang > 0 && at_strip) add_overhang_rows(film, e, strip, into, tops, corners);
+  if (overhang > 0 && at_strip) add_overhang_rows(film, e, strip, into, tops, corners, first);
   std::vector<double> rows = lean_rows(film, e, n_strip);
   size_t kept = 1;
-  if (overhang < 0 && !corners.empty()) {
-    // Another film's corner in the plane of the strip (two films meeting
-    // on a face that leans over this one): a row where the stacks meet
-    // that plane at the corner. Below this film's top corner (the film
-    // beside is thinner), the leader's triangle from the edge to that
-    // corner is then right-angled, not obtuse with its circumcentre below
-    // the leader (films_side_by_side seed 11, 56 deg, 0.60 nm beside
-    // 2.46 nm: 5077 faces outside). Above it (the film beside is
-    // thicker), this film's top points nearer its corner than the row
-    // lie in the spheres of the face between the two corners, which then
-    // goes missing (seed 37, 33 deg, 3.63 nm beside 1.66 nm): no row
-    // between this film's own corner row and that one.
-    const double lean = -overhang;
-    bool above = false;
-    for (double h : corners) {
-      rows.push_back(kPastRightAngle * lean * h);
-      above = above || h > film.thickness;
-    }
-    if (above) rows.push_back(lean * film.thickness);
-    std::sort(rows.begin(), rows.end());
-    rows.erase(std::unique(rows.begin(), rows.end(),
-                           [](double a, double b) { return b <= a * (1 + 1e-9); }),
-               rows.end());
-    kept = rows.size();
-    if (!above && rows.back() < first)
-      for (double r = first; r < spacing; r *= 2) rows.push_back(r);
-    else
-      for (double r = 2 * rows.back(); r < spacing; r *= 2) rows.push_back(r);
-  } else if (!rows.empty()) {
+  if (!rows.empty()) {
     // The strip leans over the leader so far (above 35 degrees) that
     // the stacks of rows nearer the edge than `lean` would leave the
     // film. The first row goes where its stack meets the strip at the
@@ -242,6 +214,7 @@ void Triangulator::add_film_end(const ThinFilm& film, int e, const Vec3& n_strip
   } else {
     for (double r = first; r < spacing; r *= 2) rows.push_back(r);
   }
+  if (overhang < 0) kept = add_corner_rows(rows, kept, corners, -overhang, film.thickness);
   if (rows.empty()) return;
   // A face meeting the leader at an acute angle across it (the
   // silicon's end face under a film that rises towards it) takes the
@@ -304,7 +277,7 @@ std::vector<double> Triangulator::strip_corners(const ThinFilm& film, int e, int
 
 void Triangulator::add_overhang_rows(const ThinFilm& film, int e, int strip, const Vec3& into,
                                      const std::vector<double>& tops,
-                                     const std::vector<double>& corners) {
+                                     const std::vector<double>& corners, double first) {
   const Vec3 n_strip = work_[strip].frame.normal;
   const double tangent = end_tangent(film, n_strip);
   const double overhang = -lean_over_leader(film, n_strip, into);
@@ -318,7 +291,10 @@ void Triangulator::add_overhang_rows(const ThinFilm& film, int e, int strip, con
   // circumcentre lies above the film (films_side_by_side seeds 1, 5:
   // 0.4-0.5 nm between the corners).
   for (double h : corners) {
-    if (h > film.thickness) continue;  // nothing over the top corner
+    // Nothing over the top corner, nor where the first row's lifted point
+    // makes a triangle with the two corners that is not obtuse.
+    const double t = film.thickness;
+    if (h > t || t - h >= (first + h * overhang) * overhang) continue;
     Wedge band;
     band.kind = Wedge::Kind::stacked_end;
     band.edge = e;
@@ -360,6 +336,44 @@ void Triangulator::add_overhang_rows(const ThinFilm& film, int e, int strip, con
         below_strip = q;
     below = above;
   }
+}
+
+size_t Triangulator::add_corner_rows(std::vector<double>& rows, size_t kept,
+                                     const std::vector<double>& corners, double lean,
+                                     double thickness) {
+  const auto first_beyond = [&](double d) {
+    return std::upper_bound(rows.begin(), rows.end(), d * (1 + 1e-9));
+  };
+  const double kept_to = kept > 0 && kept <= rows.size() ? rows[kept - 1] : 0.0;
+  std::vector<double> forced;
+  for (double h : corners) {
+    const double foot = lean * h;
+    if (h < thickness) {
+      // Below this film's top corner: a row under the corner where the
+      // row beyond the corner's foot makes an obtuse triangle with it and
+      // the edge (its circumcentre below the leader).
+      const auto next = first_beyond(foot);
+      if (next != rows.end() && *next > h * (lean + 1 / lean))
+        forced.push_back(kPastRightAngle * foot);
+    } else if (first_beyond(lean * thickness) != rows.end() &&
+               *first_beyond(lean * thickness) < kPastRightAngle * foot) {
+      // Above it: the rows between this film's corner and the corner's
+      // foot lie in the spheres of the face between the corners; they
+      // give way to a row at each corner.
+      rows.erase(first_beyond(lean * thickness),
+                 std::lower_bound(rows.begin(), rows.end(), kPastRightAngle * foot));
+      forced.push_back(lean * thickness);
+      forced.push_back(kPastRightAngle * foot);
+    }
+  }
+  if (forced.empty()) return kept;
+  const double last_kept = std::max(kept_to, *std::max_element(forced.begin(), forced.end()));
+  rows.insert(rows.end(), forced.begin(), forced.end());
+  std::sort(rows.begin(), rows.end());
+  rows.erase(
+      std::unique(rows.begin(), rows.end(), [](double a, double b) { return b <= a * (1 + 1e-9); }),
+      rows.end());
+  return static_cast<size_t>(first_beyond(last_kept) - rows.begin());
 }
 
 void Triangulator::add_layer_edges(const LayeredInterface& li) {
