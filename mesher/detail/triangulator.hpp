@@ -89,10 +89,9 @@ class Triangulator {
   struct Wedge {
     /// A sharp wedge's tip, whose rows follow from its spacing, angle and
     /// cell (wedge_rows); a thin film's sheared end, or a face across a
-    /// layered wall, whose rows are given.
-    /// A stacked film's overhanging end (add_overhang_rows): one row on
-    /// the strip and one on the far face of the film below, given as
-    /// offsets.
+    /// layered wall, whose rows are given; a film's end overhanging its
+    /// leader (add_overhang_rows), whose points on a strip and on a far
+    /// face are given as offsets from the edge's chain.
     enum class Kind { tip, film_end, layered_wall, stacked_end };
     Kind kind = Kind::tip;
     int edge = -1;
@@ -184,8 +183,11 @@ class Triangulator {
   /// 9). So the film below gets a row of its own under the corner: a point
   /// on its far face (the upper film's leader, whose stacks lift it) within
   /// that width of the corner, and its foot along the film's normal on the
-  /// strip, so that the film below keeps a right triangle there. `into`
-  /// points into the leader from `e`, `tops` are film_tops(film).
+  /// strip, so that the film below keeps a right triangle there. And
+  /// where another film's corner lies on the strip below this film's top
+  /// corner, a row on the far face over it (the comments inside say why).
+  /// `into` points into the leader from `e`, `tops` are film_tops(film),
+  /// `first` the leader's first row there.
   void add_overhang_rows(const ThinFilm& film, int e, int strip, const Vec3& into,
                          const std::vector<double>& tops, const std::vector<double>& corners,
                          double first);

@@ -286,8 +286,8 @@ void Triangulator::add_overhang_rows(const ThinFilm& film, int e, int strip, con
   const Vec3 up = into_film(film) - overhang * into;
   // Another film's corner on the strip (two films meeting on a face, the
   // thinner one's top corner below this one's): a row on the far face
-  // over it along the normal, so that the triangle from that corner to
-  // the top corner is right-angled there; else it is obtuse, and its
+  // over it along the normal (kPastRightAngle beyond), so that the
+  // triangle from that corner to the top corner is not obtuse; else its
   // circumcentre lies above the film (films_side_by_side seeds 1, 5:
   // 0.4-0.5 nm between the corners).
   for (double h : corners) {
