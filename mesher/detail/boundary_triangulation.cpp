@@ -112,9 +112,18 @@ void Triangulator::split_edges() {
         if (std::count(on.begin(), on.end(), film.leader) == 0 ||
             std::count(on.begin(), on.end(), strip) == 0)
           continue;
-        const std::vector<double> rows =
-            lean_rows(film, static_cast<int>(e), work_[strip].frame.normal);
+        std::vector<double> rows = lean_rows(film, static_cast<int>(e), work_[strip].frame.normal);
+        // And its rows under other films' corners in the strip's plane
+        // (add_film_end): a split nearer than them would lie in the
+        // spheres of the face between the corners (films_side_by_side seed
+        // 23: the face missing).
+        const double lean =
+            lean_over_leader(film, work_[strip].frame.normal, into_polygon(film.leader, e));
+        if (lean > 0 && !follower_[film.leader])
+          for (double h : strip_corners(film, static_cast<int>(e), strip))
+            rows.push_back(kPastRightAngle * lean * h);
         if (rows.empty()) continue;
+        const double last = *std::max_element(rows.begin(), rows.end());
         const std::vector<int>& from = edges_[e].chain;
         for (const auto& loop : work_[film.leader].loops)
           for (const LoopEdge& le : loop) {
@@ -123,7 +132,7 @@ void Triangulator::split_edges() {
             for (int end : {from.front(), from.back()})
               if (c.front() == end || c.back() == end) {
                 double& d = lean_out[{le.edge, end}];
-                d = std::max(d, rows.back());
+                d = std::max(d, last);
               }
           }
       }
@@ -270,7 +279,8 @@ long Triangulator::refine_triangles(const Snapshot& snap, const std::set<int>& t
 void Triangulator::add_requested() {
   std::vector<PolygonPoint> pending;
   for (const PolygonPoint& r : requested_)
-    if (!follower_[r.polygon]) pending.push_back({r.polygon, quantized(r.point, cells_.quantum())});
+    if (const auto on = onto_leader(r))
+      pending.push_back({on->polygon, quantized(on->point, cells_.quantum())});
   for (int cascade = 0; cascade < kMaxRequestCascade && !pending.empty(); ++cascade) {
     std::map<int, std::set<int>> splits;
     std::vector<PolygonPoint> split_for;
@@ -279,6 +289,18 @@ void Triangulator::add_requested() {
     apply_splits(splits, result_.repair_points);
     pending = std::move(split_for);
   }
+}
+
+std::optional<PolygonPoint> Triangulator::onto_leader(PolygonPoint r) const {
+  for (size_t n = 0; n <= films_.size() && follower_[r.polygon]; ++n) {
+    const auto film = std::find_if(films_.begin(), films_.end(),
+                                   [&](const ThinFilm& f) { return f.follower == r.polygon; });
+    if (film == films_.end()) return std::nullopt;  // a strip: its points are the stacks'
+    const PlaneFrame& leader = work_[film->leader].frame;
+    r = {film->leader, r.point - leader.height(r.point) * leader.normal};
+  }
+  if (follower_[r.polygon] || !lies_on(r.polygon, r.point)) return std::nullopt;
+  return r;
 }
 
 bool Triangulator::place_repair_point(PolygonWork& w, const Vec3& p,

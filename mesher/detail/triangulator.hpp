@@ -89,8 +89,10 @@ class Triangulator {
   struct Wedge {
     /// A sharp wedge's tip, whose rows follow from its spacing, angle and
     /// cell (wedge_rows); a thin film's sheared end, or a face across a
-    /// layered wall, whose rows are given.
-    enum class Kind { tip, film_end, layered_wall };
+    /// layered wall, whose rows are given; a film's end overhanging its
+    /// leader (add_overhang_rows), whose points on a strip and on a far
+    /// face are given as offsets from the edge's chain.
+    enum class Kind { tip, film_end, layered_wall, stacked_end };
     Kind kind = Kind::tip;
     int edge = -1;
     int region = -1;  ///< the wedge's; -1 for a film's end
@@ -169,6 +171,52 @@ class Triangulator {
   /// mitre of a bend) whose plane has the normal `n_strip`; `strip` is
   /// that polygon (the other leader at a bend).
   void add_film_end(const ThinFilm& film, int e, const Vec3& n_strip, int strip);
+
+  /// Where a strip overhangs the leader of stacked films, each upper
+  /// film's top corner lies beyond the edge by the overhang of the films
+  /// below (their tops times the tangent), and its leader's first point
+  /// inside is the lifted first row, farther still: that film's prisms
+  /// from its corner are sheared by its own thickness times the tangent
+  /// and wider than its thickness over the tangent, so their circumcentres
+  /// leave it, whatever the lowest leader's rows (t1 tan > t2 / tan: 24
+  /// tetrahedra up to 1.7 nm outside the cap on stacked_films seeds 2, 4,
+  /// 9). So the film below gets a row of its own under the corner: a point
+  /// on its far face (the upper film's leader, whose stacks lift it) within
+  /// that width of the corner, and its foot along the film's normal on the
+  /// strip, so that the film below keeps a right triangle there. And
+  /// where another film's corner lies on the strip below this film's top
+  /// corner, a row on the far face over it (the comments inside say why).
+  /// `into` points into the leader from `e`, `tops` are film_tops(film),
+  /// `first` the leader's first row there.
+  void add_overhang_rows(const ThinFilm& film, int e, int strip, const Vec3& into,
+                         const std::vector<double>& tops, const std::vector<double>& corners,
+                         double first);
+
+  /// At a film's end whose strip leans over its leader by `lean` per unit
+  /// thickness, rows where the stacks meet the strip's plane at other
+  /// films' corners there (heights `corners`), where the film's own rows
+  /// would leave an obtuse triangle or a point in a strip's sphere (two
+  /// films meeting on a face; the comments inside say which). `rows` are
+  /// sorted; returns how many of the first rows now never give way to a
+  /// cap split (Wedge::kept_rows).
+  static size_t add_corner_rows(std::vector<double>& rows, size_t kept,
+                                const std::vector<double>& corners, double lean, double thickness);
+
+  /// The heights over the leader of the edges parallel to `e` on the
+  /// film's strips in the plane of `strip`, and on the polygons in that
+  /// plane beside them: other films' top corners (two films meeting on a
+  /// face), below or above this film's top (itself and the tops of films
+  /// stacked on it left out).
+  std::vector<double> strip_corners(const ThinFilm& film, int e, int strip) const;
+
+  /// The rows of add_overhang_rows and of a corner on the strip make right
+  /// triangles with a strip's subsegment as the hypotenuse, whose third
+  /// vertex then lies on that subsegment's diametral sphere: a tie that
+  /// the Delaunay step may break against the strip (films_side_by_side
+  /// seed 37: 6 strip faces missing). They go 2% farther from the
+  /// corner, outside the sphere; measured on the films' cross-sections,
+  /// as good as the right angle (tilts 3-60 degrees, films 0.5-5 nm).
+  static constexpr double kPastRightAngle = 1.02;
 
   /// Where a film bends (film_bends), the stacks of the leaders' common
   /// edge run in the mitre, the plane half way between the two faces, not
@@ -436,6 +484,17 @@ class Triangulator {
   /// stalls (the beak's 64-degree base corners of stress seed 29).
   void add_requested();
 
+  /// A point asked for on a thin film's far face, dropped along the film's
+  /// normal onto its leader (through the films under a stacked one), whose
+  /// stacks lift it back: the far face follows its leader, and a
+  /// triangle's circumcentre there is its leader triangle's lifted. A face
+  /// over an obtuse leader triangle at a film's cap edge (a cell plane
+  /// crossing that edge with no point beside it inside) has its
+  /// circumcentre above the film, and the path to it crosses the far face
+  /// first (tilted_film seed 32, 70 deg: 4 faces 0.29 nm outside). Nothing
+  /// for a strip, or a point not over the leader.
+  std::optional<PolygonPoint> onto_leader(PolygonPoint r) const;
+
   /// A repair point joins its polygon, or, where it lies in a subsegment's
   /// diametral circle, that subsegment is marked for splitting instead
   /// (Ruppert's rule). Returns whether the point joined.
@@ -501,8 +560,9 @@ class Triangulator {
   std::vector<ThinFilm> films_;
   std::vector<Wedge> wedges_;
   std::vector<SliverEnd> slivers_;
-  std::set<std::pair<int, int>> banded_;   ///< (wedge, tip chain point) with rows
-  std::set<Vec3> wedge_points_;            ///< the rows' points: never dropped
+  std::set<std::pair<int, int>> banded_;  ///< (wedge, tip chain point) with rows
+  std::set<Vec3> wedge_points_;           ///< the rows' points: never dropped
+  std::set<Vec3> end_rows_;  ///< stacked_end bands' points and their stacks' (add_overhang_rows)
   std::optional<WallLines> lines_;         ///< once the polygons' frames exist
   long repair_budget_ = kMinRepairBudget;  ///< repair points allowed in all
   PointRegistry registry_;
