@@ -9,6 +9,11 @@ namespace tessera::app {
 
 enum ExitStatus { kDone = 0, kInternal = 1, kBadInput = 2, kNotConverged = 3, kViolations = 4 };
 
+/// Inside a catch block: prints the exception being handled as main does
+/// and returns its exit status (kBadInput for an input error or too little
+/// memory, kInternal for anything else).
+int report_current_exception();
+
 struct CommonArgs {
   std::string deck;
   std::vector<std::string> sets;

@@ -11,6 +11,27 @@
 #include "device/errors.hpp"
 #include "solver/solver.hpp"
 
+int tessera::app::report_current_exception() {
+  try {
+    throw;
+  } catch (const tessera::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kBadInput;
+  } catch (const std::bad_alloc&) {
+    // Too big for this machine is the input's size, not a bug.
+    std::fprintf(stderr,
+                 "tessera: out of memory: the problem is too large for this machine; coarsen the "
+                 "mesh (mesh.max_nodes and the size limits) or use a machine with more memory\n");
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tessera: internal error: %s\n", e.what());
+    return kInternal;
+  } catch (...) {
+    std::fprintf(stderr, "tessera: internal error: an unknown exception\n");
+    return kInternal;
+  }
+}
+
 int main(int argc, char** argv) {
   using namespace tessera::app;
   CLI::App cli{"tessera: 3D semiconductor device simulation with well-fitted meshes"};
@@ -92,24 +113,16 @@ int main(int argc, char** argv) {
     if (*inspect) return inspect_command(inspect_args);
     // The plots come after the command has returned: its results are
     // complete, its lock released and PETSc finalized.
-    if (*run)
-      return with_plots(plots, PlotsMode::run, out_dir,
-                        run_command(common, out_dir, overwrite, resume, argc, argv));
+    if (*run) {
+      const int status = run_command(common, out_dir, overwrite, resume, argc, argv);
+      // A parallel run's first process alone draws, as it alone wrote.
+      return with_plots(plots && tessera::process_rank() == 0, PlotsMode::run, out_dir, status);
+    }
     if (*study)
       return with_plots(plots, PlotsMode::study, study_args.out_dir,
                         study_command(common, study_args));
-  } catch (const tessera::InputError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kBadInput;
-  } catch (const std::bad_alloc&) {
-    // Too big for this machine is the input's size, not a bug.
-    std::fprintf(stderr,
-                 "tessera: out of memory: the problem is too large for this machine; coarsen the "
-                 "mesh (mesh.max_nodes and the size limits) or use a machine with more memory\n");
-    return kBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tessera: internal error: %s\n", e.what());
-    return kInternal;
+  } catch (...) {
+    return report_current_exception();
   }
   return kInternal;
 }

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include "app/commands.hpp"
 #include "app/pipeline.hpp"
@@ -83,6 +84,22 @@ std::string run_log_header(int argc, char** argv, bool resume) {
          " build): " + command + "\n";
 }
 
+/// In a parallel run the processes other than the first print nothing:
+/// they run the same steps, and the first one's lines say it all
+/// (docs/design.md, "Parallel runs").
+void silence_other_processes() {
+  if (process_rank() == 0) return;
+  std::fflush(stdout);
+  std::fflush(stderr);
+  if (std::freopen("/dev/null", "w", stdout) == nullptr ||
+      std::freopen("/dev/null", "w", stderr) == nullptr) {
+    // Nothing to do: the lines would only repeat the first process's.
+  }
+}
+
+int run_deck(const CommonArgs& args, Deck& deck, const fs::path& dir, bool overwrite, bool resume,
+             int argc, char** argv, std::chrono::steady_clock::time_point started);
+
 }  // namespace
 
 int run_command(const CommonArgs& args, const std::string& out_dir, bool overwrite, bool resume,
@@ -92,11 +109,36 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
   // Per-iteration Newton output for diagnosing convergence.
   if (const char* v = std::getenv("TESSERA_NEWTON_VERBOSE"); v && *v && *v != '0')
     deck.solver.newton.verbose = true;
-  const fs::path dir(out_dir);
+  // Before anything is written: only the first process of a parallel run
+  // writes, so each must know which it is.
+  PetscSession petsc(&argc, &argv, deck.solver.petsc_options);
+  silence_other_processes();
+  if (process_count() == 1)
+    return run_deck(args, deck, out_dir, overwrite, resume, argc, argv, started);
+  // An error on one process must end them all, not leave the others
+  // waiting in a collective solve; the status is the one main would give.
+  try {
+    return run_deck(args, deck, out_dir, overwrite, resume, argc, argv, started);
+  } catch (...) {
+    abort_all_processes(report_current_exception());
+  }
+}
+
+namespace {
+
+int run_deck(const CommonArgs& args, Deck& deck, const fs::path& dir, bool overwrite, bool resume,
+             int argc, char** argv, std::chrono::steady_clock::time_point started) {
+  // The first process alone writes (docs/design.md, "Parallel runs").
+  const bool writer = process_rank() == 0;
   // From the start: a signal during meshing stops the run at the first
-  // point rather than killing it with nothing saved.
+  // point rather than killing it with nothing saved. After
+  // PetscInitialize, which installs handlers of its own (SIGHUP, ...).
   handle_stop_signals();
-  const OutputLock lock(dir);
+  std::optional<OutputLock> lock;
+  if (writer) lock.emplace(dir);
+  // The others wait for the lock: a folder in use stops every process
+  // (abort_all_processes) before any reads it.
+  on_any_process(false);
   const std::string fingerprint = deck_fingerprint(args.deck, args.sets);
   ResumeState saved;
   if (resume && !fs::exists(path_under(dir, "state"))) {
@@ -115,12 +157,15 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
       return kDone;
     }
   }
-  prepare_output_dir(dir, overwrite, resume);
-  start_run_log(path_under(dir, "run.log"), run_log_header(argc, argv, resume));
+  if (writer) {
+    prepare_output_dir(dir, overwrite, resume);
+    start_run_log(path_under(dir, "run.log"), run_log_header(argc, argv, resume));
+  }
+  // Every process meshes, the same mesh: the mesher is deterministic.
   MeshedDevice meshed = mesh_device(deck);
   const std::string mesh_hash = mesh_fingerprint(meshed.mesh);
   if (resume) check_same_mesh(dir, saved, mesh_hash, deck);
-  write_mesh_outputs(dir, meshed);
+  if (writer) write_mesh_outputs(dir, meshed);
 
   auto t0 = std::chrono::steady_clock::now();
   const BoxMesh box = build_box_mesh(meshed.mesh);
@@ -128,12 +173,11 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
   meshed.report.timings_s["discretization"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  PetscSession petsc(&argc, &argv, deck.solver.petsc_options);
-  handle_stop_signals();  // again: PetscInitialize installs handlers of its own (SIGHUP, ...)
   check_linear_solver_options(deck.solver.newton);
   std::vector<double> equilibrium;
   std::vector<SweepSummary> summaries;
   auto write_report = [&] {
+    if (!writer) return;
     write_file_atomically(path_under(dir, "run_report.json"),
                           run_report_json(deck, meshed.report, model, summaries) + "\n");
   };
@@ -154,14 +198,19 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
     const bool in_progress = resume && index == saved.sweep;
     std::optional<long> resume_rows;
     if (done_before || in_progress) resume_rows = i < saved.rows.size() ? saved.rows[i] : 0;
-    SweepRecorder recorder(dir, deck, meshed.mesh, model, sweep, resume_rows);
     progress.sweep = index;
-    progress.rows.push_back(recorder.rows());
     if (done_before) {
-      summaries.push_back(summary_from_stored(recorder));
-      stored.push_back(std::move(recorder.stored()));
+      if (writer) {
+        SweepRecorder recorder(dir, deck, meshed.mesh, model, sweep, resume_rows);
+        progress.rows.push_back(recorder.rows());
+        summaries.push_back(summary_from_stored(recorder));
+        stored.push_back(std::move(recorder.stored()));
+      }
       continue;
     }
+    std::optional<SweepRecorder> recorder;
+    if (writer) recorder.emplace(dir, deck, meshed.mesh, model, sweep, resume_rows);
+    progress.rows.push_back(recorder ? recorder->rows() : 0);
     SweepCursor cursor;
     if (in_progress && !saved.cursor.history.empty()) {
       cursor = saved.cursor;
@@ -173,44 +222,53 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
     try {
       summary.result = run_sweep(model, sweep, cursor, deck.solver,
                                  [&](const BiasPoint& p, const SweepCursor& after) {
-                                   recorder.record(p, after.state());
-                                   progress.rows.back() = recorder.rows();
-                                   progress.cursor = after;
-                                   write_resume_state(state_path, progress);
-                                   if (g_interrupted) throw Interrupted{};
+                                   if (writer) {
+                                     recorder->record(p, after.state());
+                                     progress.rows.back() = recorder->rows();
+                                     progress.cursor = after;
+                                     write_resume_state(state_path, progress);
+                                   }
+                                   // A signal may reach one process only.
+                                   if (on_any_process(g_interrupted)) throw Interrupted{};
                                  });
     } catch (const Interrupted&) {
       interrupted = true;
       summary.result.name = sweep.name;
     }
-    summary.result.points = recorder.points();
+    all_converged = all_converged && summary.result.completed;
+    if (!writer) continue;
+    summary.result.points = recorder->points();
     if (!interrupted) {
       progress.sweep = index + 1;
       progress.cursor = {};
       write_resume_state(state_path, progress);
     }
-    summary.figures = recorder.figures(summary.result);
-    all_converged = all_converged && summary.result.completed;
+    summary.figures = recorder->figures(summary.result);
     summaries.push_back(std::move(summary));
-    stored.push_back(std::move(recorder.stored()));
+    stored.push_back(std::move(recorder->stored()));
     write_report();
   }
-  write_results_h5(path_under(dir, "results.h5"), meshed.mesh, stored,
-                   [&](const std::vector<double>& state) {
-                     return device_fields(model, state, deck.output.field_names);
-                   });
+  // Every process holds the whole state, so the first writes the fields
+  // and results.h5 alone, as on one process.
+  if (writer)
+    write_results_h5(path_under(dir, "results.h5"), meshed.mesh, stored,
+                     [&](const std::vector<double>& state) {
+                       return device_fields(model, state, deck.output.field_names);
+                     });
   write_report();
   if (interrupted) {
     std::fprintf(stderr, "tessera: interrupted; converged points saved, continue with --resume\n");
     return 130;
   }
   progress.finished = true;
-  write_resume_state(state_path, progress);
+  if (writer) write_resume_state(state_path, progress);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::fprintf(stderr, "%s", run_summary(summaries, seconds).c_str());
   std::fprintf(stderr, "results in %s\n", dir.string().c_str());
   return all_converged ? kDone : kNotConverged;
 }
+
+}  // namespace
 
 }  // namespace tessera::app

@@ -75,6 +75,11 @@ class DriftDiffusion final : public NonlinearSystem {
     return out;
   }
 
+  int node_of(int unknown) const override {
+    return unknown < N_ ? unknown : m_.semi_nodes[(unknown - N_) % S_];
+  }
+  const NodePartition* partition() const override { return &m_.partition; }
+
  private:
   static constexpr double kMaxPsiStepVt = 10.0;
   static constexpr double kMaxLogStep = 5.0;     ///< ln-density change per iteration
@@ -86,7 +91,7 @@ class DriftDiffusion final : public NonlinearSystem {
   void add_space_charge(const std::vector<double>& x, Assembly& out) const {
     for (int s = 0; s < S_; ++s) {
       const int v = m_.semi_nodes[s];
-      if (m_.node_contact[v] >= 0) continue;
+      if (m_.node_contact[v] >= 0 || !m_.partition.owns(v)) continue;
       const double qV = constants::q * m_.semi_volume_cm3[s];
       out.residual[v] -= qV * (x[p_of(s)] - x[n_of(s)] + m_.net_doping[v]);
       out.add(v, p_of(s), -qV);
@@ -108,7 +113,7 @@ class DriftDiffusion final : public NonlinearSystem {
   void add_edge_end(int node, int sign, const DeviceModel::Edge& e, const detail::EdgeFlux& f,
                     const detail::CarrierMobility& mn, const detail::CarrierMobility& mp,
                     Assembly& out) const {
-    if (m_.node_contact[node] >= 0) return;
+    if (m_.node_contact[node] >= 0 || !m_.partition.owns(node)) return;
     const int sa = m_.semi_index[e.a], sb = m_.semi_index[e.b];
     const int row_n = n_of(m_.semi_index[node]), row_p = p_of(m_.semi_index[node]);
     out.residual[row_n] += sign * f.phi_n;
@@ -131,6 +136,9 @@ class DriftDiffusion final : public NonlinearSystem {
     detail::CarrierMobility mn, mp;
     for (size_t k = 0; k < m_.semi_edges.size(); ++k) {
       const auto& e = m_.semi_edges[k];
+      // The expensive part of a parallel assembly is shared: an edge is
+      // evaluated only by the processes owning one of its ends.
+      if (!m_.partition.owns(e.a) && !m_.partition.owns(e.b)) continue;
       mobility.edge(x, k, true, mn);
       mobility.edge(x, k, false, mp);
       const detail::EdgeFlux f = flux(x, e, mn.mu, mp.mu);
@@ -145,7 +153,8 @@ class DriftDiffusion final : public NonlinearSystem {
 
   void add_recombination(const std::vector<double>& x, Assembly& out) const {
     for (int s = 0; s < S_; ++s) {
-      if (m_.node_contact[m_.semi_nodes[s]] >= 0) continue;
+      const int v = m_.semi_nodes[s];
+      if (m_.node_contact[v] >= 0 || !m_.partition.owns(v)) continue;
       const detail::RecombinationRate r = recombination(x, s);
       const double V = m_.semi_volume_cm3[s];
       for (int row : {n_of(s), p_of(s)}) {
@@ -162,6 +171,7 @@ class DriftDiffusion final : public NonlinearSystem {
     for (size_t c = 0; c < m_.contact_nodes.size(); ++c) {
       if (m_.contact_kind[c] != ContactKind::ohmic) continue;
       for (int v : m_.contact_nodes[c]) {
+        if (!m_.partition.owns(v)) continue;
         const int s = m_.semi_index[v];
         out.residual[n_of(s)] = x[n_of(s)] - m_.n_equilibrium(v);
         out.add(n_of(s), n_of(s), 1.0);

@@ -21,7 +21,7 @@ class EquilibriumPoisson final : public NonlinearSystem {
     detail::add_fixed_charge(m_, out);
     for (size_t s = 0; s < m_.semi_nodes.size(); ++s) {
       const int v = m_.semi_nodes[s];
-      if (m_.node_contact[v] >= 0) continue;
+      if (m_.node_contact[v] >= 0 || !m_.partition.owns(v)) continue;
       const double u = x[v] / m_.Vt;
       const double n = m_.ni[v] * std::exp(u), p = m_.ni[v] * std::exp(-u);
       const double qV = constants::q * m_.semi_volume_cm3[s];
@@ -48,6 +48,7 @@ class EquilibriumPoisson final : public NonlinearSystem {
   }
 
   TerminalCurrents terminal_currents(const std::vector<double>&) const override { return {}; }
+  const NodePartition* partition() const override { return &m_.partition; }
 
  private:
   const DeviceModel& m_;

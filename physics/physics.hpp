@@ -72,6 +72,16 @@ struct TerminalCurrents {
   double rounding_floor = 0;
 };
 
+/// Which process assembles each node's rows in a parallel run
+/// (docs/design.md, "Parallel runs"): every process holds the whole state,
+/// but assembles only the residual and Jacobian rows of the nodes it owns,
+/// from the edges and control volumes that touch them. Chosen by solver/.
+struct NodePartition {
+  std::vector<int> owner;  ///< process per node; empty: this process owns every node
+  int process = 0;         ///< this process
+  bool owns(int node) const { return owner.empty() || owner[node] == process; }
+};
+
 /// A nonlinear system F(x) = 0 that solver/'s Newton method drives.
 class NonlinearSystem {
  public:
@@ -89,6 +99,10 @@ class NonlinearSystem {
   /// Terminal currents at x, with the rounding floor of the contact
   /// fluxes they sum, from one pass over the contacts.
   virtual TerminalCurrents terminal_currents(const std::vector<double>& x) const = 0;
+  /// The node an unknown belongs to, and the partition of the nodes whose
+  /// rows assemble() fills (nullptr: all rows, one process).
+  virtual int node_of(int unknown) const { return unknown; }
+  virtual const NodePartition* partition() const { return nullptr; }
 };
 
 struct Tolerances {
@@ -119,6 +133,8 @@ struct DeviceModel {
   std::vector<double> gate_offset;
   std::vector<double> semi_volume_cm3;    ///< per semiconductor slot
   std::vector<double> node_fixed_charge;  ///< C per node, from interface charges
+  /// The rows this process assembles; set by solver/ in a parallel run.
+  NodePartition partition;
 
   /// Per edge of the semiconductor parts: node pair and ε-weighted data.
   struct Edge {

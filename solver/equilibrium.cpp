@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <cstdio>
 
+#include "solver/detail/parallel.hpp"
 #include "solver/solver.hpp"
 
 namespace tessera {
@@ -8,6 +9,7 @@ namespace tessera {
 bool solve_equilibrium(DeviceModel& model, std::vector<double>& state, const SolverOptions& options,
                        NewtonResult* coupled) {
   std::fill(model.contact_voltage.begin(), model.contact_voltage.end(), 0.0);
+  detail::partition_nodes(model);
   // Start from local charge neutrality; insulator nodes start at 0 V.
   std::vector<double> psi(model.mesh.n_nodes, 0.0);
   for (int v : model.semi_nodes) psi[v] = model.psi_builtin(v);

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "solver/detail/parallel.hpp"
+
 namespace tessera::detail {
 
 namespace {
@@ -30,23 +32,31 @@ struct CsrPlan {
 
   bool fits(const Assembly& a) const { return a.rows == rows && a.cols == cols; }
 
-  void build(const Assembly& a, int n) {
+  /// The CSR rows are the distribution's local rows, its columns global
+  /// (on one process both are the system's unknowns).
+  void build(const Assembly& a, const Distribution& d) {
     ++generation;
     rows = a.rows;
     cols = a.cols;
+    const std::vector<int>& global = d.global_of;
     order.resize(a.rows.size());
     std::iota(order.begin(), order.end(), size_t{0});
     std::sort(order.begin(), order.end(), [&](size_t i, size_t j) {
-      return a.rows[i] != a.rows[j] ? a.rows[i] < a.rows[j] : a.cols[i] < a.cols[j];
+      const int ri = global[a.rows[i]], rj = global[a.rows[j]];
+      return ri != rj ? ri < rj : global[a.cols[i]] < global[a.cols[j]];
     });
+    const int n = d.local_rows;
     row_start.assign(n + 1, 0);
     csr_cols.clear();
     slot.clear();
     int last_row = -1, last_col = -1;
     for (size_t k : order) {
-      if (a.rows[k] != last_row || a.cols[k] != last_col) {
-        last_row = a.rows[k];
-        last_col = a.cols[k];
+      const int row = global[a.rows[k]] - d.row_begin, col = global[a.cols[k]];
+      if (row < 0 || row >= n)
+        throw std::logic_error("an assembly entry in a row another process owns");
+      if (row != last_row || col != last_col) {
+        last_row = row;
+        last_col = col;
         csr_cols.push_back(last_col);
         ++row_start[last_row + 1];
       }
@@ -61,11 +71,17 @@ struct CsrPlan {
 /// of 1e-200 cm^-3 beside one of 1e20), which an incomplete factorization,
 /// unlike a pivoting LU, does not survive. Unknown j of the system is then
 /// col_scale[j] times unknown j of the matrix.
-void scale_columns(const CsrPlan& plan, PetscScalar* values, std::vector<PetscScalar>& col_scale) {
-  const size_t n = plan.row_start.size() - 1, entries = plan.csr_cols.size();
-  col_scale.assign(n, 0.0);
+/// In a parallel run each column's largest entry is over every process's
+/// rows (col_scale is indexed by global column).
+void scale_columns(const CsrPlan& plan, PetscScalar* values, std::vector<PetscScalar>& col_scale,
+                   int global_columns, bool parallel) {
+  const size_t entries = plan.csr_cols.size();
+  col_scale.assign(global_columns, 0.0);
   for (size_t k = 0; k < entries; ++k)
     col_scale[plan.csr_cols[k]] = std::max(col_scale[plan.csr_cols[k]], std::abs(values[k]));
+  if (parallel)
+    MPI_Allreduce(MPI_IN_PLACE, col_scale.data(), global_columns, MPI_DOUBLE, MPI_MAX,
+                  PETSC_COMM_WORLD);
   for (PetscScalar& c : col_scale) c = c > 0 ? 1 / c : 1;
   for (size_t k = 0; k < entries; ++k) values[k] *= col_scale[plan.csr_cols[k]];
 }
@@ -73,8 +89,11 @@ void scale_columns(const CsrPlan& plan, PetscScalar* values, std::vector<PetscSc
 /// The Assembly's values in the plan's CSR order (duplicates summed), each
 /// row scaled by its largest entry and the right-hand side -F with it, so
 /// that Poisson and continuity rows, whose natural units differ by many
-/// orders, weigh alike; written straight into the matrix's own array.
-void fill_values(const Assembly& a, const CsrPlan& plan, PetscScalar* values, PetscScalar* rhs) {
+/// orders, weigh alike; written straight into the matrix's own array (one
+/// process) or a copy of the local rows (parallel). Local row r holds
+/// unknown row_unknown[r].
+void fill_values(const Assembly& a, const CsrPlan& plan, const std::vector<int>& row_unknown,
+                 PetscScalar* values, PetscScalar* rhs) {
   // The first triplet of a slot sets it and the others add, as a sort would.
   for (size_t i = 0; i < plan.order.size(); ++i) {
     const double v = a.values[plan.order[i]];
@@ -88,7 +107,7 @@ void fill_values(const Assembly& a, const CsrPlan& plan, PetscScalar* values, Pe
       scale = std::max(scale, std::abs(values[k]));
     scale = scale > 0 ? 1.0 / scale : 1.0;
     for (PetscInt k = plan.row_start[r]; k < plan.row_start[r + 1]; ++k) values[k] *= scale;
-    rhs[r] = -a.residual[r] * scale;
+    rhs[r] = -a.residual[row_unknown[r]] * scale;
   }
 }
 
@@ -105,8 +124,19 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 struct LinearSolver::Impl {
   int n = 0;
   NewtonOptions options;
-  bool factored = false;  ///< the PC holds the LU of an earlier matrix
-  bool analysed = false;  ///< the PC has ordered and analysed A's pattern
+  /// Which rows are this process's; parallel: more than one process
+  /// shares the matrix (docs/design.md, "Parallel runs").
+  Distribution dist;
+  bool parallel = false;
+  MPI_Comm comm = PETSC_COMM_SELF;
+  /// Parallel: the solution gathered onto every process, which holds the
+  /// whole state.
+  VecScatter to_all = nullptr;
+  Vec x_all = nullptr;
+  std::vector<PetscScalar> local_values;  ///< parallel: the local rows' CSR values
+  bool block_ilu_set = false;             ///< parallel iterative: see use_block_ilu
+  bool factored = false;                  ///< the PC holds the LU of an earlier matrix
+  bool analysed = false;                  ///< the PC has ordered and analysed A's pattern
   long analyses = 0;
   CsrPlan plan;
   LinearStats stats;
@@ -127,17 +157,28 @@ struct LinearSolver::Impl {
   /// A fresh matrix of the plan's pattern (a new symbolic factorization),
   /// unless A has it already: a plan built again for triplets listed in
   /// another order can give the same pattern.
+  /// In a parallel run the processes agree: a new matrix is collective.
   bool take_pattern() {
-    if (A && plan.generation == pattern_generation) return true;
+    bool same = A && (plan.generation == pattern_generation ||
+                      (plan.row_start == pattern_rows && plan.csr_cols == pattern_cols));
+    if (parallel) same = all_processes(same);
     pattern_generation = plan.generation;
-    if (A && plan.row_start == pattern_rows && plan.csr_cols == pattern_cols) return true;
+    if (same) return true;
     if (A) MatDestroy(&A);
     analysed = false;
-    check(MatCreate(PETSC_COMM_SELF, &A), "MatCreate");
-    check(MatSetSizes(A, n, n, n, n), "MatSetSizes");
-    check(MatSetType(A, MATSEQAIJ), "MatSetType");
-    check(MatSeqAIJSetPreallocationCSR(A, plan.row_start.data(), plan.csr_cols.data(), nullptr),
-          "MatSeqAIJSetPreallocationCSR");
+    check(MatCreate(comm, &A), "MatCreate");
+    check(MatSetSizes(A, dist.local_rows, dist.local_rows, n, n), "MatSetSizes");
+    if (parallel) {
+      check(MatSetType(A, MATMPIAIJ), "MatSetType");
+      check(MatMPIAIJSetPreallocationCSR(A, plan.row_start.data(), plan.csr_cols.data(), nullptr),
+            "MatMPIAIJSetPreallocationCSR");
+      // Every process sets only its own rows, so assembly sends nothing.
+      check(MatSetOption(A, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE), "MatSetOption");
+    } else {
+      check(MatSetType(A, MATSEQAIJ), "MatSetType");
+      check(MatSeqAIJSetPreallocationCSR(A, plan.row_start.data(), plan.csr_cols.data(), nullptr),
+            "MatSeqAIJSetPreallocationCSR");
+    }
     pattern_rows = plan.row_start;
     pattern_cols = plan.csr_cols;
     return false;
@@ -145,18 +186,55 @@ struct LinearSolver::Impl {
 
   /// A and b from the assembly; whether A kept its pattern.
   bool load(const Assembly& assembly) {
-    if (!plan.fits(assembly)) plan.build(assembly, n);
+    if (!plan.fits(assembly)) plan.build(assembly, dist);
     const bool same_pattern = take_pattern();
     PetscScalar *values = nullptr, *rhs = nullptr;
-    check(MatSeqAIJGetArray(A, &values), "MatSeqAIJGetArray");
+    if (parallel) {
+      local_values.resize(plan.csr_cols.size());
+      values = local_values.data();
+    } else {
+      check(MatSeqAIJGetArray(A, &values), "MatSeqAIJGetArray");
+    }
     check(VecGetArray(b, &rhs), "VecGetArray");
-    fill_values(assembly, plan, values, rhs);
-    if (iterative()) scale_columns(plan, values, col_scale);
+    fill_values(assembly, plan, dist.local_unknown, values, rhs);
+    if (iterative()) scale_columns(plan, values, col_scale, n, parallel);
     check(VecRestoreArray(b, &rhs), "VecRestoreArray");
-    check(MatSeqAIJRestoreArray(A, &values), "MatSeqAIJRestoreArray");
+    if (parallel)
+      set_local_rows(values);
+    else
+      check(MatSeqAIJRestoreArray(A, &values), "MatSeqAIJRestoreArray");
     check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
     check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
     return same_pattern;
+  }
+
+  /// Parallel: the local rows' values into A, row by row (the pattern is
+  /// A's already, so nothing is allocated).
+  void set_local_rows(const PetscScalar* values) {
+    for (int r = 0; r < dist.local_rows; ++r) {
+      const PetscInt row = dist.row_begin + r, begin = plan.row_start[r];
+      check(MatSetValues(A, 1, &row, plan.row_start[r + 1] - begin, &plan.csr_cols[begin],
+                         &values[begin], INSERT_VALUES),
+            "MatSetValues");
+    }
+  }
+
+  /// The solution (in the system's unknowns, unscaled) into dx; parallel:
+  /// gathered from every process.
+  void take_solution(std::vector<double>& dx) {
+    Vec from = x;
+    if (parallel) {
+      check(VecScatterBegin(to_all, x, x_all, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
+      check(VecScatterEnd(to_all, x, x_all, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
+      from = x_all;
+    }
+    const PetscScalar* values = nullptr;
+    check(VecGetArrayRead(from, &values), "VecGetArrayRead");
+    dx.resize(n);
+    for (int u = 0; u < n; ++u) dx[u] = values[dist.global_of[u]];
+    check(VecRestoreArrayRead(from, &values), "VecRestoreArrayRead");
+    if (iterative())
+      for (int u = 0; u < n; ++u) dx[u] *= col_scale[dist.global_of[u]];
   }
 
   /// Iterative refinement with the same factors: drift-diffusion Jacobians
@@ -182,12 +260,37 @@ struct LinearSolver::Impl {
     if (KSPSetUp(with)) return false;
     PC pc;
     check(KSPGetPC(with, &pc), "KSPGetPC");
+    if (parallel && with == ksp && iterative() && !block_ilu_set) use_block_ilu(pc);
     if (PCSetUp(pc)) return false;
     stats.seconds_factorization += seconds_since(t0);
     note_mumps_ordering(pc);
     if (!analysed) ++analyses;
     analysed = true;
     return true;
+  }
+
+  /// The iterative path in a parallel run: PETSc's ILU is sequential, so
+  /// each process's block of rows gets its own ILU (block Jacobi), with the
+  /// settings of the one-process ILU; the "sub_" options reach them.
+  void use_block_ilu(PC pc) {
+    PetscInt blocks = 0;
+    KSP* sub = nullptr;
+    if (PCBJacobiGetSubKSP(pc, &blocks, nullptr, &sub)) return;
+    block_ilu_set = true;
+    for (PetscInt k = 0; k < blocks; ++k) {
+      PC sub_pc;
+      check(KSPSetType(sub[k], KSPPREONLY), "KSPSetType");
+      check(KSPGetPC(sub[k], &sub_pc), "KSPGetPC");
+      set_ilu(sub_pc);
+      check(KSPSetFromOptions(sub[k]), "KSPSetFromOptions");
+    }
+  }
+
+  void set_ilu(PC pc) const {
+    check(PCSetType(pc, PCILU), "PCSetType");
+    check(PCFactorSetLevels(pc, options.ilu_levels), "PCFactorSetLevels");
+    check(PCFactorSetMatOrderingType(pc, MATORDERINGRCM), "PCFactorSetMatOrderingType");
+    check(PCFactorSetShiftType(pc, MAT_SHIFT_NONZERO), "PCFactorSetShiftType");
   }
 
   /// Which ordering MUMPS's analysis chose (INFOG(7)); its default,
@@ -301,7 +404,7 @@ struct LinearSolver::Impl {
   /// An LU by MUMPS, as GMRES's preconditioner with reuse, else alone.
   KSP create_direct_ksp(const char* prefix) {
     KSP with = nullptr;
-    check(KSPCreate(PETSC_COMM_SELF, &with), "KSPCreate");
+    check(KSPCreate(comm, &with), "KSPCreate");
     if (prefix) check(KSPSetOptionsPrefix(with, prefix), "KSPSetOptionsPrefix");
     if (reuse()) {
       use_gmres(with, kReuseTolerance, options.reuse_max_iterations, options.reuse_max_iterations);
@@ -325,7 +428,7 @@ struct LinearSolver::Impl {
   /// pivot is shifted rather than fatal (the LU fallback is exact).
   KSP create_iterative_ksp() {
     KSP with = nullptr;
-    check(KSPCreate(PETSC_COMM_SELF, &with), "KSPCreate");
+    check(KSPCreate(comm, &with), "KSPCreate");
     use_gmres(with, kIterativeTolerance, options.iterative_max_iterations,
               std::min(options.iterative_max_iterations, kRestart));
     // At a relative tolerance of 1e-14 the Krylov basis loses orthogonality
@@ -338,10 +441,10 @@ struct LinearSolver::Impl {
           "KSPGMRESSetCGSRefinementType");
     PC pc;
     check(KSPGetPC(with, &pc), "KSPGetPC");
-    check(PCSetType(pc, PCILU), "PCSetType");
-    check(PCFactorSetLevels(pc, options.ilu_levels), "PCFactorSetLevels");
-    check(PCFactorSetMatOrderingType(pc, MATORDERINGRCM), "PCFactorSetMatOrderingType");
-    check(PCFactorSetShiftType(pc, MAT_SHIFT_NONZERO), "PCFactorSetShiftType");
+    if (parallel)
+      check(PCSetType(pc, PCBJACOBI), "PCSetType");  // ILU per block: use_block_ilu
+    else
+      set_ilu(pc);
     apply_options(with);
     return with;
   }
@@ -371,10 +474,32 @@ struct LinearSolver::Impl {
 LinearSolver::LinearSolver(int n, const NewtonOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->n = n;
   impl_->options = options;
+  impl_->dist.global_rows = impl_->dist.local_rows = n;
+  impl_->dist.global_of.resize(n);
+  std::iota(impl_->dist.global_of.begin(), impl_->dist.global_of.end(), 0);
+  impl_->dist.local_unknown = impl_->dist.global_of;
   check(VecCreateSeq(PETSC_COMM_SELF, n, &impl_->b), "VecCreateSeq");
   check(VecDuplicate(impl_->b, &impl_->x), "VecDuplicate");
   impl_->ksp =
       impl_->iterative() ? impl_->create_iterative_ksp() : impl_->create_direct_ksp(nullptr);
+}
+
+LinearSolver::LinearSolver(const NonlinearSystem& system, const NewtonOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.n = system.n_unknowns();
+  s.options = options;
+  s.dist = distribute(system);
+  s.parallel = s.dist.local_rows != s.n;
+  if (!s.parallel) {
+    check(VecCreateSeq(PETSC_COMM_SELF, s.n, &s.b), "VecCreateSeq");
+  } else {
+    s.comm = PETSC_COMM_WORLD;
+    check(VecCreateMPI(s.comm, s.dist.local_rows, s.n, &s.b), "VecCreateMPI");
+    check(VecScatterCreateToAll(s.b, &s.to_all, &s.x_all), "VecScatterCreateToAll");
+  }
+  check(VecDuplicate(s.b, &s.x), "VecDuplicate");
+  s.ksp = s.iterative() ? s.create_iterative_ksp() : s.create_direct_ksp(nullptr);
 }
 
 LinearSolver::~LinearSolver() {
@@ -383,6 +508,8 @@ LinearSolver::~LinearSolver() {
   if (impl_->A) MatDestroy(&impl_->A);
   if (impl_->b) VecDestroy(&impl_->b);
   if (impl_->x) VecDestroy(&impl_->x);
+  if (impl_->x_all) VecDestroy(&impl_->x_all);
+  if (impl_->to_all) VecScatterDestroy(&impl_->to_all);
 }
 
 const LinearStats& LinearSolver::stats() const {
@@ -433,13 +560,10 @@ bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {
     ok = impl_->reuse() && impl_->factored && same_pattern && impl_->solve_direct(false);
     if (!ok) ok = impl_->solve_direct(true);
   }
+  // PETSc's failures are collective, but a process must never go on alone.
+  if (impl_->parallel) ok = all_processes(ok);
   if (!ok) return false;
-  const PetscScalar* x = nullptr;
-  check(VecGetArrayRead(impl_->x, &x), "VecGetArrayRead");
-  dx.assign(x, x + impl_->n);
-  check(VecRestoreArrayRead(impl_->x, &x), "VecRestoreArrayRead");
-  if (impl_->iterative())
-    for (size_t j = 0; j < dx.size(); ++j) dx[j] *= impl_->col_scale[j];
+  impl_->take_solution(dx);
   return std::all_of(dx.begin(), dx.end(), [](double v) { return std::isfinite(v); });
 }
 

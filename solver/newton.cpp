@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "solver/detail/linear_solver.hpp"
+#include "solver/detail/parallel.hpp"
 #include "solver/solver.hpp"
 
 namespace tessera {
@@ -46,7 +47,7 @@ void LinearStats::add(const LinearStats& o) {
 
 NewtonResult newton_solve(const NonlinearSystem& system, std::vector<double>& x,
                           const NewtonOptions& options) {
-  detail::LinearSolver linear(system.n_unknowns(), options);
+  detail::LinearSolver linear(system, options);
   return detail::newton_solve(system, x, options, linear);
 }
 
@@ -65,7 +66,8 @@ NewtonResult detail::newton_solve(const NonlinearSystem& system, std::vector<dou
     system.assemble(trial, assembly);
     const auto tb = std::chrono::steady_clock::now();
     result.linear.seconds_assembly += std::chrono::duration<double>(tb - ta).count();
-    if (!all_finite(assembly.residual)) {
+    // Each process holds its own rows' residual (the others are zero).
+    if (!detail::all_processes(all_finite(assembly.residual))) {
       if (options.verbose) std::fprintf(stderr, "    newton %2d  residual not finite\n", it);
       break;
     }

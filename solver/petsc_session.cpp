@@ -6,6 +6,7 @@
 #include <string>
 
 #include "solver/detail/linear_solver.hpp"
+#include "solver/detail/parallel.hpp"
 #include "solver/solver.hpp"
 
 namespace tessera {
@@ -13,6 +14,7 @@ namespace tessera {
 PetscSession::PetscSession(int* argc, char*** argv, const std::string& options) {
   if (PetscInitialize(argc, argv, nullptr, nullptr))
     throw std::runtime_error("PETSc failed to initialize");
+  detail::note_processes();
   // Failures come back as codes that the solver handles (a failed solve is
   // a Newton failure, not a crash), so PETSc's own tracebacks are muted.
   PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);

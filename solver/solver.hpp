@@ -115,6 +115,19 @@ class PetscSession {
   PetscSession& operator=(const PetscSession&) = delete;
 };
 
+/// The processes of a parallel run (`mpirun -np N tessera run`,
+/// docs/design.md, "Parallel runs"): this one's rank and how many there
+/// are; 0 and 1 without MPI or before the PetscSession.
+int process_rank();
+int process_count();
+/// Whether `flag` holds on any process: a collective call in a parallel
+/// run, so every process must make it at the same point.
+bool on_any_process(bool flag);
+/// Ends every process of a parallel run at once with `status`
+/// (MPI_Abort): an error on one process must not leave the others waiting
+/// in a collective solve.
+[[noreturn]] void abort_all_processes(int status);
+
 /// Sets up one linear solver of the method `options` chooses from the
 /// session's options (the deck's petsc_options), so that options PETSc
 /// rejects are an InputError up front rather than a failure in the middle

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "solver/detail/linear_solver.hpp"
+#include "solver/detail/parallel.hpp"
 #include "solver/solver.hpp"
 
 namespace tessera {
@@ -69,7 +70,7 @@ class Continuation {
         min_step_(min_step),
         system_(equilibrium ? make_equilibrium_poisson(model) : make_drift_diffusion(model)),
         equilibrium_(equilibrium) {
-    auto linear = std::make_unique<detail::LinearSolver>(system_->n_unknowns(), options.newton);
+    auto linear = std::make_unique<detail::LinearSolver>(*system_, options.newton);
     if (linear->carries_factors()) linear_ = std::move(linear);
   }
 
@@ -160,7 +161,8 @@ class Continuation {
     if (limit <= 0) return false;
     const double spent =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    if (spent <= limit) return false;
+    // The clocks of the processes differ: they give up together or not at all.
+    if (!on_any_process(spent > limit)) return false;
     std::fprintf(stderr,
                  "  giving up this point after %.0f s (solver.max_seconds_per_point = %g s)\n",
                  spent, limit);
@@ -347,6 +349,7 @@ SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, SweepCursor& c
     throw InputError("sweep '" + sweep.name + "': unknown contact '" + sweep.contact + "'");
   const std::vector<PlannedPoint> plan = plan_points(model, sweep, swept);
   check_equilibrium_biases(model, sweep, plan);
+  detail::partition_nodes(model);
   SweepResult result;
   result.name = sweep.name;
   result.points_requested = static_cast<int>(plan.size());

@@ -9,16 +9,18 @@
 namespace tessera::detail {
 
 /// Adds the displacement-flux part of Poisson's rows, Σ ε κ (ψ_i - ψ_j),
-/// for every node that is not a contact (contact rows are Dirichlet).
+/// for every node that is not a contact (contact rows are Dirichlet) and
+/// whose rows this process assembles.
 inline void add_poisson_fluxes(const DeviceModel& m, const std::vector<double>& x, Assembly& out) {
+  const NodePartition& part = m.partition;
   for (const auto& e : m.poisson_edges) {
     const double flux = e.eps_coupling * (x[e.a] - x[e.b]);
-    if (m.node_contact[e.a] < 0) {
+    if (m.node_contact[e.a] < 0 && part.owns(e.a)) {
       out.residual[e.a] += flux;
       out.add(e.a, e.a, e.eps_coupling);
       out.add(e.a, e.b, -e.eps_coupling);
     }
-    if (m.node_contact[e.b] < 0) {
+    if (m.node_contact[e.b] < 0 && part.owns(e.b)) {
       out.residual[e.b] -= flux;
       out.add(e.b, e.b, e.eps_coupling);
       out.add(e.b, e.a, -e.eps_coupling);
@@ -31,6 +33,7 @@ inline void add_contact_potential_rows(const DeviceModel& m, const std::vector<d
                                        Assembly& out) {
   for (const auto& nodes : m.contact_nodes)
     for (int v : nodes) {
+      if (!m.partition.owns(v)) continue;
       out.residual[v] = x[v] - m.contact_potential(v);
       out.add(v, v, 1.0);
     }
@@ -39,7 +42,8 @@ inline void add_contact_potential_rows(const DeviceModel& m, const std::vector<d
 /// Fixed interface charge on the right-hand side of Poisson's rows.
 inline void add_fixed_charge(const DeviceModel& m, Assembly& out) {
   for (size_t v = 0; v < m.node_fixed_charge.size(); ++v)
-    if (m.node_contact[v] < 0) out.residual[v] -= m.node_fixed_charge[v];
+    if (m.node_contact[v] < 0 && m.partition.owns(static_cast<int>(v)))
+      out.residual[v] -= m.node_fixed_charge[v];
 }
 
 /// Largest |dψ| over the first n entries.

@@ -22,6 +22,10 @@ class LinearSolver {
   /// reuse_factorization, reuse_max_iterations, ilu_levels,
   /// iterative_max_iterations).
   LinearSolver(int n, const NewtonOptions& options);
+  /// For `system`'s unknowns; in a parallel run (a partitioned system) a
+  /// distributed matrix of which this process holds its nodes' rows, the
+  /// solution gathered onto every process (docs/design.md, "Parallel runs").
+  LinearSolver(const NonlinearSystem& system, const NewtonOptions& options);
   ~LinearSolver();
   LinearSolver(const LinearSolver&) = delete;
   LinearSolver& operator=(const LinearSolver&) = delete;

@@ -18,10 +18,11 @@ struct CommandResult {
   std::string output;  ///< stdout and stderr together
 };
 
-inline CommandResult run_tessera(const std::string& args) {
+/// `launcher` goes before the binary (e.g. "mpirun -np 2 ").
+inline CommandResult run_tessera_with(const std::string& launcher, const std::string& args) {
   const std::string command =
-      std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + TESSERA_BINARY +
-      " " + args + " 2>&1";
+      std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + launcher +
+      TESSERA_BINARY + " " + args + " 2>&1";
   CommandResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -31,6 +32,10 @@ inline CommandResult run_tessera(const std::string& args) {
   const int raw = pclose(pipe);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+
+inline CommandResult run_tessera(const std::string& args) {
+  return run_tessera_with("", args);
 }
 
 /// Starts `tessera ARGS` in the background, waits until `csv` has `lines`
