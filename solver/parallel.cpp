@@ -4,6 +4,7 @@
 #include <petscmat.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -105,6 +106,17 @@ Mat adjacency_block(const DeviceModel& model, int begin, int end) {
   return adj;
 }
 
+/// "parallel run: 2 processes, nodes 14400 + 14400", for the log: a
+/// badly balanced partition is the first thing to look at when a
+/// parallel run is slow.
+void report_partition(const NodePartition& partition, int size) {
+  std::vector<long> nodes(size, 0);
+  for (int p : partition.owner) ++nodes[p];
+  std::string counts;
+  for (long n : nodes) counts += (counts.empty() ? "" : " + ") + std::to_string(n);
+  std::fprintf(stderr, "parallel run: %d processes, nodes %s\n", size, counts.c_str());
+}
+
 }  // namespace
 
 void partition_nodes(DeviceModel& model) {
@@ -139,6 +151,7 @@ void partition_nodes(DeviceModel& model) {
   ISDestroy(&owners);
   MatPartitioningDestroy(&part);
   MatDestroy(&adj);
+  report_partition(model.partition, size);
 }
 
 Distribution distribute(const NonlinearSystem& system) {

@@ -29,7 +29,7 @@ void partition_nodes(DeviceModel& model);
 /// system's own numbering.
 struct Distribution {
   int global_rows = 0, row_begin = 0, local_rows = 0;
-  std::vector<int> global_of;  ///< per unknown: its global row (and column)
+  std::vector<int> global_of;      ///< per unknown: its global row (and column)
   std::vector<int> local_unknown;  ///< per local row: the unknown it holds
 };
 /// The distribution of `system`'s unknowns by its partition.

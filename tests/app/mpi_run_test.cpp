@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `mpirun -np 2 tessera run` (docs/design.md, "Parallel runs") gives the
-// currents of a one-process run to 1e-8 relative, and only its first
+// currents of a one-process run to 1e-8 relative (with an absolute floor
+// far below the smallest current that matters), and only its first
 // process writes: one CSV, one run.log with each point's line once.
 #include <gtest/gtest.h>
 
@@ -27,15 +28,18 @@ struct Case {
   std::string deck, sweep, sets;
 };
 
-/// Both runs converge every point to the Newton tolerance; with the
-/// currents' test tightened to 1e-10 (solver.current_tolerance) the two
-/// partitions' iterates agree far inside 1e-8.
-const std::string kTight = " --set output.fields=false --set solver.current_tolerance=1e-10";
+/// The deck's own solver settings: Newton converges quadratically, so the
+/// last iterates of the two runs agree far inside their tolerance (on the
+/// short nMOS at CI size 1e-9 relative at worst, the off-state drain
+/// current).
+const std::string kOptions = " --set output.fields=false";
 
-/// Below this a current is rounding in the Scharfetter-Gummel sums (about
-/// 1e-13 of the fluxes, which reach 1e-4 A here), not a result: the
-/// smallest current a row reports that matters is above 1e-15 A.
-constexpr double kFloor = 1e-18;
+/// An absolute floor, for the currents that are rounding: the body
+/// current of the nMOS (1e-18 A) is the sum of fluxes up to 5e-5 A, whose
+/// rounding floor (64 eps of them) is 1e-18 A, and differs between the runs
+/// by 2e-21 A. The smallest current that means something, the nMOS's
+/// off-state drain current, is 2e-13 A, and the pn diode's at 0.1 V 5e-17 A.
+constexpr double kFloor = 1e-19;
 
 size_t count_csv(const fs::path& dir) {
   size_t n = 0;
@@ -53,7 +57,7 @@ size_t count_occurrences(const std::string& text, const std::string& what) {
 void expect_same_currents(const Case& c) {
   SCOPED_TRACE(c.deck);
   const fs::path root = test::fresh_dir("mpi_" + c.sweep);
-  const std::string args = "run " + test::deck_path(c.deck) + kTight + " " + c.sets + " -o ";
+  const std::string args = "run " + test::deck_path(c.deck) + kOptions + " " + c.sets + " -o ";
   const auto one = test::run_tessera(args + (root / "np1").string());
   ASSERT_EQ(one.status, 0) << one.output;
   const auto two = run_parallel(2, args + (root / "np2").string());
