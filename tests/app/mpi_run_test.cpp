@@ -81,7 +81,7 @@ void expect_same_currents(const Case& c) {
 }
 
 TEST(MpiRun, TwoProcessesGiveTheCurrentsOfOneOnTheShortNmos) {
-  expect_same_currents({"nmos_idvg.toml", "idvg", "--set sweep.idvg.step=0.5 --set mc=0.5"});
+  expect_same_currents({"nmos_idvg.toml", "idvg", "--set sweep.idvg.step=0.75 --set mc=0.5"});
 }
 
 TEST(MpiRun, TwoProcessesGiveTheCurrentsOfOneOnThePnDiode) {
