@@ -16,6 +16,8 @@
 #include <filesystem>
 #include <optional>
 
+#include <unistd.h>
+
 #include "app/commands.hpp"
 #include "app/pipeline.hpp"
 #include "app/run_log.hpp"
@@ -84,6 +86,9 @@ std::string run_log_header(int argc, char** argv, bool resume) {
          " build): " + command + "\n";
 }
 
+/// The silenced process's own stderr, for an error of its own.
+int g_own_stderr = -1;
+
 /// In a parallel run the processes other than the first print nothing:
 /// they run the same steps, and the first one's lines say it all
 /// (docs/design.md, "Parallel runs").
@@ -91,6 +96,7 @@ void silence_other_processes() {
   if (process_rank() == 0) return;
   std::fflush(stdout);
   std::fflush(stderr);
+  g_own_stderr = ::dup(STDERR_FILENO);
   if (std::freopen("/dev/null", "w", stdout) == nullptr ||
       std::freopen("/dev/null", "w", stderr) == nullptr) {
     // Nothing to do: the lines would only repeat the first process's.
@@ -120,6 +126,13 @@ int run_command(const CommonArgs& args, const std::string& out_dir, bool overwri
   try {
     return run_deck(args, deck, out_dir, overwrite, resume, argc, argv, started);
   } catch (...) {
+    // The error may be this process's alone: it is printed, even if the
+    // first process prints the same.
+    if (g_own_stderr >= 0) {
+      std::fflush(stderr);
+      ::dup2(g_own_stderr, STDERR_FILENO);
+      std::fprintf(stderr, "tessera (process %d): ", process_rank());
+    }
     abort_all_processes(report_current_exception());
   }
 }
