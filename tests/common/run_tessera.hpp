@@ -32,9 +32,14 @@ inline CommandResult run_command(const std::string& command) {
   return r;
 }
 
-inline CommandResult run_tessera(const std::string& args) {
+/// `launcher` goes before the binary (e.g. "mpirun -np 2 ").
+inline CommandResult run_tessera_with(const std::string& launcher, const std::string& args) {
   return run_command(std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
-                     TESSERA_BINARY + " " + args);
+                     launcher + TESSERA_BINARY + " " + args);
+}
+
+inline CommandResult run_tessera(const std::string& args) {
+  return run_tessera_with("", args);
 }
 
 /// The interpreter tessera's --plots uses (app/plots.hpp): $TESSERA_PYTHON,
