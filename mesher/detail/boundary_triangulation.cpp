@@ -214,6 +214,7 @@ void Triangulator::make_gabriel() {
       throw MeshError("the boundary triangulation did not become Gabriel after " +
                       std::to_string(kMaxRounds) + " rounds of edge splits" + where);
     }
+    debug_round_ = round;
     if (!refine_round()) break;
   }
 }
@@ -403,10 +404,24 @@ bool Triangulator::refine_round() {
     std::set<Vec3> drop;
     const int n_boundary = static_cast<int>(w.local_to_global.size() - w.interior.size());
     for (const Encroachment& e : w.cdt.encroachments) {
-      if (e.point >= n_boundary && !wedge_points_.count(w.interior[e.point - n_boundary]))
+      const auto [edge, position] = segment_edge[e.segment];
+      if (e.point >= n_boundary && !wedge_points_.count(w.interior[e.point - n_boundary])) {
         drop.insert(w.interior[e.point - n_boundary]);
-      else if (!follower_edge_[segment_edge[e.segment].first])  // a film's follows its leader
-        splits[segment_edge[e.segment].first].insert(segment_edge[e.segment].second);
+        if (follower_edge_[edge]) drop_inside_circle(w, edge, position, drop);
+      } else if (!follower_edge_[edge]) {  // a film's follows its leader
+        splits[edge].insert(position);
+      }
+    }
+    if (debug_round_ > 55 && std::getenv("TESSERA_GABRIEL_DEBUG")) {
+      for (const Encroachment& e : w.cdt.encroachments) {
+        const auto [edge, pos] = segment_edge[e.segment];
+        const Vec3 a = registry_.at(edges_[edge].chain[pos]), b = registry_.at(edges_[edge].chain[pos + 1]);
+        const Vec3 x = e.point >= n_boundary ? w.interior[e.point - n_boundary]
+                                             : registry_.at(w.local_to_global[e.point]);
+        std::fprintf(stderr, "round %d polygon %zu point %d%s (%.9g %.9g %.9g) edge %d%s seg (%.9g %.9g %.9g)-(%.9g %.9g %.9g)\n",
+                     debug_round_, p, e.point, e.point >= n_boundary ? (wedge_points_.count(x) ? " wedge" : " interior") : " chain",
+                     x[0], x[1], x[2], edge, follower_edge_[edge] ? " follower" : "", a[0], a[1], a[2], b[0], b[1], b[2]);
+      }
     }
     drop_interior(w, [&](const Vec3& x) { return drop.count(x) > 0; });
     changed = changed || !drop.empty();
@@ -414,6 +429,16 @@ bool Triangulator::refine_round() {
   if (!splits.empty()) changed = true;
   apply_splits(splits, result_.gabriel_splits);
   return changed;
+}
+
+void Triangulator::drop_inside_circle(const PolygonWork& w, int edge, int position,
+                                      std::set<Vec3>& drop) const {
+  const std::vector<int>& chain = edges_[edge].chain;
+  const Vec3 a = registry_.at(chain[position]), b = registry_.at(chain[position + 1]);
+  const Vec3 centre = midpoint(a, b);
+  const double r2 = 0.25 * norm2(b - a) * (1 - 1e-9);
+  for (const Vec3& x : w.interior)
+    if (!wedge_points_.count(x) && norm2(x - centre) < r2) drop.insert(x);
 }
 
 void Triangulator::drop_repeated_interior(PolygonWork& w) const {

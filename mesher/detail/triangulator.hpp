@@ -479,6 +479,18 @@ class Triangulator {
   /// the polygon's plane too.
   void drop_repeated_interior(PolygonWork& w) const;
 
+  /// A follower's edge takes no splits until the film's stacks land on it
+  /// (add_layers), so an interior point in the diametral circle of one of
+  /// its subsegments can only go, and so must every other one there: one
+  /// at a time, a round each (the CDT names only the apex of the triangle
+  /// on the subsegment), a face beside a long unsplit follower edge ran out
+  /// of rounds (the field oxide's top beside a wrapped gate oxide's foot,
+  /// 0.65 um long, with cells of 40 nm along it: "did not become Gabriel
+  /// after 60 rounds"). Adds to `drop` every interior point of the polygon
+  /// strictly inside that circle but the rows' points.
+  void drop_inside_circle(const PolygonWork& w, int edge, int position,
+                          std::set<Vec3>& drop) const;
+
   /// The polygon's boundary chain points first, then its interior points.
   PolygonCdtInput cdt_input(PolygonWork& w, std::vector<std::pair<int, int>>& segment_edge);
 
@@ -509,6 +521,7 @@ class Triangulator {
   std::map<std::pair<int, int>, int> edge_index_;
   std::vector<PlcEdge> edges_;
   std::vector<PolygonWork> work_;
+  int debug_round_ = 0;
   Vec3 last_split_{};  ///< named when splitting does not end
   BoundaryTriangulation result_;
 };
