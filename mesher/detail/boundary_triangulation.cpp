@@ -261,8 +261,7 @@ long Triangulator::refine_triangles(const Snapshot& snap, const std::set<int>& t
       continue;
     }
     if (follower_[snap.polygon[t]]) continue;
-    place_repair_point(work_[snap.polygon[t]], c, splits);
-    ++refined;
+    if (place_repair_point(work_[snap.polygon[t]], c, splits) != Placed::nothing) ++refined;
   }
   apply_splits(splits, result_.repair_points);
   return refined;
@@ -276,22 +275,24 @@ void Triangulator::add_requested() {
     std::map<int, std::set<int>> splits;
     std::vector<PolygonPoint> split_for;
     for (const PolygonPoint& r : pending)
-      if (!place_repair_point(work_[r.polygon], r.point, splits)) split_for.push_back(r);
+      if (place_repair_point(work_[r.polygon], r.point, splits) == Placed::split)
+        split_for.push_back(r);
     apply_splits(splits, result_.repair_points);
     pending = std::move(split_for);
   }
 }
 
-bool Triangulator::place_repair_point(PolygonWork& w, const Vec3& p,
-                                      std::map<int, std::set<int>>& splits) {
+Triangulator::Placed Triangulator::place_repair_point(PolygonWork& w, const Vec3& p,
+                                                      std::map<int, std::set<int>>& splits) {
   if (const auto segment = encroached_segment(w, p)) {
+    if (follower_edge_[segment->first]) return Placed::nothing;
     splits[segment->first].insert(segment->second);
-    return false;
+    return Placed::split;
   }
   w.interior.push_back(p);
   w.dirty = true;
   ++result_.repair_points;
-  return true;
+  return Placed::point;
 }
 
 std::optional<std::pair<int, int>> Triangulator::encroached_segment(const PolygonWork& w,

@@ -438,8 +438,13 @@ class Triangulator {
 
   /// A repair point joins its polygon, or, where it lies in a subsegment's
   /// diametral circle, that subsegment is marked for splitting instead
-  /// (Ruppert's rule). Returns whether the point joined.
-  bool place_repair_point(PolygonWork& w, const Vec3& p, std::map<int, std::set<int>>& splits);
+  /// (Ruppert's rule); but a film's follower edge is never split, its
+  /// points are the film's stacks (a split at its midpoint, asked for by
+  /// centre repair at a wrapped gate oxide's foot, was a point inside the
+  /// film's prism at the end face: 28 circumcentres and faces outside).
+  /// Returns what it did.
+  enum class Placed { point, split, nothing };
+  Placed place_repair_point(PolygonWork& w, const Vec3& p, std::map<int, std::set<int>>& splits);
 
   /// A subsegment of the polygon (edge, chain position) whose diametral
   /// circle holds p, if any.

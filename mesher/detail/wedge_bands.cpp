@@ -3,6 +3,8 @@
 // layered walls (triangulator.hpp).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 
 #include "mesher/detail/triangulator.hpp"
@@ -368,6 +370,16 @@ void Triangulator::add_wedge(int e, int a, int b) {
   w.depth = {depth(a, end, into_a), depth(b, end, into_b)};
   for (int f = 0; f < 2; ++f)
     if (beyond[f] >= 0) {
+      // The strip's points are the film's stacks, landing on its far edge:
+      // the tip's first row is that edge, whose points those are, and rows
+      // nearer the tip give way. A row on the strip itself (a first row
+      // below the strip's width, where cells split finely along the tip,
+      // as at a source's junction) is a point inside the film's prism over
+      // its end: the wrapped gate oxide's foot on recessed LOCOS at 60
+      // degrees, 5 nm thick, had a row 5.8 nm along its 10 nm strip, and
+      // every tetrahedron between it and the far face had its circumcentre
+      // 5 nm outside (216 tetrahedra, 432 faces).
+      w.forced_row = depth(w.faces[f], end, w.into[f]);
       w.beyond[f] = beyond[f];
       w.depth[f] = std::max(w.depth[f], depth(beyond[f], end, w.into[f]));
     }
@@ -407,6 +419,7 @@ void Triangulator::fit_wedge_rows() {
         if (r > 1.5 * w.forced_row) rows.push_back(r);
       std::sort(rows.begin(), rows.end());
       w.rows = std::move(rows);
+      w.kept_rows = 1;
     }
     // Faces too short for a row beyond the tip chain's spacing: the
     // chain is split as finely as a first row at a quarter of the reach,
@@ -426,6 +439,12 @@ void Triangulator::fit_wedge_rows() {
     if (!splits.empty()) add_cap_splits_as_rows(w, splits);
     set_row_offsets(w, splits);
     if (w.exact_offset) w.offsets = {{*w.exact_offset, Vec3{0, 0, 0}}};
+    if (std::getenv("TESSERA_WEDGE_DEBUG")) {
+      const Vec3 a = registry_.at(edges_[w.edge].chain.front()), b = registry_.at(edges_[w.edge].chain.back());
+      std::fprintf(stderr, "wedge kind %d edge %d (%.6g %.6g %.6g)-(%.6g %.6g %.6g) region %d faces %d %d beyond %d %d forced %.4g rows", int(w.kind), w.edge, a[0], a[1], a[2], b[0], b[1], b[2], w.region, w.faces[0], w.faces[1], w.beyond[0], w.beyond[1], w.forced_row);
+      for (double r : w.rows) std::fprintf(stderr, " %.4g", r);
+      std::fprintf(stderr, "\n");
+    }
     kept.push_back(std::move(w));
     if (kept.back().faces[1] >= 0) mirror_end_chains(kept.back());
   }
@@ -464,6 +483,7 @@ void Triangulator::mirror_end_chains(const Wedge& w) {
     std::set<int> walls;
     for (int f = 0; f < 2; ++f)
       for (double d : distances[1 - f]) {
+        if (d < 1.5 * w.forced_row) continue;  // nothing nearer than a forced row
         const auto& mine = distances[f];
         if (std::any_of(mine.begin(), mine.end(),
                         [&](double m) { return std::abs(m - d) <= std::max(tol, 0.05 * d); }))
@@ -530,6 +550,11 @@ void Triangulator::add_cap_splits_as_rows(Wedge& w, const std::vector<CapSplit>&
   std::vector<double> splits;
   for (double d : all) {
     if (d >= 1.5 * last) break;
+    // A tip's forced row (a film's edge) is its first: a split nearer, as
+    // a row, would be a point inside the film's prism over its end (a cell
+    // plane crossing the cap edge 5.8 nm from the tip, under a gate
+    // oxide's 10 nm foot).
+    if (d < 1.5 * w.forced_row) continue;
     splits.push_back(d);
     last = std::max(last, d);
   }
