@@ -44,6 +44,7 @@ void Triangulator::extrude_thin_films() {
   far_faces_.assign(layers_.size(), {});
   follower_.assign(plc_.polygons.size(), 0);
   follower_edge_.assign(edges_.size(), 0);
+  strip_edge_.assign(edges_.size(), 0);
   const double max_thickness =
       kThinFilm * std::min({options_.max_size[0], options_.max_size[1], options_.max_size[2]});
   films_ = find_thin_films(plc_, frames(), semiconductor_, max_thickness);
@@ -71,6 +72,7 @@ void Triangulator::extrude_thin_films() {
     const bool of_follower =
         std::any_of(on.begin(), on.end(), [&](int q) { return follower_[q] && !strip[q]; });
     if (of_follower || (any(strip) && !any(leader))) follower_edge_[e] = 1;
+    strip_edge_[e] = !of_follower && any(strip) && !any(leader);
   }
   result_.films.assign(all_layers_.begin() + static_cast<long>(layers_.size()), all_layers_.end());
 }
@@ -285,7 +287,7 @@ void Triangulator::add_requested() {
 Triangulator::Placed Triangulator::place_repair_point(PolygonWork& w, const Vec3& p,
                                                       std::map<int, std::set<int>>& splits) {
   if (const auto segment = encroached_segment(w, p)) {
-    if (follower_edge_[segment->first]) return Placed::nothing;
+    if (strip_edge_[segment->first]) return Placed::nothing;
     splits[segment->first].insert(segment->second);
     return Placed::split;
   }

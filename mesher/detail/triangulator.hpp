@@ -438,10 +438,13 @@ class Triangulator {
 
   /// A repair point joins its polygon, or, where it lies in a subsegment's
   /// diametral circle, that subsegment is marked for splitting instead
-  /// (Ruppert's rule); but a film's follower edge is never split, its
-  /// points are the film's stacks (a split at its midpoint, asked for by
-  /// centre repair at a wrapped gate oxide's foot, was a point inside the
-  /// film's prism at the end face: 28 circumcentres and faces outside).
+  /// (Ruppert's rule); but an edge only of a film's strips is never split
+  /// (strip_edge_): its points are the film's stacks, and a split at its
+  /// midpoint, asked for by centre repair at a wrapped gate oxide's foot,
+  /// was a point inside the film's prism at the end face (28 circumcentres
+  /// and faces outside). A follower's own edges still are: a repair split
+  /// there kept wrapped films at 30 degrees well fitted (sti_recessed
+  /// seeds 2 and 8: 4 faces outside without).
   /// Returns what it did.
   enum class Placed { point, split, nothing };
   Placed place_repair_point(PolygonWork& w, const Vec3& p, std::map<int, std::set<int>>& splits);
@@ -514,6 +517,7 @@ class Triangulator {
   std::vector<std::vector<int>> far_faces_;   ///< per layer: a film's followers, else none
   std::vector<char> follower_;                ///< per polygon: a film's follower or strip
   std::vector<char> follower_edge_;           ///< per edge: not split by cells (a film's)
+  std::vector<char> strip_edge_;  ///< per edge: a follower edge of strips only, no follower's
   bool films_placed_ = false;
   std::vector<ThinFilm> films_;
   std::vector<Wedge> wedges_;
