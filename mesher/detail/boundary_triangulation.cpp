@@ -145,6 +145,14 @@ void Triangulator::split_edges() {
     std::vector<int> chain = split_edge(a, b, cells_, grid_, options_.edge_clearance, registry_,
                                         *lines_, out, lean_at(b));
     if (a != edges_[e].chain.front()) std::reverse(chain.begin(), chain.end());
+    if (std::getenv("TESSERA_EDGE_DEBUG")) {
+      const Vec3 pa = registry_.at(chain.front()), pb = registry_.at(chain.back());
+      if (pa[0] == pb[0] && std::min(pa[1], pb[1]) > -0.02 && std::max(pa[1], pb[1]) <= 0 && pa[2] > 0.45 && pb[2] > 0.45) {
+        std::fprintf(stderr, "edge %zu:", e);
+        for (int c : chain) { const Vec3 x = registry_.at(c); std::fprintf(stderr, " (%.17g %.17g %.17g)", x[0], x[1], x[2]); }
+        std::fprintf(stderr, "\n");
+      }
+    }
     edges_[e].chain = std::move(chain);
   }
 }

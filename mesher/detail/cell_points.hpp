@@ -28,6 +28,15 @@ class PointRegistry {
     if (added) points_.push_back(p);
     return it->second;
   }
+  /// Moves point i to `point` (within rounding of it, so that every chain
+  /// holding i keeps its order), unless `point` is registered already.
+  void move(int i, const Vec3& point) {
+    const Vec3 p = vec::quantized(point, quantum_);
+    if (index_.count(p)) return;
+    index_.erase(points_[i]);
+    points_[i] = p;
+    index_.emplace(p, i);
+  }
   /// By value: add() may move the points, and a reference held across it
   /// (a chain's ends while a point is inserted) would dangle.
   Vec3 at(int i) const { return points_[i]; }

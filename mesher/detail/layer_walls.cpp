@@ -115,8 +115,9 @@ std::optional<Vec3> Triangulator::place_on_boundary(const Vec3& p, const std::ve
     const Vec3 &a = registry_.at(e.chain.front()), &b = registry_.at(e.chain.back());
     // A point already on the chain there: nothing to add (a film's corner
     // stack on the follower's vertex, a row where a cell line crosses).
-    for (int c : e.chain)
-      if (norm2(registry_.at(c) - p) <= tol * tol) return registry_.at(c);
+    for (size_t i = 0; i < e.chain.size(); ++i)
+      if (norm2(registry_.at(e.chain[i]) - p) <= tol * tol)
+        return take_chain_point(e, i, snap_onto_segment(p, a, b), walls);
     const double length2 = norm2(b - a), t = dot(p - a, b - a) / length2;
     if (!(t > 1e-12 && t < 1 - 1e-12)) continue;
     if (norm2(a + t * (b - a) - p) > tol * tol) continue;
@@ -132,6 +133,19 @@ std::optional<Vec3> Triangulator::place_on_boundary(const Vec3& p, const std::ve
     return x;
   }
   return std::nullopt;
+}
+
+Vec3 Triangulator::take_chain_point(PlcEdge& e, size_t i, const Vec3& p, std::set<int>& walls) {
+  const Vec3 there = registry_.at(e.chain[i]);
+  walls.insert(e.polygons.begin(), e.polygons.end());
+  if (there == p || i == 0 || i + 1 == e.chain.size() || placed_at_.count(there) ||
+      wedge_points_.count(there))
+    return there;
+  // Moved, not replaced: the split is a registered boundary point, and a
+  // second one a quantum away would be a point of the tetrahedralization.
+  registry_.move(e.chain[i], p);
+  for (int q : e.polygons) work_[q].dirty = true;
+  return registry_.at(e.chain[i]);
 }
 
 Vec3 Triangulator::snap_onto_polygon(Vec3 p, int polygon) const {

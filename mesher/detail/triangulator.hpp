@@ -330,6 +330,17 @@ class Triangulator {
   std::optional<Vec3> place_on_boundary(const Vec3& p, const std::vector<int>& targets,
                                         std::set<int>& walls);
 
+  /// A stack point within rounding of point i of the edge's chain: a cell
+  /// split there (a layer's depth on a cell plane, where a beak's
+  /// underside crosses it) gives way to the stack's exact translate of its
+  /// base, so that the layer's row along the wall stays on one line: the
+  /// split, a quantum off, left the four points of two rows not coplanar,
+  /// and the sliver between them, dropped as flat, a crack under the LOCOS
+  /// beak (mc = 0.5, 10-30 degrees: 2 polygons uncovered, 44 topology
+  /// counts). The chain's ends, rows and points placed before stay.
+  /// Returns where the stack's point is.
+  Vec3 take_chain_point(PlcEdge& e, size_t i, const Vec3& p, std::set<int>& walls);
+
   /// p exactly on an axis-aligned polygon's plane (its quantized
   /// coordinate); on an oblique one p stays where the stack put it, an
   /// exact translate of its base.

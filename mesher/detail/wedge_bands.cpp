@@ -346,6 +346,10 @@ void Triangulator::add_wedge(int e, int a, int b) {
   const Vec3 into_a = into_polygon(a, e), into_b = into_polygon(b, e);
   const auto angle = sharp_wedge(plc_.polygons[a], work_[a].frame, into_a, plc_.polygons[b],
                                  work_[b].frame, into_b);
+  if (std::getenv("TESSERA_WEDGE_DEBUG")) {
+    const Vec3 p0 = registry_.at(edges_[e].chain.front());
+    std::fprintf(stderr, "add_wedge edge %d at (%.4g %.4g %.4g) faces %d %d angle %s %.1f\n", e, p0[0], p0[1], p0[2], a, b, angle ? "yes" : "no", angle ? angle->radians * 57.3 : 0.0);
+  }
   if (!angle) return;
   for (int f = 0; f < 2; ++f)
     if (beyond[f] >= 0) {
@@ -409,6 +413,8 @@ void Triangulator::fit_wedge_rows() {
         reach = std::min(reach,
                          wedges_on[w.faces[f]] > 1 ? 0.45 * w.depth[f] : w.depth[f] - 0.5 * w.cell);
     if (w.kind == Wedge::Kind::tip) w.rows = wedge_rows(w.longest, w.radians, w.cell, reach);
+    if (std::getenv("TESSERA_WEDGE_DEBUG"))
+      std::fprintf(stderr, "fit kind %d edge %d faces %d %d reach %.4g longest %.4g deg %.1f cell %.4g depth %.4g %.4g rows %zu\n", int(w.kind), w.edge, w.faces[0], w.faces[1], reach, w.longest, w.radians*57.3, w.cell, w.depth[0], w.depth[1], w.rows.size());
     while (!w.rows.empty() && w.rows.back() > reach) w.rows.pop_back();
     if (w.forced_row > 0) {
       // The film's edge is the first row (a row nearer the tip would be a
