@@ -145,14 +145,6 @@ void Triangulator::split_edges() {
     std::vector<int> chain = split_edge(a, b, cells_, grid_, options_.edge_clearance, registry_,
                                         *lines_, out, lean_at(b));
     if (a != edges_[e].chain.front()) std::reverse(chain.begin(), chain.end());
-    if (std::getenv("TESSERA_EDGE_DEBUG")) {
-      const Vec3 pa = registry_.at(chain.front()), pb = registry_.at(chain.back());
-      if (pa[0] == pb[0] && std::min(pa[1], pb[1]) > -0.02 && std::max(pa[1], pb[1]) <= 0 && pa[2] > 0.45 && pb[2] > 0.45) {
-        std::fprintf(stderr, "edge %zu:", e);
-        for (int c : chain) { const Vec3 x = registry_.at(c); std::fprintf(stderr, " (%.17g %.17g %.17g)", x[0], x[1], x[2]); }
-        std::fprintf(stderr, "\n");
-      }
-    }
     edges_[e].chain = std::move(chain);
   }
 }
@@ -224,7 +216,6 @@ void Triangulator::make_gabriel() {
       throw MeshError("the boundary triangulation did not become Gabriel after " +
                       std::to_string(kMaxRounds) + " rounds of edge splits" + where);
     }
-    debug_round_ = round;
     if (!refine_round()) break;
   }
 }
@@ -421,17 +412,6 @@ bool Triangulator::refine_round() {
         if (follower_edge_[edge]) drop_inside_circle(w, edge, position, drop);
       } else if (!follower_edge_[edge]) {  // a film's follows its leader
         splits[edge].insert(position);
-      }
-    }
-    if (debug_round_ > 55 && std::getenv("TESSERA_GABRIEL_DEBUG")) {
-      for (const Encroachment& e : w.cdt.encroachments) {
-        const auto [edge, pos] = segment_edge[e.segment];
-        const Vec3 a = registry_.at(edges_[edge].chain[pos]), b = registry_.at(edges_[edge].chain[pos + 1]);
-        const Vec3 x = e.point >= n_boundary ? w.interior[e.point - n_boundary]
-                                             : registry_.at(w.local_to_global[e.point]);
-        std::fprintf(stderr, "round %d polygon %zu point %d%s (%.9g %.9g %.9g) edge %d%s seg (%.9g %.9g %.9g)-(%.9g %.9g %.9g)\n",
-                     debug_round_, p, e.point, e.point >= n_boundary ? (wedge_points_.count(x) ? " wedge" : " interior") : " chain",
-                     x[0], x[1], x[2], edge, follower_edge_[edge] ? " follower" : "", a[0], a[1], a[2], b[0], b[1], b[2]);
       }
     }
     drop_interior(w, [&](const Vec3& x) { return drop.count(x) > 0; });

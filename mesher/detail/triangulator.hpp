@@ -507,8 +507,7 @@ class Triangulator {
   /// 0.65 um long, with cells of 40 nm along it: "did not become Gabriel
   /// after 60 rounds"). Adds to `drop` every interior point of the polygon
   /// strictly inside that circle but the rows' points.
-  void drop_inside_circle(const PolygonWork& w, int edge, int position,
-                          std::set<Vec3>& drop) const;
+  void drop_inside_circle(const PolygonWork& w, int edge, int position, std::set<Vec3>& drop) const;
 
   /// The polygon's boundary chain points first, then its interior points.
   PolygonCdtInput cdt_input(PolygonWork& w, std::vector<std::pair<int, int>>& segment_edge);
@@ -541,7 +540,6 @@ class Triangulator {
   std::map<std::pair<int, int>, int> edge_index_;
   std::vector<PlcEdge> edges_;
   std::vector<PolygonWork> work_;
-  int debug_round_ = 0;
   Vec3 last_split_{};  ///< named when splitting does not end
   BoundaryTriangulation result_;
 };

@@ -3,8 +3,6 @@
 // layered walls (triangulator.hpp).
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <set>
 
 #include "mesher/detail/triangulator.hpp"
@@ -346,10 +344,6 @@ void Triangulator::add_wedge(int e, int a, int b) {
   const Vec3 into_a = into_polygon(a, e), into_b = into_polygon(b, e);
   const auto angle = sharp_wedge(plc_.polygons[a], work_[a].frame, into_a, plc_.polygons[b],
                                  work_[b].frame, into_b);
-  if (std::getenv("TESSERA_WEDGE_DEBUG")) {
-    const Vec3 p0 = registry_.at(edges_[e].chain.front());
-    std::fprintf(stderr, "add_wedge edge %d at (%.4g %.4g %.4g) faces %d %d angle %s %.1f\n", e, p0[0], p0[1], p0[2], a, b, angle ? "yes" : "no", angle ? angle->radians * 57.3 : 0.0);
-  }
   if (!angle) return;
   for (int f = 0; f < 2; ++f)
     if (beyond[f] >= 0) {
@@ -413,8 +407,6 @@ void Triangulator::fit_wedge_rows() {
         reach = std::min(reach,
                          wedges_on[w.faces[f]] > 1 ? 0.45 * w.depth[f] : w.depth[f] - 0.5 * w.cell);
     if (w.kind == Wedge::Kind::tip) w.rows = wedge_rows(w.longest, w.radians, w.cell, reach);
-    if (std::getenv("TESSERA_WEDGE_DEBUG"))
-      std::fprintf(stderr, "fit kind %d edge %d faces %d %d reach %.4g longest %.4g deg %.1f cell %.4g depth %.4g %.4g rows %zu\n", int(w.kind), w.edge, w.faces[0], w.faces[1], reach, w.longest, w.radians*57.3, w.cell, w.depth[0], w.depth[1], w.rows.size());
     while (!w.rows.empty() && w.rows.back() > reach) w.rows.pop_back();
     if (w.forced_row > 0) {
       // The film's edge is the first row (a row nearer the tip would be a
@@ -445,12 +437,6 @@ void Triangulator::fit_wedge_rows() {
     if (!splits.empty()) add_cap_splits_as_rows(w, splits);
     set_row_offsets(w, splits);
     if (w.exact_offset) w.offsets = {{*w.exact_offset, Vec3{0, 0, 0}}};
-    if (std::getenv("TESSERA_WEDGE_DEBUG")) {
-      const Vec3 a = registry_.at(edges_[w.edge].chain.front()), b = registry_.at(edges_[w.edge].chain.back());
-      std::fprintf(stderr, "wedge kind %d edge %d (%.6g %.6g %.6g)-(%.6g %.6g %.6g) region %d faces %d %d beyond %d %d forced %.4g rows", int(w.kind), w.edge, a[0], a[1], a[2], b[0], b[1], b[2], w.region, w.faces[0], w.faces[1], w.beyond[0], w.beyond[1], w.forced_row);
-      for (double r : w.rows) std::fprintf(stderr, " %.4g", r);
-      std::fprintf(stderr, "\n");
-    }
     kept.push_back(std::move(w));
     if (kept.back().faces[1] >= 0) mirror_end_chains(kept.back());
   }

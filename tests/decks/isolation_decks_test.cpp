@@ -24,10 +24,10 @@ TEST(IsolationDecks, LocosIsWellFittedAtEverySlope) {
   for (const char* theta : {"0", "30", "60"})
     for (const char* layers : {"true", "false"}) {
       const std::string what = std::string("LOCOS, theta ") + theta + ", layers " + layers;
-      test::expect_all_six_zero(mesh_deck("nmos_locos.toml", {std::string("theta=") + theta,
-                                                              "mc=0.7",
-                                                              std::string("mesh.layers=") + layers}),
-                                what);
+      test::expect_all_six_zero(
+          mesh_deck("nmos_locos.toml", {std::string("theta=") + theta, "mc=0.7",
+                                        std::string("mesh.layers=") + layers}),
+          what);
     }
 }
 
