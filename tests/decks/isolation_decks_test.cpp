@@ -19,13 +19,15 @@ Mesh mesh_deck(const std::string& name, const std::vector<std::string>& override
 }
 
 // LOCOS: the beak's tip at the channel edge, the gate oxide ending on its
-// upper face (a sliver of 90 - theta), with layers and without.
+// upper face (a sliver of 90 - theta), with layers and without, at the
+// coarsest size the study uses (mc = 0.5, where the beak's underside once
+// cracked at 10-30 degrees).
 TEST(IsolationDecks, LocosIsWellFittedAtEverySlope) {
   for (const char* theta : {"0", "30", "60"})
     for (const char* layers : {"true", "false"}) {
       const std::string what = std::string("LOCOS, theta ") + theta + ", layers " + layers;
       test::expect_all_six_zero(
-          mesh_deck("nmos_locos.toml", {std::string("theta=") + theta, "mc=0.7",
+          mesh_deck("nmos_locos.toml", {std::string("theta=") + theta, "mc=0.5",
                                         std::string("mesh.layers=") + layers}),
           what);
     }
