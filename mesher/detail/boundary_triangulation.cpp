@@ -44,6 +44,7 @@ void Triangulator::extrude_thin_films() {
   far_faces_.assign(layers_.size(), {});
   follower_.assign(plc_.polygons.size(), 0);
   follower_edge_.assign(edges_.size(), 0);
+  strip_edge_.assign(edges_.size(), 0);
   const double max_thickness =
       kThinFilm * std::min({options_.max_size[0], options_.max_size[1], options_.max_size[2]});
   films_ = find_thin_films(plc_, frames(), semiconductor_, max_thickness);
@@ -71,6 +72,7 @@ void Triangulator::extrude_thin_films() {
     const bool of_follower =
         std::any_of(on.begin(), on.end(), [&](int q) { return follower_[q] && !strip[q]; });
     if (of_follower || (any(strip) && !any(leader))) follower_edge_[e] = 1;
+    strip_edge_[e] = !of_follower && any(strip) && !any(leader);
   }
   result_.films.assign(all_layers_.begin() + static_cast<long>(layers_.size()), all_layers_.end());
 }
@@ -269,8 +271,7 @@ long Triangulator::refine_triangles(const Snapshot& snap, const std::set<int>& t
       continue;
     }
     if (follower_[snap.polygon[t]]) continue;
-    place_repair_point(work_[snap.polygon[t]], c, splits);
-    ++refined;
+    if (place_repair_point(work_[snap.polygon[t]], c, splits) != Placed::nothing) ++refined;
   }
   apply_splits(splits, result_.repair_points);
   return refined;
@@ -285,7 +286,8 @@ void Triangulator::add_requested() {
     std::map<int, std::set<int>> splits;
     std::vector<PolygonPoint> split_for;
     for (const PolygonPoint& r : pending)
-      if (!place_repair_point(work_[r.polygon], r.point, splits)) split_for.push_back(r);
+      if (place_repair_point(work_[r.polygon], r.point, splits) == Placed::split)
+        split_for.push_back(r);
     apply_splits(splits, result_.repair_points);
     pending = std::move(split_for);
   }
@@ -303,16 +305,17 @@ std::optional<PolygonPoint> Triangulator::onto_leader(PolygonPoint r) const {
   return r;
 }
 
-bool Triangulator::place_repair_point(PolygonWork& w, const Vec3& p,
-                                      std::map<int, std::set<int>>& splits) {
+Triangulator::Placed Triangulator::place_repair_point(PolygonWork& w, const Vec3& p,
+                                                      std::map<int, std::set<int>>& splits) {
   if (const auto segment = encroached_segment(w, p)) {
+    if (strip_edge_[segment->first]) return Placed::nothing;
     splits[segment->first].insert(segment->second);
-    return false;
+    return Placed::split;
   }
   w.interior.push_back(p);
   w.dirty = true;
   ++result_.repair_points;
-  return true;
+  return Placed::point;
 }
 
 std::optional<std::pair<int, int>> Triangulator::encroached_segment(const PolygonWork& w,
@@ -425,10 +428,13 @@ bool Triangulator::refine_round() {
     std::set<Vec3> drop;
     const int n_boundary = static_cast<int>(w.local_to_global.size() - w.interior.size());
     for (const Encroachment& e : w.cdt.encroachments) {
-      if (e.point >= n_boundary && !wedge_points_.count(w.interior[e.point - n_boundary]))
+      const auto [edge, position] = segment_edge[e.segment];
+      if (e.point >= n_boundary && !wedge_points_.count(w.interior[e.point - n_boundary])) {
         drop.insert(w.interior[e.point - n_boundary]);
-      else if (!follower_edge_[segment_edge[e.segment].first])  // a film's follows its leader
-        splits[segment_edge[e.segment].first].insert(segment_edge[e.segment].second);
+        if (follower_edge_[edge]) drop_inside_circle(w, edge, position, drop);
+      } else if (!follower_edge_[edge]) {  // a film's follows its leader
+        splits[edge].insert(position);
+      }
     }
     drop_interior(w, [&](const Vec3& x) { return drop.count(x) > 0; });
     changed = changed || !drop.empty();
@@ -436,6 +442,16 @@ bool Triangulator::refine_round() {
   if (!splits.empty()) changed = true;
   apply_splits(splits, result_.gabriel_splits);
   return changed;
+}
+
+void Triangulator::drop_inside_circle(const PolygonWork& w, int edge, int position,
+                                      std::set<Vec3>& drop) const {
+  const std::vector<int>& chain = edges_[edge].chain;
+  const Vec3 a = registry_.at(chain[position]), b = registry_.at(chain[position + 1]);
+  const Vec3 centre = midpoint(a, b);
+  const double r2 = 0.25 * norm2(b - a) * (1 - 1e-9);
+  for (const Vec3& x : w.interior)
+    if (!wedge_points_.count(x) && norm2(x - centre) < r2) drop.insert(x);
 }
 
 void Triangulator::drop_repeated_interior(PolygonWork& w) const {

@@ -378,6 +378,17 @@ class Triangulator {
   std::optional<Vec3> place_on_boundary(const Vec3& p, const std::vector<int>& targets,
                                         std::set<int>& walls);
 
+  /// A stack point within rounding of point i of the edge's chain: a cell
+  /// split there (a layer's depth on a cell plane, where a beak's
+  /// underside crosses it) gives way to the stack's exact translate of its
+  /// base, so that the layer's row along the wall stays on one line: the
+  /// split, a quantum off, left the four points of two rows not coplanar,
+  /// and the sliver between them, dropped as flat, a crack under the LOCOS
+  /// beak (mc = 0.5, 10-30 degrees: 2 polygons uncovered, 44 topology
+  /// counts). The chain's ends, rows and points placed before stay.
+  /// Returns where the stack's point is.
+  Vec3 take_chain_point(PlcEdge& e, size_t i, const Vec3& p, std::set<int>& walls);
+
   /// p exactly on an axis-aligned polygon's plane (its quantized
   /// coordinate); on an oblique one p stays where the stack put it, an
   /// exact translate of its base.
@@ -497,8 +508,16 @@ class Triangulator {
 
   /// A repair point joins its polygon, or, where it lies in a subsegment's
   /// diametral circle, that subsegment is marked for splitting instead
-  /// (Ruppert's rule). Returns whether the point joined.
-  bool place_repair_point(PolygonWork& w, const Vec3& p, std::map<int, std::set<int>>& splits);
+  /// (Ruppert's rule); but an edge only of a film's strips is never split
+  /// (strip_edge_): its points are the film's stacks, and a split at its
+  /// midpoint, asked for by centre repair at a wrapped gate oxide's foot,
+  /// was a point inside the film's prism at the end face (28 circumcentres
+  /// and faces outside). A follower's own edges still are: a repair split
+  /// there kept wrapped films at 30 degrees well fitted (sti_recessed
+  /// seeds 2 and 8: 4 faces outside without).
+  /// Returns what it did.
+  enum class Placed { point, split, nothing };
+  Placed place_repair_point(PolygonWork& w, const Vec3& p, std::map<int, std::set<int>>& splits);
 
   /// A subsegment of the polygon (edge, chain position) whose diametral
   /// circle holds p, if any.
@@ -538,6 +557,17 @@ class Triangulator {
   /// the polygon's plane too.
   void drop_repeated_interior(PolygonWork& w) const;
 
+  /// A follower's edge takes no splits until the film's stacks land on it
+  /// (add_layers), so an interior point in the diametral circle of one of
+  /// its subsegments can only go, and so must every other one there: one
+  /// at a time, a round each (the CDT names only the apex of the triangle
+  /// on the subsegment), a face beside a long unsplit follower edge ran out
+  /// of rounds (the field oxide's top beside a wrapped gate oxide's foot,
+  /// 0.65 um long, with cells of 40 nm along it: "did not become Gabriel
+  /// after 60 rounds"). Adds to `drop` every interior point of the polygon
+  /// strictly inside that circle but the rows' points.
+  void drop_inside_circle(const PolygonWork& w, int edge, int position, std::set<Vec3>& drop) const;
+
   /// The polygon's boundary chain points first, then its interior points.
   PolygonCdtInput cdt_input(PolygonWork& w, std::vector<std::pair<int, int>>& segment_edge);
 
@@ -556,6 +586,7 @@ class Triangulator {
   std::vector<std::vector<int>> far_faces_;   ///< per layer: a film's followers, else none
   std::vector<char> follower_;                ///< per polygon: a film's follower or strip
   std::vector<char> follower_edge_;           ///< per edge: not split by cells (a film's)
+  std::vector<char> strip_edge_;  ///< per edge: a follower edge of strips only, no follower's
   bool films_placed_ = false;
   std::vector<ThinFilm> films_;
   std::vector<Wedge> wedges_;

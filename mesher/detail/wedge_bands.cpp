@@ -514,6 +514,16 @@ void Triangulator::add_wedge(int e, int a, int b) {
   w.depth = {depth(a, end, into_a), depth(b, end, into_b)};
   for (int f = 0; f < 2; ++f)
     if (beyond[f] >= 0) {
+      // The strip's points are the film's stacks, landing on its far edge:
+      // the tip's first row is that edge, whose points those are, and rows
+      // nearer the tip give way. A row on the strip itself (a first row
+      // below the strip's width, where cells split finely along the tip,
+      // as at a source's junction) is a point inside the film's prism over
+      // its end: the wrapped gate oxide's foot on recessed LOCOS at 60
+      // degrees, 5 nm thick, had a row 5.8 nm along its 10 nm strip, and
+      // every tetrahedron between it and the far face had its circumcentre
+      // 5 nm outside (216 tetrahedra, 432 faces).
+      w.forced_row = depth(w.faces[f], end, w.into[f]);
       w.beyond[f] = beyond[f];
       w.depth[f] = std::max(w.depth[f], depth(beyond[f], end, w.into[f]));
     }
@@ -557,6 +567,7 @@ void Triangulator::fit_wedge_rows() {
         if (r > 1.5 * w.forced_row) rows.push_back(r);
       std::sort(rows.begin(), rows.end());
       w.rows = std::move(rows);
+      w.kept_rows = 1;
     }
     // Faces too short for a row beyond the tip chain's spacing: the
     // chain is split as finely as a first row at a quarter of the reach,
@@ -614,6 +625,7 @@ void Triangulator::mirror_end_chains(const Wedge& w) {
     std::set<int> walls;
     for (int f = 0; f < 2; ++f)
       for (double d : distances[1 - f]) {
+        if (d < 1.5 * w.forced_row) continue;  // nothing nearer than a forced row
         const auto& mine = distances[f];
         if (std::any_of(mine.begin(), mine.end(),
                         [&](double m) { return std::abs(m - d) <= std::max(tol, 0.05 * d); }))
@@ -687,6 +699,11 @@ void Triangulator::add_cap_splits_as_rows(Wedge& w, const std::vector<CapSplit>&
   std::vector<double> splits;
   for (double d : all) {
     if (d >= 1.5 * last) break;
+    // A tip's forced row (a film's edge) is its first: a split nearer, as
+    // a row, would be a point inside the film's prism over its end (a cell
+    // plane crossing the cap edge 5.8 nm from the tip, under a gate
+    // oxide's 10 nm foot).
+    if (d < 1.5 * w.forced_row) continue;
     splits.push_back(d);
     last = std::max(last, d);
   }
