@@ -29,10 +29,7 @@ const std::map<std::string, std::string> kCiOverrides{
     {"nmos_layers", "--set sweep.idvg.step=0.75 --set mc=0.5"},
     {"nmos_oblique", "--set sweep.idvg.step=1.5 --set sweep.idvg.outer.values=[0.05]"},
     {"nmos_locos", "--set sweep.idvg.step=1.5 --set mc=0.7"},
-    // At its default 30 degrees the recessed deck's mesh is not yet well
-    // fitted (faces of the field oxide under the gate oxide's foot at the
-    // end faces), and run refuses it: 40 degrees is (isolation_decks_test).
-    {"nmos_recessed_locos", "--set sweep.idvg.step=1.5 --set mc=0.7 --set theta=40"},
+    {"nmos_recessed_locos", "--set sweep.idvg.step=1.5 --set mc=0.7"},
 };
 
 std::vector<fs::path> decks_in_repository() {

@@ -33,30 +33,32 @@ TEST(IsolationDecks, LocosIsWellFittedAtEverySlope) {
     }
 }
 
-// Recessed LOCOS without layers: the gate oxide wraps the mesa's corners
-// down to the field oxide's top, whose corner against a sidewall steeper
-// than 35 degrees is a wedge partly under the oxide's foot (its strip). At
-// 60 degrees the foot's strip took a wedge row from a cap split (794
-// violations) and repair split the film's follower edge (18 left).
-TEST(IsolationDecks, RecessedLocosWithoutLayersIsWellFitted) {
-  for (const char* theta : {"0", "40"})
-    test::expect_all_six_zero(
-        mesh_deck("nmos_recessed_locos.toml", {std::string("theta=") + theta, "mesh.layers=false"}),
-        std::string("recessed LOCOS, theta ") + theta);
-}
-
-// Not yet: faces of the field oxide under the foot at the end faces
-// (x = 0 and L) keep their circumcentres outside at 10-30 and 50-60
-// degrees (8-28 faces at mc = 1, no layers), where the sidewall's cap
-// edge has a cell split between the tip and the forced row at the foot's
-// far edge.
-TEST(IsolationDecks, DISABLED_RecessedLocosIsWellFittedAtEverySlope) {
-  for (const char* theta : {"0", "30", "60"})
+// Recessed LOCOS: the gate oxide wraps the mesa's corners down to the
+// field oxide's top, whose corner against a sidewall steeper than 35
+// degrees is a wedge partly under the oxide's foot (its strip). At 60
+// degrees the foot's strip took a wedge row from a cap split (794
+// violations) and repair split the film's follower edge; 10-30 degrees
+// failed the Gabriel rounds. At the deck's size, 0-50 degrees are now
+// clean with layers and without.
+TEST(IsolationDecks, RecessedLocosIsWellFittedFromVerticalTo50Degrees) {
+  for (const char* theta : {"0", "30", "50"})
     for (const char* layers : {"true", "false"})
       test::expect_all_six_zero(
           mesh_deck("nmos_recessed_locos.toml",
                     {std::string("theta=") + theta, std::string("mesh.layers=") + layers}),
           std::string("recessed LOCOS, theta ") + theta + ", layers " + layers);
+}
+
+// Not yet: at 60 degrees 18 faces of the field oxide under the foot at the
+// end faces (x = 0 and L) keep their circumcentres outside, with layers
+// and without (and 8-24 at 20 and 40 degrees at mc = 0.8 and 0.7), where
+// the sidewall's cap edge has a cell split between the tip and the forced
+// row at the foot's far edge.
+TEST(IsolationDecks, DISABLED_RecessedLocosIsWellFittedAt60Degrees) {
+  for (const char* layers : {"true", "false"})
+    test::expect_all_six_zero(
+        mesh_deck("nmos_recessed_locos.toml", {"theta=60", std::string("mesh.layers=") + layers}),
+        std::string("recessed LOCOS, theta 60, layers ") + layers);
 }
 
 }  // namespace
