@@ -21,8 +21,8 @@ TEST(ResultsDoc, WalkthroughOnAFreshNmosRunHoldsAndTheCrossSectionCarriesTheDrai
     GTEST_SKIP() << test::python() << " lacks pandas, h5py or vtk (scripts/setup installs "
                  << "python3-pandas, python3-h5py and python3-vtk9): " << modules.output;
   const auto dir = test::fresh_dir("results_doc_idvd");
-  const auto run = test::run_tessera("run " + test::deck_path("nmos_idvd.toml") + " -o " + dir.string() +
-                                     " --set sweep.idvd.step=0.75 --set mc=0.5");
+  const auto run = test::run_tessera("run " + test::deck_path("nmos_idvd.toml") + " -o " +
+                                     dir.string() + " --set sweep.idvd.step=0.75 --set mc=0.5");
   ASSERT_EQ(run.status, 0) << run.output;
   const auto walk =
       test::run_command(test::python() + " " + kWalkthrough + " " + dir.string() + " idvd drain");
