@@ -92,15 +92,18 @@ TEST(MeshStatus, RequiredFullStacksMakeTheMeshAnErrorNamingTheInterface) {
   EXPECT_FALSE(has(top.output, "short of")) << top.output;
 }
 
-// Two thin films side by side on tilted silicon: the boundary-first mesher
-// does not yet fit it well (tests/app/data/films_side_by_side.toml says how
-// much). If these fail because the mesh came out all zero, the mesher got
-// better: point them at a structure it still gets wrong.
+// A thin film on silicon tilted by 77 degrees with layers under it: the
+// boundary-first mesher does not yet fit it well
+// (tests/app/data/tilted_film_layers_19.toml says how much). If these fail
+// because the mesh came out all zero, the mesher got better: point them at
+// a structure it still gets wrong (the two films side by side these tests
+// used before became well fitted on 2026-12-22).
 class IllFitted : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = test::fresh_dir("mesh_status_ill_fitted");
-    mesh_ = test::run_tessera("mesh " + data("films_side_by_side.toml") + " -o " + dir_.string());
+    mesh_ =
+        test::run_tessera("mesh " + data("tilted_film_layers_19.toml") + " -o " + dir_.string());
   }
   static fs::path dir_;
   static test::CommandResult mesh_;
@@ -145,20 +148,20 @@ TEST_F(IllFitted, ReportLocatesEveryViolationWithItsCause) {
     EXPECT_EQ(listed[check], q[check].get<long>()) << check;
     total += q[check].get<long>();
   }
-  EXPECT_GT(total, 0) << "the films are well fitted now: give these tests another structure";
+  EXPECT_GT(total, 0) << "the film is well fitted now: give these tests another structure";
 }
 
 TEST_F(IllFitted, RunAndCheckRefuseItUnlessAllowed) {
-  const auto run = test::run_tessera("run " + data("films_side_by_side.toml") + " -o " +
+  const auto run = test::run_tessera("run " + data("tilted_film_layers_19.toml") + " -o " +
                                      (dir_ / "run").string());
   EXPECT_EQ(run.status, 2) << run.output;
   EXPECT_TRUE(has(run.output, "the boundary-first mesh is not well fitted (")) << run.output;
   EXPECT_TRUE(has(run.output, "circumcenters_outside_region")) << run.output;
   EXPECT_TRUE(has(run.output, "allow_violations = true")) << run.output;
   EXPECT_FALSE(fs::exists(dir_ / "run" / "results.h5"));
-  const auto check = test::run_tessera("check " + data("films_side_by_side.toml"));
+  const auto check = test::run_tessera("check " + data("tilted_film_layers_19.toml"));
   EXPECT_EQ(check.status, 2) << check.output;
-  const auto allowed = test::run_tessera("check " + data("films_side_by_side.toml") +
+  const auto allowed = test::run_tessera("check " + data("tilted_film_layers_19.toml") +
                                          " --set mesh.allow_violations=true");
   EXPECT_EQ(allowed.status, 0) << allowed.output;
   EXPECT_TRUE(has(allowed.output, "used as mesh.allow_violations says")) << allowed.output;
