@@ -20,6 +20,16 @@ double Box::volume() const {
   return (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
 }
 
+bool boxes_touch(const Box& a, const Box& b) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const double scale = std::max({1.0, std::fabs(a.lo[axis]), std::fabs(a.hi[axis]),
+                                   std::fabs(b.lo[axis]), std::fabs(b.hi[axis])});
+    const double tolerance = 1e-9 * scale;
+    if (a.hi[axis] < b.lo[axis] - tolerance || b.hi[axis] < a.lo[axis] - tolerance) return false;
+  }
+  return true;
+}
+
 namespace {
 
 /// Distance from coordinate x to the interval [lo, hi] (0 inside).
@@ -88,12 +98,6 @@ Box DeviceSpec::bounds() const {
 
 namespace {
 
-bool boxes_touch(const Box& a, const Box& b, double tol) {
-  for (int k = 0; k < 3; ++k)
-    if (a.hi[k] < b.lo[k] - tol || b.hi[k] < a.lo[k] - tol) return false;
-  return true;
-}
-
 /// Throws GeometryError if the region's prism is not a simple polygon over
 /// a non-empty range, or if its box is not the prism's bounding box.
 void validate_prism(const Region& r) {
@@ -133,7 +137,7 @@ void DeviceSpec::validate() const {
     bool touches = false;
     for (size_t i = 0; i < regions.size(); ++i)
       touches = touches || (material_of(static_cast<int>(i)).kind == wanted &&
-                            boxes_touch(c.box, regions[i].box, 1e-9));
+                            boxes_touch(c.box, regions[i].box));
     if (!touches)
       throw GeometryError("contact '" + c.name + "' touches no " +
                           (c.kind == ContactKind::gate ? "insulator" : "semiconductor") +

@@ -26,6 +26,11 @@ struct Box {
   double volume() const;
 };
 
+/// Whether two closed boxes share at least a point, to a rounding tolerance
+/// of 1e-9 of their largest coordinate (at least 1e-9 µm): bounds computed
+/// by different expressions ("0.1*3" and "0.3") still touch.
+bool boxes_touch(const Box& a, const Box& b);
+
 enum class MaterialKind { semiconductor, insulator, conductor };
 
 /// Doping-dependent mobility of Masetti et al., IEEE TED 30 (1983) 764:

@@ -67,12 +67,10 @@ class DriftDiffusion final : public NonlinearSystem {
     return m;
   }
 
+  /// By current integration over the carriers' basins, so that a small
+  /// current is not lost in the cancelling majority fluxes at a contact.
   TerminalCurrents terminal_currents(const std::vector<double>& x) const override {
-    TerminalCurrents out{std::vector<double>(m_.contact_names.size(), 0.0), 0};
-    double magnitude = 0;
-    contact_balance(x, out.amperes, magnitude);
-    out.rounding_floor = 64 * 2.2e-16 * magnitude;
-    return out;
+    return basin_currents(m_, x, majority_basins(m_, x));
   }
 
   int node_of(int unknown) const override {
@@ -179,30 +177,6 @@ class DriftDiffusion final : public NonlinearSystem {
         out.add(p_of(s), p_of(s), 1.0);
       }
     }
-  }
-
-  /// Terminal currents from the continuity balance at the contact nodes:
-  /// the carriers a contact must supply, I = q (r_p - r_n), positive into
-  /// the device. `magnitude` collects the scale of the cancelling terms.
-  /// Gates carry no conduction current in steady state.
-  void contact_balance(const std::vector<double>& x, std::vector<double>& current,
-                       double& magnitude) const {
-    detail::MobilityEvaluator mobility(m_);
-    mobility.prepare(x);
-    detail::CarrierMobility mn, mp;
-    for (size_t k = 0; k < m_.semi_edges.size(); ++k) {
-      const auto& e = m_.semi_edges[k];
-      const int ca = m_.node_contact[e.a], cb = m_.node_contact[e.b];
-      if (ca < 0 && cb < 0) continue;
-      mobility.edge(x, k, true, mn);
-      mobility.edge(x, k, false, mp);
-      const detail::EdgeFlux f = flux(x, e, mn.mu, mp.mu);
-      if (ca >= 0) current[ca] += constants::q * (f.phi_p - f.phi_n);
-      if (cb >= 0) current[cb] -= constants::q * (f.phi_p - f.phi_n);
-      magnitude += constants::q * f.magnitude;
-    }
-    // Recombination at a contact node removes one electron and one hole,
-    // so it cancels in r_p - r_n and needs no term here.
   }
 
   const DeviceModel& m_;

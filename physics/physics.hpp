@@ -228,6 +228,32 @@ struct DeviceQuantities {
 /// Throws std::invalid_argument unless `state` is a drift-diffusion state.
 DeviceQuantities device_quantities(const DeviceModel& model, const std::vector<double>& state);
 
+/// Terminal currents by current integration (docs/design.md, "Terminal
+/// currents"): per carrier, each semiconductor slot is counted toward one
+/// contact (or none, -1). A contact's current is the carriers its basins
+/// must supply: the flux across the basins' borders plus the recombination
+/// inside them. For any assignment that holds each contact's own nodes this
+/// equals the continuity balance at the contact nodes, and when every slot
+/// is assigned the currents sum to zero to rounding.
+struct CurrentBasins {
+  std::vector<int> electrons;  ///< per semiconductor slot: contact index or -1
+  std::vector<int> holes;
+};
+
+/// The basins terminal_currents() uses: each ohmic contact's basin of a
+/// carrier grows from its nodes through the nodes where that carrier is the
+/// majority (so a border sits where the carrier is scarce and its fluxes do
+/// not cancel), then every other slot joins the basin nearest to it.
+CurrentBasins majority_basins(const DeviceModel& model, const std::vector<double>& state);
+
+/// Only the contacts' own nodes: the continuity balance at the contacts.
+CurrentBasins contact_node_basins(const DeviceModel& model);
+
+/// The currents of `basins` at a drift-diffusion state (A, into the
+/// device), with the rounding floor of the terms they sum.
+TerminalCurrents basin_currents(const DeviceModel& model, const std::vector<double>& state,
+                                const CurrentBasins& basins);
+
 // Material models, exposed for tests and reports.
 double mobility(MobilityModel model, const CarrierParams& params, double total_doping);
 double bernoulli(double x);  ///< x / (e^x - 1)

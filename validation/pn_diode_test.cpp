@@ -195,14 +195,21 @@ TEST_F(PnDiode, ShockleyLawAndIdealityInTheCleanWindow) {
   }
 }
 
-// Σ I = 0 within 1e-6 of the largest current, or a floor of 1e-20 A set by
-// rounding of the cancelling contact fluxes (~1e-16 of ~1e-2 A per edge, a
-// few hundred edges) at the smallest biases.
+// Σ I = 0 within 1e-6 of the largest current at every point whose current
+// is not itself rounding (1e-12 of the sweep's largest): the currents are
+// summed over carrier basins that cover the bar (docs/design.md, "Terminal
+// currents"), so every flux enters both with opposite signs.
 TEST_F(PnDiode, TerminalCurrentsConserveCharge) {
+  double sweep_largest = 0;
+  for (const DiodePoint& p : points_) sweep_largest = std::max(sweep_largest, std::abs(p.I_anode));
+  int checked = 0;
   for (const DiodePoint& p : points_) {
     const double largest = std::max(std::abs(p.I_anode), std::abs(p.I_cathode));
-    EXPECT_LE(std::abs(p.I_anode + p.I_cathode), std::max(1e-6 * largest, 1e-16)) << p.V;
+    if (largest < 1e-12 * sweep_largest) continue;
+    ++checked;
+    EXPECT_LE(std::abs(p.I_anode + p.I_cathode), 1e-6 * largest) << p.V;
   }
+  EXPECT_GE(checked, 20);
 }
 
 }  // namespace

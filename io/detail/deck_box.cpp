@@ -59,16 +59,4 @@ std::string describe_box(const Box& box) {
   return text;
 }
 
-bool boxes_touch(const Box& a, const Box& b) {
-  for (int axis = 0; axis < 3; ++axis) {
-    // Bounds computed by different expressions ("0.1*3" and "0.3") may
-    // differ by rounding; that still counts as touching.
-    const double scale = std::max({1.0, std::fabs(a.lo[axis]), std::fabs(a.hi[axis]),
-                                   std::fabs(b.lo[axis]), std::fabs(b.hi[axis])});
-    const double tolerance = 1e-9 * scale;
-    if (a.hi[axis] < b.lo[axis] - tolerance || b.hi[axis] < a.lo[axis] - tolerance) return false;
-  }
-  return true;
-}
-
 }  // namespace tessera::io_detail

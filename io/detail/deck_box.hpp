@@ -22,7 +22,4 @@ std::optional<Box> read_box(TableReader& owner, const std::string& key, BoxShape
 /// "x = [0, 1], y = [0, 1], z = [0, 1]", for messages.
 std::string describe_box(const Box& box);
 
-/// Whether two closed boxes share at least a point (to rounding).
-bool boxes_touch(const Box& a, const Box& b);
-
 }  // namespace tessera::io_detail

@@ -196,7 +196,7 @@ TEST(DeckOverrides, ProblemsFromOverridesAndFileAreReportedTogether) {
       << problems[0];
   bool found_box = false;
   for (const std::string& problem : problems) {
-    found_box = found_box || problem.find("pn_diode.toml:19:") != std::string::npos;
+    found_box = found_box || problem.find("pn_diode.toml:20:") != std::string::npos;
   }
   EXPECT_TRUE(found_box);
 }
