@@ -44,12 +44,7 @@ void print_report(const std::string& file, const Mesh& mesh, const MeshReport& r
     std::printf("  %-24s %8zu nodes\n", c.name.c_str(), c.nodes.size());
   const MeshQuality& q = report.quality;
   std::printf("checks:\n");
-  print_count("missing_boundary_faces", q.missing_boundary_faces);
-  print_count("non_delaunay_faces", q.non_delaunay_faces);
-  print_count("circumcenters_outside_region", q.circumcenters_outside_region);
-  print_count("face_circumcenters_outside_region", q.face_circumcenters_outside_region);
-  print_count("negative_couplings", q.negative_couplings);
-  print_count("isolated_boundary_nodes", q.isolated_boundary_nodes);
+  for (const GuaranteeCount& g : guarantee_counts(q)) print_count(g.name, g.count);
   print_topology(q.topology);
   std::printf("  %-34s %.4g\n", "min_dihedral_deg", q.min_dihedral_deg);
   std::printf("  %-34s %.4g\n", "max_radius_edge_ratio", q.max_radius_edge_ratio);

@@ -47,10 +47,11 @@ bool is_result(const fs::path& p) {
 /// nonzero checks.
 std::string violation_counts(const MeshQuality& q) {
   auto checks = guarantee_counts(q);
-  checks.emplace_back("topology violations", q.topology.violations());
+  checks.push_back({"topology violations", q.topology.violations()});
   std::string out;
-  for (const auto& [check, count] : checks)
-    if (count > 0) out += (out.empty() ? "" : ", ") + std::to_string(count) + " " + check;
+  for (const GuaranteeCount& g : checks)
+    if (g.count.value_or(0) > 0)
+      out += (out.empty() ? "" : ", ") + std::to_string(*g.count) + " " + g.name;
   return out;
 }
 

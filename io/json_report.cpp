@@ -20,12 +20,7 @@ Json count_or_na(const std::optional<long>& count) {
 
 Json quality_object(const MeshQuality& q) {
   Json out = Json::object();
-  out["missing_boundary_faces"] = count_or_na(q.missing_boundary_faces);
-  out["non_delaunay_faces"] = q.non_delaunay_faces;
-  out["circumcenters_outside_region"] = q.circumcenters_outside_region;
-  out["face_circumcenters_outside_region"] = q.face_circumcenters_outside_region;
-  out["negative_couplings"] = q.negative_couplings;
-  out["isolated_boundary_nodes"] = count_or_na(q.isolated_boundary_nodes);
+  for (const GuaranteeCount& g : guarantee_counts(q)) out[g.name] = count_or_na(g.count);
   out["min_dihedral_deg"] = q.min_dihedral_deg;
   out["max_radius_edge_ratio"] = q.max_radius_edge_ratio;
   return out;

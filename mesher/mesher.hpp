@@ -478,10 +478,17 @@ struct MeshReport {
   std::optional<long> repair_points;  ///< boundary-first only
 };
 
-/// The six guarantees' names (as in MeshQuality and mesh_report.json) and
-/// counts, in that order; a check that needs the PLC counts 0 for a foreign
-/// mesh.
-std::vector<std::pair<const char*, long>> guarantee_counts(const MeshQuality& quality);
+/// One of the six guarantees: its name (as in MeshQuality, mesh_report.json
+/// and `tessera inspect`) and count; nullopt for a check that needs the PLC,
+/// on a foreign mesh ("n/a", never a pass).
+struct GuaranteeCount {
+  const char* name;
+  std::optional<long> count;
+};
+
+/// The six guarantees in their documented order (docs/design.md, "The
+/// guarantees"): the one list every report and count is made from.
+std::vector<GuaranteeCount> guarantee_counts(const MeshQuality& quality);
 
 /// Runs every check. `flags` (optional) receives per-tetrahedron results.
 MeshQuality verify_mesh(const Mesh& mesh, MeshFlags* flags = nullptr);

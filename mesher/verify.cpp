@@ -16,9 +16,9 @@ namespace tessera {
 using namespace vec;
 
 long MeshQuality::violations() const {
-  return missing_boundary_faces.value_or(0) + non_delaunay_faces + circumcenters_outside_region +
-         face_circumcenters_outside_region + negative_couplings +
-         isolated_boundary_nodes.value_or(0) + topology.violations();
+  long total = topology.violations();
+  for (const GuaranteeCount& g : guarantee_counts(*this)) total += g.count.value_or(0);
+  return total;
 }
 
 namespace detail {
@@ -316,13 +316,13 @@ MeshQuality verify_mesh(const Mesh& mesh, MeshFlags* flags) {
   return q;
 }
 
-std::vector<std::pair<const char*, long>> guarantee_counts(const MeshQuality& q) {
-  return {{"missing_boundary_faces", q.missing_boundary_faces.value_or(0)},
+std::vector<GuaranteeCount> guarantee_counts(const MeshQuality& q) {
+  return {{"missing_boundary_faces", q.missing_boundary_faces},
           {"non_delaunay_faces", q.non_delaunay_faces},
           {"circumcenters_outside_region", q.circumcenters_outside_region},
           {"face_circumcenters_outside_region", q.face_circumcenters_outside_region},
           {"negative_couplings", q.negative_couplings},
-          {"isolated_boundary_nodes", q.isolated_boundary_nodes.value_or(0)}};
+          {"isolated_boundary_nodes", q.isolated_boundary_nodes}};
 }
 
 }  // namespace tessera

@@ -254,10 +254,10 @@ std::vector<ViolationSite> locate_violations(const Mesh& mesh, const MeshQuality
 
 std::string describe_violations(const MeshQuality& q, const std::vector<ViolationSite>& sites) {
   std::string out;
-  for (const auto& [check, count] : guarantee_counts(q)) {
-    if (count == 0) continue;
-    out += (out.empty() ? "" : "\n") + std::string("  ") + std::to_string(count) + " " + check;
-    if (const ViolationSite* s = worst_site(sites, check))
+  for (const GuaranteeCount& g : guarantee_counts(q)) {
+    if (g.count.value_or(0) == 0) continue;
+    out += (out.empty() ? "" : "\n") + std::string("  ") + std::to_string(*g.count) + " " + g.name;
+    if (const ViolationSite* s = worst_site(sites, g.name))
       out += std::string(s->centre ? ", worst " : ", e.g. ") + site_words(*s);
   }
   for (const std::string& problem : q.topology.first_problems)
