@@ -83,6 +83,11 @@ int main(int argc, char** argv) {
   run->add_flag("--overwrite", overwrite, "replace results already in the output directory");
   run->add_flag("--resume", resume, "continue the sweeps of an interrupted run");
   run->add_flag("--plots", plots, plots_help);
+  std::string accuracy;
+  run->add_option("--accuracy", accuracy,
+                  "adapt the boundary-first mesh until the terminal currents change by less "
+                  "than this fraction between rounds: --set mesh.adapt.accuracy=VALUE")
+      ->check(CLI::PositiveNumber);
   StudyArgs study_args;
   CLI::App* study =
       cli.add_subcommand("study", "run the deck's [study]: one `tessera run` per variant");
@@ -114,6 +119,9 @@ int main(int argc, char** argv) {
     // The plots come after the command has returned: its results are
     // complete, its lock released and PETSc finalized.
     if (*run) {
+      // An override like any other: it creates [mesh.adapt] if the deck has
+      // none, and is part of the run's fingerprint.
+      if (!accuracy.empty()) common.sets.push_back("mesh.adapt.accuracy=" + accuracy);
       const int status = run_command(common, out_dir, overwrite, resume, argc, argv);
       // A parallel run's first process alone draws, as it alone wrote.
       return with_plots(plots && tessera::process_rank() == 0, PlotsMode::run, out_dir, status);

@@ -18,6 +18,7 @@
 
 #include <unistd.h>
 
+#include "app/adapt.hpp"
 #include "app/commands.hpp"
 #include "app/pipeline.hpp"
 #include "app/run_log.hpp"
@@ -174,6 +175,11 @@ int run_deck(const CommonArgs& args, Deck& deck, const fs::path& dir, bool overw
     prepare_output_dir(dir, overwrite, resume);
     start_run_log(path_under(dir, "run.log"), run_log_header(argc, argv, resume));
   }
+  // Adaptation first: its rounds leave the final refinement in the deck's
+  // options, which the run meshes again (deterministic) for its outputs.
+  // Every process runs the rounds, as it runs the sweeps.
+  std::optional<AdaptHistory> adapted;
+  if (deck.adapt) adapted = adapt_mesh(deck);
   // Every process meshes, the same mesh: the mesher is deterministic.
   MeshedDevice meshed = mesh_device(deck);
   const std::string mesh_hash = mesh_fingerprint(meshed.mesh);
@@ -192,7 +198,9 @@ int run_deck(const CommonArgs& args, Deck& deck, const fs::path& dir, bool overw
   auto write_report = [&] {
     if (!writer) return;
     write_file_atomically(path_under(dir, "run_report.json"),
-                          run_report_json(deck, meshed.report, model, summaries) + "\n");
+                          run_report_json(deck, meshed.report, model, summaries,
+                                          adapted ? &*adapted : nullptr) +
+                              "\n");
   };
   if (!solve_equilibrium(model, equilibrium, deck.solver)) {
     std::fprintf(stderr, "tessera: the equilibrium solution did not converge\n");
@@ -279,7 +287,13 @@ int run_deck(const CommonArgs& args, Deck& deck, const fs::path& dir, bool overw
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::fprintf(stderr, "%s", run_summary(summaries, seconds).c_str());
   std::fprintf(stderr, "results in %s\n", dir.string().c_str());
-  return all_converged ? kDone : kNotConverged;
+  // Adaptation that stopped short of its target (the node budget, ...)
+  // is a result like a sweep that did not converge: kept, and exit 3.
+  if (adapted && !adapted->reached_target())
+    std::fprintf(stderr, "tessera: mesh adaptation stopped short of its target (%s)\n",
+                 adapted->stopped.c_str());
+  const bool adapt_ok = !adapted || adapted->reached_target();
+  return all_converged && adapt_ok ? kDone : kNotConverged;
 }
 
 }  // namespace

@@ -74,6 +74,7 @@ Deck read_sections(const toml::table& root_table, const io_detail::ValueReader& 
   Deck deck;
   deck.path = path;
   deck.mesh = read_mesh(root);
+  deck.adapt = read_mesh_adapt(root, deck.mesh, draft.spec);
   deck.physics = read_physics(root);
   deck.solver = read_solver(root);
   deck.output = read_output(root);

@@ -90,6 +90,23 @@ struct StudySpec {
 /// The most variants a study may have.
 inline constexpr std::size_t kMaxStudyVariants = 10000;
 
+/// [mesh.adapt] (docs/deck.md; docs/design.md, "Solution-adaptive
+/// refinement"): mesh, solve at a few bias points, refine the boundary-first
+/// cells where the solution's indicator is large, mesh again, until the
+/// terminal currents change by less than `accuracy` between rounds.
+struct AdaptOptions {
+  double accuracy = 0.01;  ///< target relative change of the currents between rounds
+  /// Adapt at every requested point of every sweep; else at each sweep's
+  /// first and last point (nested: the first and last row's).
+  bool all_points = false;
+  double node_budget = 1e5;  ///< no round's mesh may have more nodes
+  std::string quantity;      ///< the contact whose current must settle; empty: every contact
+  int max_rounds = 6;        ///< refinements at most, after the first mesh
+  /// An edge is refined along an axis where ψ, φn or φp varies by more
+  /// than this many kT/q over the edge's extent along it.
+  double threshold = 1.0;
+};
+
 /// Everything a deck says, split into each stage's options.
 struct Deck {
   std::string path;
@@ -100,6 +117,7 @@ struct Deck {
   std::vector<SweepSpec> sweeps;
   OutputOptions output;
   std::optional<StudySpec> study;  ///< absent without a [study] section
+  std::optional<AdaptOptions> adapt;  ///< absent without [mesh.adapt]
   /// Legal but suspicious values, "DECK:LINE:COL: warning: ..." each; the
   /// command line prints them, and `--strict` refuses the deck for them.
   std::vector<std::string> warnings;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,10 +33,44 @@ struct SweepSummary {
   std::map<std::string, double> figures;  ///< extracted figures, by name
 };
 
+/// A bias point at which adaptation compared the currents.
+struct AdaptPoint {
+  std::string sweep;
+  std::vector<double> voltages, currents;  ///< per contact, V and A
+};
+
+/// One round of [mesh.adapt] (docs/design.md, "Solution-adaptive refinement").
+struct AdaptRound {
+  int round = 0;
+  long nodes = 0, tetrahedra = 0;
+  long violations = 0;  ///< the six checks and topology, summed: 0 on every round run
+  std::vector<AdaptPoint> points;
+  /// The largest relative change of the compared currents since the
+  /// previous round: the estimated error of the previous round's; none on
+  /// the first round.
+  std::optional<double> change;
+  double max_indicator = 0;  ///< kT/q, over the edges and points
+  long refined_edges = 0;    ///< edges this round's indicator flags for the next
+  double seconds = 0;
+};
+
+struct AdaptHistory {
+  AdaptOptions options;
+  std::vector<AdaptRound> rounds;
+  /// Why the rounds stopped: "converged" (change within accuracy),
+  /// "node_budget", "max_rounds", "no_refinement" (no edge above the
+  /// threshold), "not_converged" (a round's solve failed).
+  std::string stopped;
+  int final_round = 0;  ///< the round whose mesh the run's outputs use
+  bool reached_target() const { return stopped == "converged"; }
+};
+
 /// run_report.json: the mesh report, the parameters used, per sweep the
-/// points done and failed, iterations, times and figures.
+/// points done and failed, iterations, times and figures; with `adapt`,
+/// the adaptation's history.
 std::string run_report_json(const Deck& deck, const MeshReport& mesh_report,
-                            const DeviceModel& model, const std::vector<SweepSummary>& sweeps);
+                            const DeviceModel& model, const std::vector<SweepSummary>& sweeps,
+                            const AdaptHistory* adapt = nullptr);
 
 /// DIR/<sweep>.csv: header V(<c>)...,I(<c>)...,newton_iterations; one row
 /// per converged point, appended and flushed as it comes.

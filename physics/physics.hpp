@@ -228,6 +228,21 @@ struct DeviceQuantities {
 /// Throws std::invalid_argument unless `state` is a drift-diffusion state.
 DeviceQuantities device_quantities(const DeviceModel& model, const std::vector<double>& state);
 
+/// Error indicators for solution-adaptive refinement (docs/design.md,
+/// "Solution-adaptive refinement"), per semiconductor edge (in the order of
+/// model.semi_edges) and axis: how many thermal voltages ψ, φn or φp
+/// (the largest of the three) vary over the edge's extent along the axis,
+/// from the potentials' gradients fitted at its two ends. Each quasi-Fermi
+/// potential counts in proportion to its carrier's share n/(n+p) (the
+/// larger of the two ends'), so a minority carrier's potential, which
+/// swings where the carrier is negligible, does not call for refinement.
+/// The Scharfetter–Gummel flux is exact for a linear ψ and a constant
+/// current along the edge; its error grows with these variations. Doping
+/// is the mesher's own criterion (CellOptions::doping_step). Throws
+/// std::invalid_argument unless `state` is a drift-diffusion state.
+std::vector<Vec3> refinement_indicators(const DeviceModel& model,
+                                        const std::vector<double>& state);
+
 // Material models, exposed for tests and reports.
 double mobility(MobilityModel model, const CarrierParams& params, double total_doping);
 double bernoulli(double x);  ///< x / (e^x - 1)

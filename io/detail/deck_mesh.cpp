@@ -99,6 +99,7 @@ MesherOptions read_mesh(TableReader& root) {
     options.allow_violations = *allow;
   // A deliberate limit: the estimate of a deck past it is refused up front.
   mesh.number_into("max_nodes", options.max_nodes, Bound::positive);
+  mesh.find("adapt");  // read by read_mesh_adapt, which knows the contacts
   mesh.report_key_problems();
   return options;
 }

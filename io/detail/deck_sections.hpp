@@ -39,6 +39,9 @@ void read_contacts(TableReader& root, DeviceDraft& draft);
 void read_interfaces(TableReader& root, DeviceDraft& draft);
 
 MesherOptions read_mesh(TableReader& root);
+/// [mesh.adapt], if present: checked against the mesh type and the contacts.
+std::optional<AdaptOptions> read_mesh_adapt(TableReader& root, const MesherOptions& mesh,
+                                            const DeviceSpec& device);
 /// The boundary-first mesher's keys of [mesh].
 CellOptions read_cell_options(TableReader& mesh);
 /// type = "file": `file` (relative to the deck's directory) and `scale`.

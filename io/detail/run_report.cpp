@@ -159,10 +159,46 @@ Json sweep_object(const SweepSummary& summary, const SweepSpec* spec) {
   return out;
 }
 
+/// The adaptation's rounds: what was compared and how much it changed.
+Json adapt_object(const AdaptHistory& h, const std::vector<std::string>& contacts) {
+  Json rounds = Json::array();
+  for (const AdaptRound& r : h.rounds) {
+    Json points = Json::array();
+    for (const AdaptPoint& p : r.points) {
+      Json voltages = Json::object(), currents = Json::object();
+      for (std::size_t c = 0; c < contacts.size() && c < p.currents.size(); ++c) {
+        voltages[contacts[c]] = p.voltages[c];
+        currents[contacts[c]] = p.currents[c];
+      }
+      points.push_back({{"sweep", p.sweep}, {"voltages_V", voltages}, {"currents_A", currents}});
+    }
+    rounds.push_back({{"round", r.round},
+                      {"nodes", r.nodes},
+                      {"tetrahedra", r.tetrahedra},
+                      {"violations", r.violations},
+                      {"change", r.change ? Json(*r.change) : Json(nullptr)},
+                      {"max_indicator_kT", r.max_indicator},
+                      {"refined_edges", r.refined_edges},
+                      {"seconds", r.seconds},
+                      {"points", points}});
+  }
+  const AdaptOptions& o = h.options;
+  return {{"accuracy", o.accuracy},
+          {"quantity", o.quantity.empty() ? "all" : o.quantity},
+          {"points", o.all_points ? "all" : "ends"},
+          {"node_budget", o.node_budget},
+          {"max_rounds", o.max_rounds},
+          {"threshold_kT", o.threshold},
+          {"stopped", h.stopped},
+          {"final_round", h.final_round},
+          {"rounds", rounds}};
+}
+
 }  // namespace
 
 std::string run_report_json(const Deck& deck, const MeshReport& mesh_report,
-                            const DeviceModel& model, const std::vector<SweepSummary>& sweeps) {
+                            const DeviceModel& model, const std::vector<SweepSummary>& sweeps,
+                            const AdaptHistory* adapt) {
   Json out = Json::object();
   out["format_version"] = detail::kReportFormatVersion;
   const BuildInfo& build = build_info();
@@ -182,6 +218,7 @@ std::string run_report_json(const Deck& deck, const MeshReport& mesh_report,
     out["sweeps"].push_back(sweep_object(s, find_spec(deck.sweeps, s.result.name)));
   }
   out["contacts"] = model.contact_names;
+  if (adapt) out["adapt"] = adapt_object(*adapt, model.contact_names);
   return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
