@@ -39,14 +39,15 @@ struct RoundSolve {
 RoundSolve solve_round(const Deck& deck, const Mesh& mesh);
 
 /// The boxes that halve, along each axis where an edge's indicator
-/// exceeds `threshold`, the cells around the edge, each with a halo that
-/// keeps neighbouring cells within a factor 2 (the mesher does not
-/// balance its cell tree). Axes already at cells.min_size are left alone.
-/// `flagged` counts the edges refined.
+/// exceeds `threshold`, the cells over the edge's extent along it, in a
+/// slab across the device (`bounds`), each with a halo that keeps
+/// neighbouring cells within a factor 2 (the mesher does not balance its
+/// cell tree). Axes already at cells.min_size are left alone. `flagged`
+/// counts the edges refined.
 std::vector<RefinementBox> refinement_boxes(const DeviceModel& model,
                                             const std::vector<Vec3>& indicator,
-                                            const CellOptions& cells, double threshold,
-                                            long& flagged);
+                                            const CellOptions& cells, const Box& bounds,
+                                            double threshold, long& flagged);
 
 /// The largest relative change of the compared currents (every contact's,
 /// or `contact`'s only, -1 for all) from `before` to `after`; none unless

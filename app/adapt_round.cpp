@@ -33,7 +33,7 @@ void keep_largest(std::vector<Vec3>& worst, const std::vector<Vec3>& indicator) 
 using BoxKey = std::array<double, 9>;
 
 BoxKey key_of(const RefinementBox& r) {
-  return {r.box.lo[0], r.box.lo[1], r.box.lo[2], r.box.hi[0],   r.box.hi[1],
+  return {r.box.lo[0], r.box.lo[1],   r.box.lo[2],   r.box.hi[0],  r.box.hi[1],
           r.box.hi[2], r.max_size[0], r.max_size[1], r.max_size[2]};
 }
 
@@ -41,8 +41,8 @@ BoxKey key_of(const RefinementBox& r) {
 
 std::vector<RefinementBox> refinement_boxes(const DeviceModel& model,
                                             const std::vector<Vec3>& indicator,
-                                            const CellOptions& cells, double threshold,
-                                            long& flagged) {
+                                            const CellOptions& cells, const Box& bounds,
+                                            double threshold, long& flagged) {
   std::vector<RefinementBox> out;
   std::set<BoxKey> seen;
   auto add = [&](const RefinementBox& r) {
@@ -52,34 +52,31 @@ std::vector<RefinementBox> refinement_boxes(const DeviceModel& model,
   for (std::size_t k = 0; k < model.semi_edges.size(); ++k) {
     const Vec3& pa = model.mesh.points[model.semi_edges[k].a];
     const Vec3& pb = model.mesh.points[model.semi_edges[k].b];
-    // The edge's own box, flat along an axis it does not extend in: the
-    // mesher applies a flat box to the cells it touches, so the cells
-    // around the edge are split. On the axes not flagged the global limit,
-    // which asks for nothing more (and keeps estimate_nodes finite).
-    RefinementBox fine;
-    fine.max_size = cells.max_size;
-    for (int a = 0; a < 3; ++a) {
-      fine.box.lo[a] = std::min(pa[a], pb[a]);
-      fine.box.hi[a] = std::max(pa[a], pb[a]);
-    }
-    RefinementBox halo = fine;
     bool any = false;
     for (int a = 0; a < 3; ++a) {
-      const double extent = fine.box.hi[a] - fine.box.lo[a];
+      const double lo = std::min(pa[a], pb[a]), hi = std::max(pa[a], pb[a]), extent = hi - lo;
       if (indicator[k][a] <= threshold || extent / 2 < cells.min_size[a] * (1 - 1e-9)) continue;
-      fine.max_size[a] = extent / 2;
-      // Two edges' lengths on either side at the present size: a cell
-      // beside the halved ones that is still twice as coarse as they were
-      // (an earlier round's grading) is split too.
-      halo.box.lo[a] -= 2 * extent;
-      halo.box.hi[a] += 2 * extent;
+      // A slab across the whole device, as a grid line of a tensor mesh:
+      // cells split alike on both faces of every film they cross, which
+      // local boxes did not give (a gate oxide's cells split on one face
+      // only left circumcentres outside it). The other axes keep the
+      // global limit, which asks for nothing more.
+      RefinementBox slab{bounds, cells.max_size};
+      slab.box.lo[a] = lo;
+      slab.box.hi[a] = hi;
+      slab.max_size[a] = extent / 2;
+      add(slab);
+      // Two extents on either side at the present size: a cell beside the
+      // halved ones still twice as coarse as they were (an earlier
+      // round's grading) is split too.
+      RefinementBox halo = slab;
+      halo.box.lo[a] = std::max(bounds.lo[a], lo - 2 * extent);
+      halo.box.hi[a] = std::min(bounds.hi[a], hi + 2 * extent);
       halo.max_size[a] = extent;
+      add(halo);
       any = true;
     }
-    if (!any) continue;
-    ++flagged;
-    add(fine);
-    add(halo);
+    flagged += any;
   }
   return out;
 }
@@ -101,20 +98,25 @@ RoundSolve solve_round(const Deck& deck, const Mesh& mesh) {
         run_sweep(model, spec, cursor, deck.solver, [&](const BiasPoint& p, const SweepCursor& c) {
           out.points.push_back({sweep.name, p.voltages, p.currents});
           // An equilibrium sweep's state is ψ alone: no carriers to judge.
-          if (c.state().size() == n_state) keep_largest(worst, refinement_indicators(model, c.state()));
+          if (c.state().size() == n_state)
+            keep_largest(worst, refinement_indicators(model, c.state()));
         });
     out.converged = out.converged && result.completed;
   }
   for (const Vec3& w : worst) out.max_indicator = std::max({out.max_indicator, w[0], w[1], w[2]});
-  out.boxes =
-      refinement_boxes(model, worst, deck.mesh.cells, deck.adapt->threshold, out.flagged_edges);
+  const double threshold =
+      std::max(deck.adapt->threshold, deck.adapt->fraction * out.max_indicator);
+  out.boxes = refinement_boxes(model, worst, deck.mesh.cells, deck.device.bounds(), threshold,
+                               out.flagged_edges);
   return out;
 }
 
 std::optional<double> relative_change(const std::vector<AdaptPoint>& before,
                                       const std::vector<AdaptPoint>& after, int contact) {
   if (before.empty() || before.size() != after.size()) return std::nullopt;
-  auto compared = [contact](std::size_t c) { return contact < 0 || static_cast<int>(c) == contact; };
+  auto compared = [contact](std::size_t c) {
+    return contact < 0 || static_cast<int>(c) == contact;
+  };
   double scale = 0;
   for (const auto* points : {&before, &after})
     for (const AdaptPoint& p : *points)

@@ -197,10 +197,10 @@ int run_deck(const CommonArgs& args, Deck& deck, const fs::path& dir, bool overw
   std::vector<SweepSummary> summaries;
   auto write_report = [&] {
     if (!writer) return;
-    write_file_atomically(path_under(dir, "run_report.json"),
-                          run_report_json(deck, meshed.report, model, summaries,
-                                          adapted ? &*adapted : nullptr) +
-                              "\n");
+    write_file_atomically(
+        path_under(dir, "run_report.json"),
+        run_report_json(deck, meshed.report, model, summaries, adapted ? &*adapted : nullptr) +
+            "\n");
   };
   if (!solve_equilibrium(model, equilibrium, deck.solver)) {
     std::fprintf(stderr, "tessera: the equilibrium solution did not converge\n");

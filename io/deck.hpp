@@ -105,6 +105,11 @@ struct AdaptOptions {
   /// An edge is refined along an axis where ψ, φn or φp varies by more
   /// than this many kT/q over the edge's extent along it.
   double threshold = 1.0;
+  /// And only where it is at least this fraction of the largest indicator
+  /// (the maximum marking strategy): each round refines the worst edges
+  /// first, so one round does not multiply the nodes by the 8 of a
+  /// uniform refinement.
+  double fraction = 0.3;
 };
 
 /// Everything a deck says, split into each stage's options.
@@ -116,7 +121,7 @@ struct Deck {
   SolverOptions solver;
   std::vector<SweepSpec> sweeps;
   OutputOptions output;
-  std::optional<StudySpec> study;  ///< absent without a [study] section
+  std::optional<StudySpec> study;     ///< absent without a [study] section
   std::optional<AdaptOptions> adapt;  ///< absent without [mesh.adapt]
   /// Legal but suspicious values, "DECK:LINE:COL: warning: ..." each; the
   /// command line prints them, and `--strict` refuses the deck for them.

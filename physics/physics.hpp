@@ -240,8 +240,7 @@ DeviceQuantities device_quantities(const DeviceModel& model, const std::vector<d
 /// current along the edge; its error grows with these variations. Doping
 /// is the mesher's own criterion (CellOptions::doping_step). Throws
 /// std::invalid_argument unless `state` is a drift-diffusion state.
-std::vector<Vec3> refinement_indicators(const DeviceModel& model,
-                                        const std::vector<double>& state);
+std::vector<Vec3> refinement_indicators(const DeviceModel& model, const std::vector<double>& state);
 
 // Material models, exposed for tests and reports.
 double mobility(MobilityModel model, const CarrierParams& params, double total_doping);

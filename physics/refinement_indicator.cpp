@@ -23,8 +23,8 @@ std::vector<Vec3> gradient_per_vt(const DeviceModel& m, const std::vector<double
   std::vector<EdgeSample> samples;
   samples.reserve(m.semi_edges.size());
   for (const DeviceModel::Edge& e : m.semi_edges)
-    samples.push_back({e.a, e.b, (q[e.b] - q[e.a]) / (m.Vt * e.length / kUm),
-                       e.coupling * e.length * e.length});
+    samples.push_back(
+        {e.a, e.b, (q[e.b] - q[e.a]) / (m.Vt * e.length / kUm), e.coupling * e.length * e.length});
   return reconstruct_node_vectors(m.mesh, samples);
 }
 
@@ -68,8 +68,7 @@ std::vector<Vec3> refinement_indicators(const DeviceModel& m, const std::vector<
       auto along = [&](const std::vector<Vec3>& g) {
         return 0.5 * std::abs(g[a][axis] + g[b][axis]) * extent;
       };
-      out[k][axis] =
-          std::max({along(g_psi), share_n * along(g_n), share_p * along(g_p)});
+      out[k][axis] = std::max({along(g_psi), share_n * along(g_n), share_p * along(g_p)});
     }
   }
   return out;

@@ -39,6 +39,12 @@ std::optional<AdaptOptions> read_mesh_adapt(TableReader& root, const MesherOptio
   if (const std::optional<int> rounds = adapt.integer_in("max_rounds", 1, 50))
     out.max_rounds = *rounds;
   adapt.number_into("threshold", out.threshold, Bound::positive);
+  adapt.number_into("fraction", out.fraction, Bound::non_negative);
+  if (out.fraction > 1) {
+    adapt.problems().add(
+        *adapt.find("fraction"),
+        adapt.describe("fraction") + " must be at most 1 (of the largest indicator)");
+  }
   const bool quantity_ok = read_quantity(adapt, device, out);
   adapt.report_key_problems();
   // The loop turns flagged edges into the boundary-first mesher's

@@ -189,6 +189,7 @@ Json adapt_object(const AdaptHistory& h, const std::vector<std::string>& contact
           {"node_budget", o.node_budget},
           {"max_rounds", o.max_rounds},
           {"threshold_kT", o.threshold},
+          {"fraction", o.fraction},
           {"stopped", h.stopped},
           {"final_round", h.final_round},
           {"rounds", rounds}};

@@ -19,21 +19,27 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 /// The boundary-first diode at CI size, started coarse: the junction's
-/// refinement box of the deck made as coarse as the bar (the doping
-/// criterion still splits the cell holding the junction), so that the
-/// rounds have the depletion region to resolve.
+/// refinement box of the deck made as coarse as the bar, and lifetimes
+/// short enough (0.1 ns) that recombination in the depletion region,
+/// which the coarse cells do not resolve, carries the current at 0.7 V.
 const std::string kDiode = test::deck_path("pn_diode_bf.toml") +
-                           " --set sweep.forward.step=0.35 --set 'mesh.refine.0.max_size=[0.25, 1, 1]'";
+                           " --set sweep.forward.step=0.35 --set tau=1e-10"
+                           " --set 'mesh.refine.0.max_size=[0.25, 1, 1]'";
 
 /// The Id–Vg deck's short nMOS on the boundary-first mesher (its tensor
-/// lines as root cells, as docs/deck.md shows), coarse, at one drain bias
-/// and the ends of the gate sweep.
+/// lines as root cells, as docs/deck.md shows), coarse and narrow (40 nm
+/// wide, 40 nm of isolation on each side), at the low drain bias and the
+/// ends of the gate sweep, its drain current the quantity.
 const std::string kNmos = test::deck_path("nmos_idvg.toml") +
                           " --set mesh.type=boundary_first --set mesh.doping_step=0"
-                          " --set mesh.max_size=1 --set mc=0.35 --set sweep.idvg.step=1.5"
-                          " --set 'sweep.idvg.outer.values=[1.0]'";
+                          " --set mesh.max_size=1 --set mc=0.5 --set W=0.04 --set Wiso=0.04"
+                          " --set mcy=0.25 --set sweep.idvg.step=1.5"
+                          " --set 'sweep.idvg.outer.values=[0.05]'"
+                          " --set 'mesh.adapt.quantity=\"drain\"' --set mesh.adapt.fraction=0.5";
 
-json read_json(const fs::path& p) { return json::parse(test::read_text(p)); }
+json read_json(const fs::path& p) {
+  return json::parse(test::read_text(p));
+}
 
 /// The last data row of a curve CSV, as numbers.
 std::vector<double> last_row(const fs::path& csv) {
@@ -58,13 +64,17 @@ void expect_consistent_history(const json& report) {
     EXPECT_EQ(rounds[r].at("round").get<int>(), static_cast<int>(r));
     EXPECT_EQ(rounds[r].at("violations").get<long>(), 0) << "round " << r;
     EXPECT_EQ(rounds[r].at("change").is_null(), r == 0) << "round " << r;
-    if (r > 0) EXPECT_GT(rounds[r].at("nodes").get<long>(), rounds[r - 1].at("nodes").get<long>());
+    if (r > 0) {
+      EXPECT_GT(rounds[r].at("nodes").get<long>(), rounds[r - 1].at("nodes").get<long>());
+    }
   }
   const int final_round = adapt.at("final_round").get<int>();
   EXPECT_EQ(final_round, static_cast<int>(rounds.size()) - 1);
   EXPECT_EQ(report.at("mesh").at("nodes").get<long>(), rounds[final_round].at("nodes").get<long>());
   for (const auto& [check, count] : report.at("mesh").at("quality").items())
-    if (count.is_number_integer()) EXPECT_EQ(count.get<long>(), 0) << check;
+    if (count.is_number_integer()) {
+      EXPECT_EQ(count.get<long>(), 0) << check;
+    }
 }
 
 /// The final run's current at the last point equals the last round's at
@@ -83,18 +93,19 @@ void expect_outputs_from_final_mesh(const json& report, const fs::path& csv,
 
 TEST(Adapt, DiodeConvergesOnWellFittedMeshes) {
   const fs::path dir = test::fresh_dir("adapt_diode");
-  const auto run = test::run_tessera("run " + kDiode + " -o " + dir.string() + " --accuracy 0.01");
+  const auto run = test::run_tessera("run " + kDiode + " -o " + dir.string() + " --accuracy 0.005");
   ASSERT_EQ(run.status, 0) << run.output;
   const json report = read_json(dir / "run_report.json");
   expect_consistent_history(report);
   const json& adapt = report.at("adapt");
   EXPECT_EQ(adapt.at("stopped"), "converged");
   const json& rounds = adapt.at("rounds");
-  ASSERT_GE(rounds.size(), 2u);
-  EXPECT_LE(rounds.back().at("change").get<double>(), 0.01);
+  ASSERT_GE(rounds.size(), 3u);
+  EXPECT_LE(rounds.back().at("change").get<double>(), 0.005);
   // The coarse start was not good enough: the first refinement changed
-  // the current by more than the target.
-  EXPECT_GT(rounds[1].at("change").get<double>(), 0.01);
+  // the current by more than the target, and the changes fall from there.
+  EXPECT_GT(rounds[1].at("change").get<double>(), 0.005);
+  EXPECT_LT(rounds.back().at("change").get<double>(), rounds[1].at("change").get<double>());
   expect_outputs_from_final_mesh(report, dir / "forward.csv", "cathode");
   EXPECT_NE(run.output.find("adapt: converged"), std::string::npos) << run.output;
 }
@@ -104,9 +115,9 @@ TEST(Adapt, NodeBudgetStopsWithExit3AndKeepsTheLastRound) {
   ASSERT_EQ(test::run_tessera("mesh " + kDiode + " -o " + mesh_dir.string()).status, 0);
   const long first_nodes = read_json(mesh_dir / "mesh_report.json").at("nodes").get<long>();
   const fs::path dir = test::fresh_dir("adapt_budget");
-  const auto run = test::run_tessera("run " + kDiode + " -o " + dir.string() +
-                                     " --set mesh.adapt.node_budget=" +
-                                     std::to_string(first_nodes + 1));
+  const auto run =
+      test::run_tessera("run " + kDiode + " -o " + dir.string() +
+                        " --set mesh.adapt.node_budget=" + std::to_string(first_nodes + 1));
   ASSERT_EQ(run.status, 3) << run.output;
   EXPECT_NE(run.output.find("node budget reached"), std::string::npos) << run.output;
   const json report = read_json(dir / "run_report.json");
@@ -120,17 +131,23 @@ TEST(Adapt, NodeBudgetStopsWithExit3AndKeepsTheLastRound) {
   expect_outputs_from_final_mesh(report, dir / "forward.csv", "cathode");
 }
 
-TEST(Adapt, SmallNmosConvergesOnItsDrainCurrent) {
+/// Converging on the nMOS takes rounds of 9,000 and 28,000 nodes (3.7 min
+/// on the development machine; docs/design.md, "Solution-adaptive
+/// refinement"): at CI size the rounds run until a node budget, each mesh
+/// well fitted, the drain current's change measured.
+TEST(Adapt, SmallNmosRefinesOnWellFittedMeshesUntilTheBudget) {
   const fs::path dir = test::fresh_dir("adapt_nmos");
   const auto run = test::run_tessera("run " + kNmos + " -o " + dir.string() +
-                                     " --set mesh.adapt.quantity='\"drain\"' --accuracy 0.03");
-  ASSERT_EQ(run.status, 0) << run.output;
+                                     " --set mesh.adapt.node_budget=6000 --accuracy 0.05");
+  ASSERT_EQ(run.status, 3) << run.output;
   const json report = read_json(dir / "run_report.json");
   expect_consistent_history(report);
-  EXPECT_EQ(report.at("adapt").at("stopped"), "converged");
+  EXPECT_EQ(report.at("adapt").at("stopped"), "node_budget");
   const json& rounds = report.at("adapt").at("rounds");
   ASSERT_GE(rounds.size(), 2u);
-  EXPECT_LE(rounds.back().at("change").get<double>(), 0.03);
+  EXPECT_LE(rounds.back().at("nodes").get<long>(), 6000);
+  // The coarse channel is far from converged: refining it moves Id.
+  EXPECT_GT(rounds[1].at("change").get<double>(), 0.05);
   expect_outputs_from_final_mesh(report, dir / "idvg.csv", "drain");
 }
 

@@ -67,8 +67,7 @@ TEST(DeckAdapt, DefaultsAndKeys) {
 }
 
 TEST(DeckAdapt, SetCreatesTheTable) {
-  const std::string path =
-      test::write_deck(with(kDeck, "[mesh.adapt]\naccuracy = 0.02\n", ""));
+  const std::string path = test::write_deck(with(kDeck, "[mesh.adapt]\naccuracy = 0.02\n", ""));
   const Deck d = load_deck(path, {"mesh.adapt.accuracy=0.005"});
   ASSERT_TRUE(d.adapt.has_value());
   EXPECT_DOUBLE_EQ(d.adapt->accuracy, 0.005);
@@ -91,10 +90,10 @@ TEST(DeckAdapt, MistakesAreReportedWhereTheyAre) {
   const auto points = problems_of(with(kDeck, "accuracy = 0.02", "points = \"first\""));
   ASSERT_EQ(points.size(), 1u) << ::testing::PrintToString(points);
 
-  const auto tensor = problems_of(
-      with(with(kDeck, "type = \"boundary_first\"\nmax_size = 0.5",
-                "[mesh.x]\nmax_spacing = 0.5\n[mesh.y]\nmax_spacing = 1\n[mesh.z]\nmax_spacing = 1"),
-           "[mesh]\n", ""));
+  const auto tensor = problems_of(with(
+      with(kDeck, "type = \"boundary_first\"\nmax_size = 0.5",
+           "[mesh.x]\nmax_spacing = 0.5\n[mesh.y]\nmax_spacing = 1\n[mesh.z]\nmax_spacing = 1"),
+      "[mesh]\n", ""));
   ASSERT_EQ(tensor.size(), 1u) << ::testing::PrintToString(tensor);
   EXPECT_NE(tensor[0].find("needs [mesh] type = \"boundary_first\""), std::string::npos)
       << tensor[0];

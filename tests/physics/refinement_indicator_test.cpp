@@ -66,11 +66,13 @@ TEST_F(RefinementIndicator, QuasiFermiPotentialCountsByItsCarriersShare) {
   };
   double majority = 0, minority = 0, largest_variation = 0;
   const auto as_majority =
-      refinement_indicators(model_, state_of(model_, [](const Vec3&) { return 0.0; }, n_of(1e17),
-                                             [&](const Vec3&) { return ni * ni / 1e17; }));
-  const auto as_minority =
-      refinement_indicators(model_, state_of(model_, [](const Vec3&) { return 0.0; }, n_of(1e3),
-                                             [](const Vec3&) { return 1e17; }));
+      refinement_indicators(model_, state_of(
+                                        model_, [](const Vec3&) { return 0.0; }, n_of(1e17),
+                                        [&](const Vec3&) { return ni * ni / 1e17; }));
+  const auto as_minority = refinement_indicators(
+      model_,
+      state_of(
+          model_, [](const Vec3&) { return 0.0; }, n_of(1e3), [](const Vec3&) { return 1e17; }));
   for (std::size_t k = 0; k < as_majority.size(); ++k) {
     largest_variation = std::max(largest_variation, kG * extent(k, 0) / Vt);
     majority = std::max(majority, as_majority[k][0]);
