@@ -9,24 +9,14 @@
 
 #include "physics/physics.hpp"
 #include "tests/common/devices.hpp"
+#include "tests/common/states.hpp"
 
 namespace tessera {
 namespace {
 
 constexpr double kUm = 1e-4;  // cm per µm
 
-/// A drift-diffusion state with ψ(x) and densities n(x), p(x) (x in µm).
-template <typename Psi, typename N, typename P>
-std::vector<double> state_of(const DeviceModel& m, Psi psi, N n, P p) {
-  const int nodes = m.mesh.n_nodes, S = static_cast<int>(m.semi_nodes.size());
-  std::vector<double> x(nodes + 2 * S);
-  for (int v = 0; v < nodes; ++v) x[v] = psi(m.mesh.points[v]);
-  for (int s = 0; s < S; ++s) {
-    x[nodes + s] = n(m.mesh.points[m.semi_nodes[s]]);
-    x[nodes + S + s] = p(m.mesh.points[m.semi_nodes[s]]);
-  }
-  return x;
-}
+using test::state_of;
 
 double max_error(const std::vector<Vec3>& got, const Vec3& expected) {
   double e = 0;
