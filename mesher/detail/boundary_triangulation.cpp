@@ -84,23 +84,43 @@ void Triangulator::split_edges() {
   // faces' only points there are the film-end row and the tip's row at
   // the film's edge.
   std::map<int, std::pair<int, double>> keep_out;  // edge -> (end, distance)
+  const auto leaving = [&](int polygon, int from_edge, double distance) {
+    const std::vector<int>& from = edges_[from_edge].chain;
+    for (const auto& loop : work_[polygon].loops)
+      for (const LoopEdge& le : loop) {
+        if (le.edge == from_edge) continue;
+        const std::vector<int>& c = edges_[le.edge].chain;
+        for (int end : {from.front(), from.back()})
+          if (c.front() == end || c.back() == end) keep_out[le.edge] = {end, distance};
+      }
+  };
   for (const SliverEnd& s : slivers_) {
-    const auto leaving = [&](int polygon, int from_edge, double distance) {
-      const std::vector<int>& from = edges_[from_edge].chain;
-      for (const auto& loop : work_[polygon].loops)
-        for (const LoopEdge& le : loop) {
-          if (le.edge == from_edge) continue;
-          const std::vector<int>& c = edges_[le.edge].chain;
-          for (int end : {from.front(), from.back()})
-            if (c.front() == end || c.back() == end) keep_out[le.edge] = {end, distance};
-        }
-    };
     leaving(s.slope, s.edge, 1e300);
     leaving(s.top, s.edge, norm(s.offset));
     for (int q : edges_[s.foot].polygons)
       if (q != s.slope &&
           (plc_.polygons[q].regions[0] == s.across || plc_.polygons[q].regions[1] == s.across))
         leaving(q, s.foot, s.slope_length);
+  }
+  // At a sharp wedge one of whose faces is partly a thin film's strip
+  // (make_tip), no cell splits on the other face's edges leaving the tip,
+  // nearer than the tip's forced row (the strip's far edge) and the band
+  // within half of it where rows give way to it: a split there has no row
+  // beside it, and the sloped face's triangle from it to the next row's
+  // point is obtuse (recessed LOCOS at 60 degrees: a cell plane crossing
+  // the sidewall's cap edge 5.8 nm from the tip under a 10 nm foot, the
+  // foot's cap edge not recovered and 4 tetrahedra beside it outside).
+  for (size_t e = 0; e < edges_.size(); ++e) {
+    if (follower_edge_[e]) continue;
+    const std::vector<int> on = edges_[e].polygons;
+    for (size_t i = 0; i < on.size(); ++i)
+      for (size_t j = i + 1; j < on.size(); ++j) {
+        const std::optional<Wedge> w = make_tip(static_cast<int>(e), on[i], on[j]);
+        if (!w || w->forced_row <= 0) continue;
+        for (int f = 0; f < 2; ++f)
+          if (follower_[w->faces[1 - f]] && !follower_[w->faces[f]])
+            leaving(w->faces[f], static_cast<int>(e), 1.5 * w->forced_row);
+      }
   }
   // Where a film's end leans over its leader (lean_rows), no cell splits
   // on the leader's edges leaving that end nearer than its last lean row:

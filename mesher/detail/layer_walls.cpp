@@ -277,9 +277,8 @@ bool Triangulator::refine_under_free_stacks(const Snapshot& snap,
   const auto in_band = [&](const Vec3& p) {
     return std::any_of(wedges_.begin(), wedges_.end(), [&](const Wedge& w) {
       const std::vector<int>& chain = edges_[w.edge].chain;
-      return !w.rows.empty() &&
-             distance_to_segment(p, registry_.at(chain.front()), registry_.at(chain.back())) <
-                 1.5 * w.rows.back();
+      return !w.rows.empty() && distance_to_segment(p, registry_.at(chain.front()),
+                                                    registry_.at(chain.back())) < band_reach(w);
     });
   };
   const auto refinable = [&](int t, const LayerStack& s) {

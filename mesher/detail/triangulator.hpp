@@ -117,7 +117,13 @@ class Triangulator {
     /// Per row and face, the offset of its points from their tip point
     /// (set_row_offsets).
     std::vector<std::array<Vec3, 2>> offsets;
+    /// How far from the tip the band is cleared of cell points; 0 for 1.5
+    /// times the last row (band_reach).
+    double band = 0;
   };
+
+  /// How far from its tip a band is cleared of cell points and mirrored.
+  static double band_reach(const Wedge& w) { return w.band > 0 ? w.band : 1.5 * w.rows.back(); }
 
   /// A point of a face's cap edge (an edge that leaves the tip's end along
   /// the rows): its distance from that end and its offset from it, exact on
@@ -126,6 +132,7 @@ class Triangulator {
     int face = 0;  ///< 0 or 1, as in Wedge::faces
     double distance = 0;
     Vec3 offset{};
+    Vec3 point{};  ///< where it is
   };
 
   /// A thin film ending on an oblique face of another region: its top
@@ -275,6 +282,8 @@ class Triangulator {
   std::vector<double> lean_rows(const ThinFilm& film, int e, const Vec3& n_strip) const;
 
   void add_wedge(int e, int a, int b);
+  /// The sharp wedge between faces a and b at edge e, if they make one.
+  std::optional<Wedge> make_tip(int e, int a, int b) const;
 
   /// Where `strip` is a thin film's strip, the face of `region` in its
   /// plane that continues it across one of its edges (the field oxide's
@@ -334,6 +343,26 @@ class Triangulator {
   /// The chain points of the faces' cap edges at both ends of the tip (the
   /// far end first), but the tip's own ends.
   std::vector<CapSplit> cap_splits(const Wedge& w) const;
+
+  /// A tip's cap splits within its band as its own rows make it (1.5
+  /// times the last) that lie nearer its own edge than the edge of any
+  /// other band on their face. A tip that shares a face with other bands
+  /// takes no other cap splits as rows (their rows meet on the face, and
+  /// the splits near them are theirs; taking every split, the band grew
+  /// with them and 12 cases of the stress run failed); but a split within
+  /// its own band with no row through it is an obtuse triangle on the
+  /// face (a tilted film's leader ending on the silicon's sharp end face,
+  /// its film end band on the same edge: 4 faces outside the film beside
+  /// the cap).
+  std::vector<CapSplit> own_cap_splits(const Wedge& w, const std::vector<CapSplit>& splits) const;
+
+  /// After a tip took its own cap splits as rows: its band ends before the
+  /// first cap split beyond its last row, whose points inside the faces
+  /// are cell points then, kept (cleared to 1.5 times a last row that was
+  /// a split, the cell points of the next split went, and the cap's point
+  /// there had no row beside it: 2-16 faces outside on 6 cases of the
+  /// stress run).
+  void end_band_before_next_split(Wedge& w, const std::vector<CapSplit>& splits) const;
 
   /// Each row's offsets along the faces: a row through a cap split takes
   /// the split's own offset, exact on the lattice, else the rounded row

@@ -473,35 +473,39 @@ int Triangulator::strip_continued(int strip, int region) const {
 }
 
 void Triangulator::add_wedge(int e, int a, int b) {
+  if (std::optional<Wedge> w = make_tip(e, a, b)) wedges_.push_back(std::move(*w));
+}
+
+std::optional<Triangulator::Wedge> Triangulator::make_tip(int e, int a, int b) const {
   // A film's strip lying on a face of the wedge's region (a gate oxide's
   // foot on the field oxide's top, at the field oxide's sharp corner
   // against a sloped sidewall) is that face: its rows go on the coplanar
   // face that continues the strip.
   std::array<int, 2> beyond{-1, -1};
   if (follower_[a] || follower_[b]) {
-    if (follower_[a] && follower_[b]) return;
+    if (follower_[a] && follower_[b]) return std::nullopt;
     const int f = follower_[a] ? 0 : 1;
     const int strip = f == 0 ? a : b;
     for (int region : plc_.polygons[strip].regions)
       if (region >= 0 && beyond[f] < 0) beyond[f] = strip_continued(strip, region);
-    if (beyond[f] < 0) return;
+    if (beyond[f] < 0) return std::nullopt;
   }
   const PlcEdge& edge = edges_[e];
   const Vec3 into_a = into_polygon(a, e), into_b = into_polygon(b, e);
   const auto angle = sharp_wedge(plc_.polygons[a], work_[a].frame, into_a, plc_.polygons[b],
                                  work_[b].frame, into_b);
-  if (!angle) return;
+  if (!angle) return std::nullopt;
   for (int f = 0; f < 2; ++f)
     if (beyond[f] >= 0) {
       const PlcPolygon& p = plc_.polygons[beyond[f]];
-      if (p.regions[0] != angle->region && p.regions[1] != angle->region) return;
+      if (p.regions[0] != angle->region && p.regions[1] != angle->region) return std::nullopt;
     }
   const SliverEnd* sliver = nullptr;
   for (const SliverEnd& s : slivers_)
     if (s.slope == a || s.slope == b) sliver = &s;
   // The film's own wedge at its end is the film-end row; the wedge across
   // the slope runs on past the film's edge.
-  if (sliver && (angle->region == sliver->film || e != sliver->foot)) return;
+  if (sliver && (angle->region == sliver->film || e != sliver->foot)) return std::nullopt;
   const double longest = longest_subsegment(e);
   const Vec3& end = registry_.at(edge.chain.front());
   const Vec3 mid = midpoint(end, registry_.at(edge.chain.back()));
@@ -537,7 +541,7 @@ void Triangulator::add_wedge(int e, int a, int b) {
   w.longest = longest;
   w.radians = angle->radians;
   w.cell = cells_.local_size(mid);
-  wedges_.push_back(std::move(w));
+  return w;
 }
 
 void Triangulator::fit_wedge_rows() {
@@ -581,10 +585,12 @@ void Triangulator::fit_wedge_rows() {
     // A film's end, a layered wall, or a wedge alone on both its faces
     // (where two wedges share a face, their rows already meet there).
     const bool alone = wedges_on[w.faces[0]] == 1 && (w.faces[1] < 0 || wedges_on[w.faces[1]] == 1);
-    const std::vector<CapSplit> splits = (w.kind != Wedge::Kind::tip || alone) && !w.exact_offset
-                                             ? cap_splits(w)
-                                             : std::vector<CapSplit>{};
+    std::vector<CapSplit> splits = !w.exact_offset ? cap_splits(w) : std::vector<CapSplit>{};
+    const bool own = w.kind == Wedge::Kind::tip && !alone;
+    const std::vector<CapSplit> all = splits;
+    if (own) splits = own_cap_splits(w, splits);
     if (!splits.empty()) add_cap_splits_as_rows(w, splits);
+    if (own && !splits.empty()) end_band_before_next_split(w, all);
     set_row_offsets(w, splits);
     if (w.exact_offset) w.offsets = {{*w.exact_offset, Vec3{0, 0, 0}}};
     kept.push_back(std::move(w));
@@ -611,7 +617,7 @@ void Triangulator::split_chain_finer(int edge, double longest) {
 
 void Triangulator::mirror_end_chains(const Wedge& w) {
   const std::vector<int> tip = edges_[w.edge].chain;
-  const double reach = 1.5 * w.rows.back();
+  const double reach = band_reach(w);
   for (int end : {tip.front(), tip.back()}) {
     const Vec3 from = registry_.at(end);
     const std::array<int, 2> edge{end_edge(w, 0, end), end_edge(w, 1, end)};
@@ -738,9 +744,34 @@ std::vector<Triangulator::CapSplit> Triangulator::cap_splits(const Wedge& w) con
       const Vec3 from = registry_.at(end);
       for (int c : edges_[edge].chain)
         if (const Vec3 offset = registry_.at(c) - from; norm(offset) > 0)
-          out.push_back({f, norm(offset), offset});
+          out.push_back({f, norm(offset), offset, registry_.at(c)});
     }
   return out;
+}
+
+std::vector<Triangulator::CapSplit> Triangulator::own_cap_splits(
+    const Wedge& w, const std::vector<CapSplit>& splits) const {
+  std::vector<CapSplit> out;
+  for (const CapSplit& c : splits) {
+    if (c.distance >= 1.5 * w.rows.back()) continue;
+    const bool nearer_another = std::any_of(wedges_.begin(), wedges_.end(), [&](const Wedge& v) {
+      if (v.edge == w.edge || v.kind == Wedge::Kind::stacked_end) return false;
+      if (v.faces[0] != w.faces[c.face] && v.faces[1] != w.faces[c.face]) return false;
+      const std::vector<int>& chain = edges_[v.edge].chain;
+      return distance_to_segment(c.point, registry_.at(chain.front()), registry_.at(chain.back())) <
+             c.distance;
+    });
+    if (!nearer_another) out.push_back(c);
+  }
+  return out;
+}
+
+void Triangulator::end_band_before_next_split(Wedge& w, const std::vector<CapSplit>& splits) const {
+  const double last = w.rows.back();
+  double next = 1.5 * last;
+  for (const CapSplit& c : splits)
+    if (c.distance > last * (1 + 1e-9)) next = std::min(next, c.distance);
+  w.band = std::min(1.5 * last, last + 0.5 * (next - last));
 }
 
 void Triangulator::set_row_offsets(Wedge& w, const std::vector<CapSplit>& splits) const {
@@ -758,7 +789,7 @@ void Triangulator::clear_wedge_bands() {
   for (const Wedge& w : wedges_) {
     const Vec3 &a = registry_.at(edges_[w.edge].chain.front()),
                &b = registry_.at(edges_[w.edge].chain.back());
-    const double reach = 1.5 * w.rows.back();
+    const double reach = band_reach(w);
     for (size_t p = 0; p < work_.size(); ++p) {
       const PlcPolygon& poly = plc_.polygons[p];
       const bool face = static_cast<int>(p) == w.faces[0] || static_cast<int>(p) == w.faces[1] ||

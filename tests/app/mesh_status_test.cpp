@@ -92,18 +92,18 @@ TEST(MeshStatus, RequiredFullStacksMakeTheMeshAnErrorNamingTheInterface) {
   EXPECT_FALSE(has(top.output, "short of")) << top.output;
 }
 
-// A thin film on silicon tilted by 77 degrees with layers under it: the
+// Two films side by side on tilted silicon, with layers under one: the
 // boundary-first mesher does not yet fit it well
-// (tests/app/data/tilted_film_layers_19.toml says how much). If these fail
+// (tests/app/data/films_side_by_side_9.toml says how much). If these fail
 // because the mesh came out all zero, the mesher got better: point them at
 // a structure it still gets wrong (the two films side by side these tests
-// used before became well fitted on 2026-12-22).
+// used first became well fitted on 2026-12-22, and the tilted layered film
+// after them on branch fit2 the same night).
 class IllFitted : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = test::fresh_dir("mesh_status_ill_fitted");
-    mesh_ =
-        test::run_tessera("mesh " + data("tilted_film_layers_19.toml") + " -o " + dir_.string());
+    mesh_ = test::run_tessera("mesh " + data("films_side_by_side_9.toml") + " -o " + dir_.string());
   }
   static fs::path dir_;
   static test::CommandResult mesh_;
@@ -116,7 +116,7 @@ TEST_F(IllFitted, MeshWritesItsFilesAndExitsFour) {
   EXPECT_TRUE(fs::exists(dir_ / "mesh_report.json"));
   EXPECT_TRUE(fs::exists(dir_ / "mesh.vtu"));
   EXPECT_TRUE(has(mesh_.output, "mesh: not well fitted:\n")) << mesh_.output;
-  EXPECT_TRUE(has(mesh_.output, " circumcenters_outside_region, worst ")) << mesh_.output;
+  EXPECT_TRUE(has(mesh_.output, " face_circumcenters_outside_region, worst ")) << mesh_.output;
   EXPECT_TRUE(has(mesh_.output, "(exit status 4: not well fitted)")) << mesh_.output;
 }
 
@@ -152,16 +152,16 @@ TEST_F(IllFitted, ReportLocatesEveryViolationWithItsCause) {
 }
 
 TEST_F(IllFitted, RunAndCheckRefuseItUnlessAllowed) {
-  const auto run = test::run_tessera("run " + data("tilted_film_layers_19.toml") + " -o " +
+  const auto run = test::run_tessera("run " + data("films_side_by_side_9.toml") + " -o " +
                                      (dir_ / "run").string());
   EXPECT_EQ(run.status, 2) << run.output;
   EXPECT_TRUE(has(run.output, "the boundary-first mesh is not well fitted (")) << run.output;
   EXPECT_TRUE(has(run.output, "circumcenters_outside_region")) << run.output;
   EXPECT_TRUE(has(run.output, "allow_violations = true")) << run.output;
   EXPECT_FALSE(fs::exists(dir_ / "run" / "results.h5"));
-  const auto check = test::run_tessera("check " + data("tilted_film_layers_19.toml"));
+  const auto check = test::run_tessera("check " + data("films_side_by_side_9.toml"));
   EXPECT_EQ(check.status, 2) << check.output;
-  const auto allowed = test::run_tessera("check " + data("tilted_film_layers_19.toml") +
+  const auto allowed = test::run_tessera("check " + data("films_side_by_side_9.toml") +
                                          " --set mesh.allow_violations=true");
   EXPECT_EQ(allowed.status, 0) << allowed.output;
   EXPECT_TRUE(has(allowed.output, "used as mesh.allow_violations says")) << allowed.output;

@@ -49,12 +49,13 @@ TEST(IsolationDecks, RecessedLocosIsWellFittedFromVerticalTo50Degrees) {
           std::string("recessed LOCOS, theta ") + theta + ", layers " + layers);
 }
 
-// Not yet: at 60 degrees 18 faces of the field oxide under the foot at the
-// end faces (x = 0 and L) keep their circumcentres outside, with layers
-// and without (and 8-24 at 20 and 40 degrees at mc = 0.8 and 0.7), where
-// the sidewall's cap edge has a cell split between the tip and the forced
-// row at the foot's far edge.
-TEST(IsolationDecks, DISABLED_RecessedLocosIsWellFittedAt60Degrees) {
+// At 60 degrees, with layers and without, the mesh had 18 violations at
+// the end faces (x = 0 and L): the foot's cap edges not recovered (14
+// polygons and edges) and 4 tetrahedra of the field oxide under them with
+// their circumcentres outside, where the sidewall's cap edge had a cell
+// split between the tip and the forced row at the foot's far edge; it
+// takes none there now.
+TEST(IsolationDecks, RecessedLocosIsWellFittedAt60Degrees) {
   for (const char* layers : {"true", "false"})
     test::expect_all_six_zero(
         mesh_deck("nmos_recessed_locos.toml", {"theta=60", std::string("mesh.layers=") + layers}),

@@ -153,14 +153,16 @@ TEST(IsolationStructures, RecessedLocosFootEdgeBecomesGabriel) {
 // 10 nm strip, 5.8 nm from the tip, inside the film's prism (794
 // violations); the first row is now the strip's far edge. Repair then
 // split the strip's edge on the end face at its midpoint (28 left); an
-// edge of strips only is never split now (18 left at the end faces: not
-// yet zero, so only the count is pinned here).
+// edge of strips only is never split now. The last 18: a cell plane
+// crossed the sidewall's cap edge between the tip and that first row,
+// a point with no row beside it (the foot's cap edge not recovered, 4
+// tetrahedra under it outside); the sidewall's cap edges now take no cell
+// split there. With layers and without.
 TEST(IsolationStructures, RecessedLocosFootAt60DegreesKeepsTheStripFree) {
-  BoundaryFirstLog log;
-  build_boundary_first_mesh(recessed_locos(60, true), deck_cells(1, true), &log);
-  ASSERT_TRUE(log.quality.has_value());
-  EXPECT_LE(log.quality->violations(), 18);
-  EXPECT_EQ(log.quality->missing_boundary_faces.value_or(-1), 0);
+  CellOptions o = deck_cells(1, true);
+  expect_well_fitted(recessed_locos(60, true), o, "recessed, 60 degrees");
+  o.layers.push_back(deck_layers(1));
+  expect_well_fitted(recessed_locos(60, true), o, "recessed, 60 degrees, layers");
 }
 
 // LOCOS at mc = 0.5 with layers: the tip's stack, sliding down the beak's

@@ -113,6 +113,23 @@ void expect_well_fitted(const std::string& family, std::initializer_list<unsigne
   }
 }
 
+// A tilted film rising towards the silicon's end face: the silicon's
+// sharp wedge there and the film's end band stand on one edge, and the
+// leader has the film's other end band too, so the wedge's tip took no cap
+// splits as rows; the cell splits of the cap edges within its band had no
+// row beside them inside, and over the obtuse leader triangles there the
+// film's faces had their circumcentres outside (seeds 4, 15, 19 with
+// layers: 54.7, 71.5 and 77.2 degrees, 4, 4 and 189 faces, 11-15 s of
+// repair rounds; 19 without: 67.0 degrees, 4 faces). The tip now takes
+// the splits within its band nearer its edge than the other band's, and
+// its band ends before the next split, whose points inside are kept
+// (cleared as far as 1.5 times the last row, seeds 4 and 7 without layers
+// broke: 2 faces, and 4 tetrahedra and 16 faces).
+TEST(Structures, FilmsRisingTowardsASharpEndFaceAreWellFitted) {
+  expect_well_fitted("tilted_film_layers", {4u, 15u, 19u});
+  expect_well_fitted("tilted_film", {19u, 4u, 7u});
+}
+
 // Films that bend: over a kink (seeds 5, 3, 1: slopes -14.8/1.5, -6.1/10.8
 // and 36.7/12.2 degrees, no layers; 2: -27.0/20.9 with layers) and over a
 // step (seeds 7, 5, 1: risers at 0.5, 2.8 and 50.9 degrees; 8: 22.9 with
