@@ -261,7 +261,13 @@ std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f
   if (const auto wall = as_wall(polygon, f); wall && line >= 0)
     return wall_points(polygon, f, *wall, cells, grid, clearance, lines, line);
   const auto loops = loops_in_plane(polygon, f);
-  std::set<Vec3> found;
+  // Per point, the clearance of the coarsest leaf whose edges give it: a
+  // corner of a cell that an edge of the polygon cuts near it is too close
+  // to that edge for the cell, though a finer neighbour's clearance would
+  // keep it (the silicon's end face 1.8 nm from a sidewall's cap edge,
+  // cells 12.5 nm beside 3 nm: faces with the sidewall's points a column
+  // away had their circumcentres across it, recessed LOCOS at mc 0.8).
+  std::map<Vec3, double> found;
   for (int leaf : leaves_under(polygon, cells)) {
     const Cell& c = cells.leaves()[leaf];
     const double size = c.smallest_side();
@@ -284,11 +290,14 @@ std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f
         p = a + (h[i] / (h[i] - h[j])) * (b - a);
       } else
         continue;
-      if (found.count(p)) continue;
-      if (inside_with_clearance(f.to_plane(p), loops, clearance * size)) found.insert(p);
+      double& s = found[p];
+      s = std::max(s, size);
     }
   }
-  return {found.begin(), found.end()};
+  std::vector<Vec3> out;
+  for (const auto& [p, size] : found)
+    if (inside_with_clearance(f.to_plane(p), loops, clearance * size)) out.push_back(p);
+  return out;
 }
 
 bool near_loop(const Point2& p, const std::vector<Point2>& loop, double margin) {
