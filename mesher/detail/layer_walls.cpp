@@ -60,9 +60,10 @@ void Triangulator::add_wedge_shells(const std::vector<std::vector<int>>& polygon
   const std::vector<char> layered = layered_polygons(layers_);
   std::vector<LayerStack> shells;
   for (const LayerStack& s : stacks) {
-    if (s.constraints.size() != 1 || s.points.empty()) continue;
+    if (s.constraints.empty() || s.constraints.size() > 2 || s.points.empty()) continue;
     if (s.interface >= static_cast<int>(layers_.size())) continue;  // a film's
-    const int q = s.constraints[0];
+    const int q = sliding_face(s);
+    if (q < 0) continue;
     const Vec3 along = normalized(cross(s.normal, work_[q].frame.normal));
     const Vec3 down_q = normalized(s.direction);
     for (int r : polygons_at[s.vertex]) {
@@ -74,7 +75,9 @@ void Triangulator::add_wedge_shells(const std::vector<std::vector<int>>& polygon
       Vec3 down_r = normalized(cross(f.normal, along));
       if (dot(down_r, down_q) < 0) down_r = -1.0 * down_r;
       if (dot(down_r, down_q) < 1e-6) continue;  // 90° or more: no shells needed
-      if (!contains_point(r, s.base + 1e-6 * cells_.local_size(s.base) * down_r)) continue;
+      // At a cap's corner the shell runs along r's cap edge.
+      const Vec3 first = s.base + 1e-6 * cells_.local_size(s.base) * down_r;
+      if (s.constraints.size() == 1 ? !contains_point(r, first) : !lies_on(r, first)) continue;
       LayerStack shell{s.vertex, s.interface, s.base, down_r, s.normal, {r}, {}, {}};
       for (const Vec3& p : s.points) {
         Vec3 x = s.base + quantized(norm(p - s.base) * down_r, cells_.quantum());
@@ -85,6 +88,20 @@ void Triangulator::add_wedge_shells(const std::vector<std::vector<int>>& polygon
     }
   }
   stacks.insert(stacks.end(), shells.begin(), shells.end());
+}
+
+int Triangulator::sliding_face(const LayerStack& s) const {
+  if (s.constraints.size() == 1) return s.constraints[0];
+  // At the end of the edge the stack slides down a wall and along a cap
+  // across the edge: the wall is the face whose edge with the layered face
+  // the cap crosses at right angles.
+  for (int k = 0; k < 2; ++k) {
+    const int q = s.constraints[k], cap = s.constraints[1 - k];
+    const Vec3 along = cross(s.normal, work_[q].frame.normal);
+    if (norm(along) < 1e-9) continue;
+    if (norm(cross(normalized(along), work_[cap].frame.normal)) < 1e-9) return q;
+  }
+  return -1;
 }
 
 bool Triangulator::shares_region(const PlcPolygon& a, const PlcPolygon& b) {

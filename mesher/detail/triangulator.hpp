@@ -393,6 +393,12 @@ class Triangulator {
   /// the same distances from the edge: concentric shells, so that the
   /// wedge's triangles pair a row of Q with a row of R and keep their
   /// circumcentres inside the wedge.
+  /// The wall a stack slides down: its one constraint, or at a cap's
+  /// corner the one of its two whose edge with the layered face the cap
+  /// crosses at right angles (a shell on the face across it then runs
+  /// along that face's cap edge, as its rows do); else -1.
+  int sliding_face(const LayerStack& s) const;
+
   void add_wedge_shells(const std::vector<std::vector<int>>& polygons_at,
                         std::vector<LayerStack>& stacks) const;
 
