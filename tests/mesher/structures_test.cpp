@@ -130,6 +130,18 @@ TEST(Structures, FilmsRisingTowardsASharpEndFaceAreWellFitted) {
   expect_well_fitted("tilted_film", {19u, 4u, 7u});
 }
 
+// An STI mesa's layered top ending on a sidewall that leans 53-59 degrees
+// (sti_flush seeds 36, 39, 9): the stacks of the corner's edge slide down
+// the sidewall and the field oxide's sharp top corner takes shells of
+// them, but it took none at the cap's corners, where a stack runs in the
+// sidewall and the cap; the top's cap edge then took Gabriel splits at
+// power-of-two distances with no row beside them (8-24 faces outside the
+// field oxide after 18-35 s of repair rounds). A corner's stack now has
+// its shell along the cap edge.
+TEST(Structures, StiTopCornersTakeShellsAtTheirCaps) {
+  expect_well_fitted("sti_flush", {36u, 39u, 9u});
+}
+
 // Films that bend: over a kink (seeds 5, 3, 1: slopes -14.8/1.5, -6.1/10.8
 // and 36.7/12.2 degrees, no layers; 2: -27.0/20.9 with layers) and over a
 // step (seeds 7, 5, 1: risers at 0.5, 2.8 and 50.9 degrees; 8: 22.9 with
