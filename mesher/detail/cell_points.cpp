@@ -261,16 +261,7 @@ std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f
   if (const auto wall = as_wall(polygon, f); wall && line >= 0)
     return wall_points(polygon, f, *wall, cells, grid, clearance, lines, line);
   const auto loops = loops_in_plane(polygon, f);
-  // Per point and side of the plane, the clearance of the coarsest leaf
-  // there whose edges give it: a corner of a cell that an edge of the
-  // polygon cuts near it is too close to that edge for the cell, though a
-  // finer neighbour's clearance would keep it (the silicon's end face 1.8
-  // nm from a sidewall's cap edge, cells 12.5 nm beside 3 nm: faces with
-  // the sidewall's points a column away had their circumcentres across it,
-  // recessed LOCOS at mc 0.8). Across the plane the finer side's counts (a
-  // thin film's cells: its two faces take the same points; the coarse
-  // cells above a gate oxide cost LOCOS 756 violations).
-  std::map<Vec3, std::array<double, 3>> found;  // per side: below, across, above
+  std::set<Vec3> found;
   for (int leaf : leaves_under(polygon, cells)) {
     const Cell& c = cells.leaves()[leaf];
     const double size = c.smallest_side();
@@ -280,10 +271,8 @@ std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f
       h[m] = f.axis >= 0 ? corner(c, m)[f.axis] - f.origin[f.axis] : f.height(corner(c, m));
       if (std::abs(h[m]) <= tol) h[m] = 0;
     }
-    const double lowest = *std::min_element(h.begin(), h.end());
-    const double highest = *std::max_element(h.begin(), h.end());
-    if (lowest > 0 || highest < 0) continue;
-    const int side = lowest < 0 && highest > 0 ? 1 : highest > 0 ? 2 : 0;
+    if (*std::min_element(h.begin(), h.end()) > 0 || *std::max_element(h.begin(), h.end()) < 0)
+      continue;
     for (const auto& [i, j] : kCellEdges) {
       Vec3 p;
       if (h[i] == 0)
@@ -295,18 +284,11 @@ std::vector<Vec3> interior_points(const PlcPolygon& polygon, const PlaneFrame& f
         p = a + (h[i] / (h[i] - h[j])) * (b - a);
       } else
         continue;
-      double& s = found[p][side];
-      s = std::max(s, size);
+      if (found.count(p)) continue;
+      if (inside_with_clearance(f.to_plane(p), loops, clearance * size)) found.insert(p);
     }
   }
-  std::vector<Vec3> out;
-  for (const auto& [p, sides] : found) {
-    double size = std::numeric_limits<double>::max();
-    for (double s : sides)
-      if (s > 0) size = std::min(size, s);
-    if (inside_with_clearance(f.to_plane(p), loops, clearance * size)) out.push_back(p);
-  }
-  return out;
+  return {found.begin(), found.end()};
 }
 
 bool near_loop(const Point2& p, const std::vector<Point2>& loop, double margin) {
