@@ -44,19 +44,19 @@ LowBias run_on_mesh(double spacing_um) {
   LowBias out;
   out.spacing_um = spacing_um;
   std::vector<double> state = run.equilibrium;
-  const SweepResult result =
-      run_sweep(run.model, run.deck.sweeps.at(0), state, run.deck.solver,
-                [&](const BiasPoint& p, const std::vector<double>& x) {
-                  out.points.push_back(p);
-                  if (std::abs(p.voltages[anode] - 0.1) > 1e-9) return;
-                  out.anode = p.currents[anode];
-                  out.cathode = p.currents[cathode];
-                  const CurrentBasins balance = carrier_balance_basins(run.model, anode, cathode);
-                  out.carrier_balance = basin_currents(run.model, x, balance).amperes[anode];
-                  const auto contacts = basin_currents(run.model, x, contact_node_basins(run.model));
-                  out.at_contacts = contacts.amperes[anode];
-                  out.at_contacts_cathode = contacts.amperes[cathode];
-                });
+  const SweepResult result = run_sweep(
+      run.model, run.deck.sweeps.at(0), state, run.deck.solver,
+      [&](const BiasPoint& p, const std::vector<double>& x) {
+        out.points.push_back(p);
+        if (std::abs(p.voltages[anode] - 0.1) > 1e-9) return;
+        out.anode = p.currents[anode];
+        out.cathode = p.currents[cathode];
+        const CurrentBasins balance = carrier_balance_basins(run.model, anode, cathode);
+        out.carrier_balance = basin_currents(run.model, x, balance).amperes[anode];
+        const auto contacts = basin_currents(run.model, x, contact_node_basins(run.model));
+        out.at_contacts = contacts.amperes[anode];
+        out.at_contacts_cathode = contacts.amperes[cathode];
+      });
   EXPECT_TRUE(result.completed);
   return out;
 }
