@@ -44,12 +44,12 @@ std::vector<Vec3> refinement_indicators(const DeviceModel& m, const std::vector<
     throw std::invalid_argument("refinement_indicators: state has " + std::to_string(x.size()) +
                                 " values, a drift-diffusion state has " +
                                 std::to_string(N + 2 * S));
-  std::vector<double> psi(x.begin(), x.begin() + N), phi_n(N, 0.0), phi_p(N, 0.0), n(N, 0.0),
-      p(N, 0.0);
-  for (int s = 0; s < S; ++s) {
-    const int v = m.semi_nodes[s];
-    n[v] = x[N + s];
-    p[v] = x[N + S + s];
+  const FieldView f = split_state(m, x);
+  const std::vector<double>& psi = f.psi;
+  const std::vector<double>& n = f.n;
+  const std::vector<double>& p = f.p;
+  std::vector<double> phi_n(N, 0.0), phi_p(N, 0.0);
+  for (int v : m.semi_nodes) {
     phi_n[v] = psi[v] - m.Vt * std::log(n[v] / m.ni[v]);
     phi_p[v] = psi[v] + m.Vt * std::log(p[v] / m.ni[v]);
   }
