@@ -22,6 +22,11 @@ bool solve_equilibrium(DeviceModel& model, std::vector<double>& state, const Sol
   if (!p.converged) return false;
   state = drift_diffusion_state_from_potential(model, psi);
   const auto dd = make_drift_diffusion(model);
+  // Said once, before the first drift-diffusion solve, since every later
+  // solve of this mesh takes the same path.
+  const LinearChoice path = choose_linear_method(options.newton, dd->n_unknowns());
+  std::fprintf(stderr, "linear solver: %s, for %s\n",
+               linear_method_description(path.method, options.newton).c_str(), path.why.c_str());
   const NewtonResult r = newton_solve(*dd, state, options.newton);
   std::fprintf(stderr, "equilibrium drift-diffusion: %s in %d iterations (%.2f s)\n",
                r.converged ? "converged" : "did not converge", r.iterations, r.seconds);

@@ -122,6 +122,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 struct LinearSolver::Impl {
+  struct StallTest;
   int n = 0;
   NewtonOptions options;
   /// Which rows are this process's; parallel: more than one process
@@ -150,8 +151,15 @@ struct LinearSolver::Impl {
   long pattern_generation = -1;                      ///< the plan's build A was made from
   std::vector<PetscScalar> col_scale;                ///< iterative: see scale_columns
 
+  /// The iterative path: GMRES iterations on the last fresh ILU, the base
+  /// of the budget of GMRES on that ILU reused (solve_on_old_ilu).
+  long fresh_ilu_iterations = 0;
+  /// The iterative KSP's early stop for a reused ILU (owned by the KSP).
+  StallTest* ilu_stall = nullptr;
+
   bool iterative() const { return options.linear == LinearMethod::iterative; }
-  bool reuse() const { return !iterative() && options.reuse_factorization; }
+  bool reuse() const { return options.reuse_factorization; }
+  bool reuse_lu() const { return !iterative() && reuse(); }
   bool carries() const { return reuse() && options.reuse_across_solves; }
 
   /// A fresh matrix of the plan's pattern (a new symbolic factorization),
@@ -254,15 +262,23 @@ struct LinearSolver::Impl {
   }
   static constexpr int kRefinementSteps = 2;
 
-  /// Sets up `with`'s preconditioner for A (an LU or ILU), timed apart.
+  /// Sets up `with`'s preconditioner for A (an LU or ILU), timed apart
+  /// and counted by kind.
   bool set_up_preconditioner(KSP with) {
     const auto t0 = std::chrono::steady_clock::now();
     if (KSPSetUp(with)) return false;
     PC pc;
     check(KSPGetPC(with, &pc), "KSPGetPC");
-    if (parallel && with == ksp && iterative() && !block_ilu_set) use_block_ilu(pc);
+    const bool incomplete = with == ksp && iterative();
+    if (parallel && incomplete && !block_ilu_set) use_block_ilu(pc);
     if (PCSetUp(pc)) return false;
-    stats.seconds_factorization += seconds_since(t0);
+    const double seconds = seconds_since(t0);
+    stats.seconds_factorization += seconds;
+    if (incomplete) {
+      ++stats.incomplete_factorizations;
+    } else {
+      ++stats.factorizations;
+    }
     note_mumps_ordering(pc);
     if (!analysed) ++analyses;
     analysed = true;
@@ -316,23 +332,61 @@ struct LinearSolver::Impl {
     if (refactor) {
       factored = false;
       if (!set_up_preconditioner(ksp)) return false;
-      ++stats.factorizations;
       factored = true;
     }
-    return krylov_solve(ksp, /*refined=*/!reuse());
+    return krylov_solve(ksp, /*refined=*/!reuse_lu());
   }
 
-  /// One solve on the iterative path: GMRES with an ILU of A, and if it
-  /// does not converge, an LU of A.
-  bool solve_iterative() {
+  /// One solve on the iterative path: GMRES with the ILU of an earlier A
+  /// while that pays (reuse), else with a fresh ILU of A, and if that does
+  /// not converge, an LU of A.
+  bool solve_iterative(bool same_pattern) {
     check(KSPSetOperators(ksp, A, A), "KSPSetOperators");
-    if (set_up_preconditioner(ksp) && krylov_solve(ksp, /*refined=*/false)) return true;
+    if (reuse() && factored && same_pattern && solve_on_old_ilu()) return true;
+    check(KSPSetReusePreconditioner(ksp, PETSC_FALSE), "KSPSetReusePreconditioner");
+    set_iteration_limit(options.iterative_max_iterations, /*stop_early=*/false);
+    factored = false;
+    if (set_up_preconditioner(ksp)) {
+      factored = true;
+      const long before = stats.krylov_iterations;
+      if (krylov_solve(ksp, /*refined=*/false)) {
+        fresh_ilu_iterations = stats.krylov_iterations - before;
+        return true;
+      }
+    }
+    factored = false;
     ++stats.direct_fallbacks;
     if (!fallback) fallback = create_direct_ksp("direct_");
     check(KSPSetOperators(fallback, A, A), "KSPSetOperators");
     if (!set_up_preconditioner(fallback)) return false;
-    ++stats.factorizations;
     return krylov_solve(fallback, /*refined=*/true);
+  }
+
+  /// GMRES on the ILU of an earlier matrix, given up as soon as it would
+  /// need more iterations than a fresh ILU did plus the iterations one ILU
+  /// set-up costs: past that, a new ILU is cheaper. The budget is counted
+  /// in iterations, not timed, so that a run's numbers do not depend on
+  /// the machine's load.
+  bool solve_on_old_ilu() {
+    check(KSPSetReusePreconditioner(ksp, PETSC_TRUE), "KSPSetReusePreconditioner");
+    const long budget = fresh_ilu_iterations + kIluSetupIterations;
+    set_iteration_limit(static_cast<int>(std::min<long>(budget, options.iterative_max_iterations)),
+                        /*stop_early=*/true);
+    return krylov_solve(ksp, /*refined=*/false);
+  }
+  /// What an ILU(1) set-up costs in GMRES iterations on it, measured on the
+  /// short nMOS: 0.22 s against 9.7 ms per iteration at 28,800 nodes, 0.8 s
+  /// against 44 ms at 98,100.
+  static constexpr long kIluSetupIterations = 20;
+
+  /// The iterative KSP's iteration limit (its tolerances as set), and
+  /// whether it stops as soon as its rate shows it would not make it.
+  void set_iteration_limit(int limit, bool stop_early) {
+    PetscReal rtol = 0, abstol = 0, dtol = 0;
+    PetscInt its = 0;
+    check(KSPGetTolerances(ksp, &rtol, &abstol, &dtol, &its), "KSPGetTolerances");
+    check(KSPSetTolerances(ksp, rtol, abstol, dtol, limit), "KSPSetTolerances");
+    ilu_stall->max_iterations = stop_early ? limit : 0;
   }
 
   /// Solves with `with`'s preconditioner as it is set up, timed.
@@ -375,7 +429,7 @@ struct LinearSolver::Impl {
   struct StallTest {
     void* converged_default = nullptr;
     double tolerance = 0, first_norm = 0;
-    int max_iterations = 0;
+    int max_iterations = 0;  ///< 0: never stopped early
   };
   static constexpr int kStallCheckFrom = 4;  ///< iterations before a rate is judged
 
@@ -385,13 +439,25 @@ struct LinearSolver::Impl {
     PetscErrorCode code = KSPConvergedDefault(with, it, norm, reason, test->converged_default);
     if (code) return code;
     if (it == 0) test->first_norm = norm;
-    if (*reason != KSP_CONVERGED_ITERATING || it < kStallCheckFrom || !(test->first_norm > 0))
+    if (*reason != KSP_CONVERGED_ITERATING || it < kStallCheckFrom || !(test->first_norm > 0) ||
+        test->max_iterations <= 0)
       return 0;
     // The mean rate so far, extrapolated: iterations to the tolerance.
     const double fallen = norm / test->first_norm;
     const double needed = fallen < 1 ? it * std::log(test->tolerance) / std::log(fallen) : 1e300;
     if (needed > test->max_iterations) *reason = KSP_DIVERGED_ITS;
     return 0;
+  }
+
+  /// `with` stops when it converges or stalls (converged_or_stalled).
+  static StallTest* add_stall_test(KSP with, double tolerance, int max_iterations) {
+    auto* test = new StallTest;
+    test->tolerance = tolerance;
+    test->max_iterations = max_iterations;
+    check(KSPConvergedDefaultCreate(&test->converged_default), "KSPConvergedDefaultCreate");
+    check(KSPSetConvergenceTest(with, converged_or_stalled, test, destroy_stall_test),
+          "KSPSetConvergenceTest");
+    return test;
   }
 
   static PetscErrorCode destroy_stall_test(void* context) {
@@ -406,14 +472,10 @@ struct LinearSolver::Impl {
     KSP with = nullptr;
     check(KSPCreate(comm, &with), "KSPCreate");
     if (prefix) check(KSPSetOptionsPrefix(with, prefix), "KSPSetOptionsPrefix");
-    if (reuse()) {
+    if (reuse_lu() && prefix == nullptr) {
       use_gmres(with, kReuseTolerance, options.reuse_max_iterations, options.reuse_max_iterations);
-      auto* test = new StallTest;
-      test->tolerance = kReuseTolerance;
-      test->max_iterations = options.reuse_max_iterations;
-      check(KSPConvergedDefaultCreate(&test->converged_default), "KSPConvergedDefaultCreate");
-      check(KSPSetConvergenceTest(with, converged_or_stalled, test, destroy_stall_test),
-            "KSPSetConvergenceTest");
+      add_stall_test(with, kReuseTolerance, options.reuse_max_iterations);
+      if (options.blr_tolerance > 0) use_block_low_rank(options.blr_tolerance);
     } else
       check(KSPSetType(with, KSPPREONLY), "KSPSetType");
     PC pc;
@@ -422,6 +484,24 @@ struct LinearSolver::Impl {
     check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), "PCFactorSetMatSolverType");
     apply_options(with);
     return with;
+  }
+
+  /// MUMPS's block low-rank LU (ICNTL(35) = 2: factors and solve in low
+  /// rank) at the dropping parameter blr_tolerance, for the LU that only
+  /// preconditions GMRES, which corrects what the compression drops. Set in
+  /// the options database (unprefixed, as this LU's options are), since
+  /// PETSc initializes MUMPS only at the analysis and there reads them;
+  /// the deck's own -mat_mumps_icntl_35 or -mat_mumps_cntl_7 win.
+  static void use_block_low_rank(double tolerance) {
+    PetscBool set = PETSC_FALSE;
+    check(PetscOptionsHasName(nullptr, nullptr, "-mat_mumps_icntl_35", &set),
+          "PetscOptionsHasName");
+    if (!set)
+      check(PetscOptionsSetValue(nullptr, "-mat_mumps_icntl_35", "2"), "PetscOptionsSetValue");
+    check(PetscOptionsHasName(nullptr, nullptr, "-mat_mumps_cntl_7", &set), "PetscOptionsHasName");
+    if (!set)
+      check(PetscOptionsSetValue(nullptr, "-mat_mumps_cntl_7", std::to_string(tolerance).c_str()),
+            "PetscOptionsSetValue");
   }
 
   /// GMRES with ILU(ilu_levels) in reverse Cuthill-McKee order; a zero
@@ -439,6 +519,7 @@ struct LinearSolver::Impl {
     // step keeps the basis orthogonal: 91 iterations at restart 100.
     check(KSPGMRESSetCGSRefinementType(with, KSP_GMRES_CGS_REFINE_ALWAYS),
           "KSPGMRESSetCGSRefinementType");
+    ilu_stall = add_stall_test(with, kIterativeTolerance, 0);
     PC pc;
     check(KSPGetPC(with, &pc), "KSPGetPC");
     if (parallel)
@@ -474,6 +555,7 @@ struct LinearSolver::Impl {
 LinearSolver::LinearSolver(int n, const NewtonOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->n = n;
   impl_->options = options;
+  impl_->options.linear = choose_linear_method(options, n).method;
   impl_->dist.global_rows = impl_->dist.local_rows = n;
   impl_->dist.global_of.resize(n);
   std::iota(impl_->dist.global_of.begin(), impl_->dist.global_of.end(), 0);
@@ -489,6 +571,7 @@ LinearSolver::LinearSolver(const NonlinearSystem& system, const NewtonOptions& o
   Impl& s = *impl_;
   s.n = system.n_unknowns();
   s.options = options;
+  s.options.linear = choose_linear_method(options, s.n).method;
   s.dist = distribute(system);
   s.parallel = s.dist.local_rows != s.n;
   if (!s.parallel) {
@@ -543,7 +626,6 @@ bool LinearSolver::factor(const Assembly& assembly) {
   check(KSPSetReusePreconditioner(impl_->ksp, PETSC_FALSE), "KSPSetReusePreconditioner");
   impl_->factored = false;
   if (!impl_->set_up_preconditioner(impl_->ksp)) return false;
-  ++impl_->stats.factorizations;
   impl_->factored = true;
   return true;
 }
@@ -555,7 +637,7 @@ bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {
   ++impl_->stats.solves;
   bool ok = false;
   if (impl_->iterative()) {
-    ok = impl_->solve_iterative();
+    ok = impl_->solve_iterative(same_pattern);
   } else {
     ok = impl_->reuse() && impl_->factored && same_pattern && impl_->solve_direct(false);
     if (!ok) ok = impl_->solve_direct(true);
@@ -568,3 +650,47 @@ bool LinearSolver::solve(const Assembly& assembly, std::vector<double>& dx) {
 }
 
 }  // namespace tessera::detail
+
+namespace tessera {
+
+LinearChoice choose_linear_method(const NewtonOptions& options, int unknowns) {
+  const std::string size = std::to_string(unknowns) + " unknowns";
+  if (options.linear == LinearMethod::direct)
+    return {LinearMethod::direct, "solver.linear_solver = \"direct\""};
+  if (options.linear == LinearMethod::iterative)
+    return {LinearMethod::iterative, "solver.linear_solver = \"iterative\""};
+  const std::string threshold = std::to_string(options.iterative_from_unknowns);
+  if (unknowns >= options.iterative_from_unknowns)
+    return {LinearMethod::iterative, size + ", at least solver.iterative_from_unknowns = " +
+                                         threshold + " (solver.linear_solver = \"auto\")"};
+  return {LinearMethod::direct, size + ", fewer than solver.iterative_from_unknowns = " +
+                                    threshold + " (solver.linear_solver = \"auto\")"};
+}
+
+std::string linear_method_name(LinearMethod method) {
+  switch (method) {
+    case LinearMethod::direct:
+      return "direct";
+    case LinearMethod::iterative:
+      return "iterative";
+    case LinearMethod::automatic:
+      break;
+  }
+  return "auto";
+}
+
+std::string linear_method_description(LinearMethod method, const NewtonOptions& options) {
+  const std::string blr = options.blr_tolerance > 0
+                              ? " (block low-rank, " + std::to_string(options.blr_tolerance) + ")"
+                              : "";
+  if (method == LinearMethod::iterative)
+    return "iterative: GMRES with ILU(" + std::to_string(options.ilu_levels) + ")" +
+           (options.reuse_factorization ? " reused while it pays" : " of every Jacobian") +
+           ", LU when it does not converge";
+  if (options.reuse_factorization)
+    return "direct: GMRES with a MUMPS LU" + blr + " of an earlier Jacobian" +
+           (options.reuse_across_solves ? ", carried across bias points" : "");
+  return "direct: a MUMPS LU of every Jacobian";
+}
+
+}  // namespace tessera

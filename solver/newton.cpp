@@ -37,6 +37,7 @@ void LinearStats::add(const LinearStats& o) {
   krylov_iterations += o.krylov_iterations;
   krylov_iterations_discarded += o.krylov_iterations_discarded;
   direct_fallbacks += o.direct_fallbacks;
+  incomplete_factorizations += o.incomplete_factorizations;
   carried_across_solves += o.carried_across_solves;
   if (o.mumps_ordering >= 0) mumps_ordering = o.mumps_ordering;
   seconds_assembly += o.seconds_assembly;

@@ -23,7 +23,13 @@ PetscSession::PetscSession(int* argc, char*** argv, const std::string& options) 
 }
 
 void check_linear_solver_options(const NewtonOptions& options) {
-  detail::LinearSolver trial(1, options);
+  // Both paths when the size chooses, since either may run.
+  for (LinearMethod method : {LinearMethod::direct, LinearMethod::iterative}) {
+    if (options.linear != LinearMethod::automatic && options.linear != method) continue;
+    NewtonOptions one = options;
+    one.linear = method;
+    detail::LinearSolver trial(1, one);
+  }
 }
 
 std::string solver_libraries() {

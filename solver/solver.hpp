@@ -23,6 +23,9 @@ struct LinearStats {
   /// refactored; or not converged on the iterative path, redone by LU).
   long krylov_iterations_discarded = 0;
   long direct_fallbacks = 0;  ///< iterative solves that did not converge and were redone by LU
+  /// Incomplete LU set-ups on the iterative path (with reuse_factorization,
+  /// fewer than its solves).
+  long incomplete_factorizations = 0;
   /// Newton solves (continuation steps) whose first linear solve was
   /// preconditioned by the LU of an earlier solve's Jacobian, carried over
   /// (NewtonOptions::reuse_across_solves), without refactoring.
@@ -32,7 +35,7 @@ struct LinearStats {
   int mumps_ordering = -1;
   double seconds_assembly = 0;       ///< residual and Jacobian entries (physics)
   double seconds_matrix = 0;         ///< entries to the solver's matrix (sort, scale, copy)
-  double seconds_factorization = 0;  ///< symbolic and numeric LU (ILU on the iterative path)
+  double seconds_factorization = 0;  ///< symbolic and numeric LU and ILU
   double seconds_solve = 0;          ///< triangular solves, refinement, GMRES
   void add(const LinearStats& other);
 };
@@ -49,6 +52,8 @@ enum class LinearMethod {
   /// that has not reached the tolerance in iterative_max_iterations is
   /// redone by LU (LinearStats::direct_fallbacks).
   iterative,
+  /// One of the two by the system's size (choose_linear_method).
+  automatic,
 };
 
 struct NewtonOptions {
@@ -64,7 +69,10 @@ struct NewtonOptions {
   double progress_after_seconds = 30;
   /// Precondition GMRES (right) with the LU of an earlier Jacobian,
   /// refactoring only when GMRES needs more than reuse_max_iterations or
-  /// fails. Off: a fresh LU every iteration, solved alone.
+  /// fails. Off: a fresh LU every iteration, solved alone. On the iterative
+  /// path the same for its ILU, kept while GMRES on it costs less than a
+  /// new ILU would save (the iterations one ILU set-up costs, measured as
+  /// the solve goes); off: a fresh ILU every iteration.
   bool reuse_factorization = true;
   int reuse_max_iterations = 20;
   /// With reuse_factorization, a sweep carries the LU from one Newton solve
@@ -74,10 +82,32 @@ struct NewtonOptions {
   /// Jacobian was factored, so a resumed run factors the same matrix again
   /// and stays exact.
   bool reuse_across_solves = true;
-  LinearMethod linear = LinearMethod::direct;
+  LinearMethod linear = LinearMethod::automatic;
+  /// LinearMethod::automatic: the iterative path for systems of at least
+  /// this many unknowns, the direct path below.
+  int iterative_from_unknowns = 30000;
   int ilu_levels = 1;                  ///< fill levels of the iterative path's ILU
   int iterative_max_iterations = 300;  ///< GMRES iterations before falling back to LU
+  /// MUMPS's block low-rank factorization (ICNTL(35) = 2) with this
+  /// dropping parameter (CNTL(7)) for the LU that preconditions GMRES on
+  /// the direct path with reuse_factorization (GMRES corrects what the
+  /// compression drops); 0: full rank.
+  double blr_tolerance = 0;
 };
+
+/// The linear path a system of `unknowns` unknowns is solved by, and why:
+/// `options.linear` unless it is automatic, which takes the iterative path
+/// from options.iterative_from_unknowns up (docs/design.md, "Linear solves").
+struct LinearChoice {
+  LinearMethod method = LinearMethod::direct;
+  std::string why;
+};
+LinearChoice choose_linear_method(const NewtonOptions& options, int unknowns);
+/// The path in words for the terminal and run_report.json, e.g. "GMRES with
+/// ILU(1), its ILU reused" or "GMRES with a reused MUMPS LU".
+std::string linear_method_description(LinearMethod method, const NewtonOptions& options);
+/// "direct" or "iterative" (the deck's words).
+std::string linear_method_name(LinearMethod method);
 
 struct NewtonResult {
   bool converged = false;

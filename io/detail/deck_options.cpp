@@ -22,8 +22,19 @@ SolverOptions read_solver(TableReader& root) {
   if (std::optional<int> its = solver.integer_in("reuse_max_iterations", 1, 500))
     options.newton.reuse_max_iterations = *its;
   if (std::optional<std::size_t> linear =
-          solver.choice("linear_solver", {"direct", "iterative"}, 0))
+          solver.choice("linear_solver", {"direct", "iterative", "auto"}, 2))
     options.newton.linear = static_cast<LinearMethod>(*linear);
+  if (std::optional<int> from = solver.integer_in("iterative_from_unknowns", 1, 1000000000))
+    options.newton.iterative_from_unknowns = *from;
+  if (std::optional<double> blr = solver.number("blr_tolerance", Bound::non_negative)) {
+    if (*blr < 1)
+      options.newton.blr_tolerance = *blr;
+    else
+      solver.problems().add(*solver.find("blr_tolerance"),
+                            solver.describe("blr_tolerance") +
+                                ": must be below 1 (a relative dropping tolerance such as "
+                                "1e-8; 0: full-rank LU)");
+  }
   if (std::optional<int> levels = solver.integer_in("ilu_levels", 0, 8))
     options.newton.ilu_levels = *levels;
   if (std::optional<int> its = solver.integer_in("iterative_max_iterations", 1, 10000))

@@ -92,11 +92,19 @@ Json parameters_object(const Deck& deck, const DeviceModel& model) {
   return out;
 }
 
-Json solver_object(const SolverOptions& solver) {
+/// The settings, and the linear path the drift-diffusion solves took and
+/// why (with linear_solver = "auto", chosen by their unknowns).
+Json solver_object(const SolverOptions& solver, const DeviceModel& model) {
+  const LinearChoice path =
+      choose_linear_method(solver.newton, make_drift_diffusion(model)->n_unknowns());
   return {{"newton_max_iterations", solver.newton.max_iterations},
           {"newton_current_relative", solver.newton.current_relative},
           {"reuse_factorization", solver.newton.reuse_factorization},
           {"reuse_across_points", solver.newton.reuse_across_solves},
+          {"linear_solver", linear_method_name(path.method)},
+          {"linear_solver_why", path.why},
+          {"linear_solver_description", linear_method_description(path.method, solver.newton)},
+          {"blr_tolerance", solver.newton.blr_tolerance},
           {"petsc_options", solver.petsc_options}};
 }
 
@@ -148,6 +156,7 @@ Json sweep_object(const SweepSummary& summary, const SweepSpec* spec) {
                    {"krylov_iterations", l.krylov_iterations},
                    {"krylov_iterations_discarded", l.krylov_iterations_discarded},
                    {"direct_fallbacks", l.direct_fallbacks},
+                   {"incomplete_factorizations", l.incomplete_factorizations},
                    {"factorizations_carried_across_solves", l.carried_across_solves},
                    {"mumps_ordering", mumps_ordering_name(l.mumps_ordering)},
                    {"seconds_assembly", l.seconds_assembly},
@@ -213,7 +222,7 @@ std::string run_report_json(const Deck& deck, const MeshReport& mesh_report,
   out["parameters"] = parameters_object(deck, model);
   out["physics"] = {{"mobility", mobility_name(model.options.mobility)},
                     {"srh", model.options.srh}};
-  out["solver"] = solver_object(deck.solver);
+  out["solver"] = solver_object(deck.solver, model);
   out["sweeps"] = Json::array();
   for (const auto& s : sweeps) {
     out["sweeps"].push_back(sweep_object(s, find_spec(deck.sweeps, s.result.name)));

@@ -7,7 +7,10 @@
 // preconditioned by the last LU until it needs too many iterations, and a
 // solver kept across Newton solves carries that LU to the next one. The
 // iterative path (LinearMethod::iterative) also scales the columns and
-// solves by GMRES with ILU, redoing a solve that does not converge by LU.
+// solves by GMRES with ILU, reused like the LU while GMRES on it stays
+// within a budget of iterations, and redoes a solve that does not converge
+// by LU. LinearMethod::automatic is resolved by the system's size
+// (choose_linear_method).
 #include <memory>
 #include <vector>
 

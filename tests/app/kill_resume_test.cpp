@@ -67,8 +67,13 @@ int run_and_signal(const std::vector<std::string>& args, double seconds, int sig
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
 
-std::vector<std::string> run_args(const fs::path& dir, bool resume) {
-  return {"run", kill_deck(), "-o", dir.string(), resume ? "--resume" : "--overwrite"};
+/// The deck's run; `extra`: overrides (e.g. another linear path).
+std::vector<std::string> run_args(const fs::path& dir, bool resume,
+                                  const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args{"run", kill_deck(), "-o", dir.string(),
+                                resume ? "--resume" : "--overwrite"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
 }
 
 /// /curves/<sweep> (rows x columns) and /fields/<sweep>/<kkkkk>/psi, flattened.
@@ -166,6 +171,30 @@ TEST_F(KillResume, EveryPointOnceAndExactAfterRandomKills) {
     fs::remove_all(dir);
   }
   EXPECT_GE(landed, kTrials / 2) << "most kills should land before the run ends";
+}
+
+// The iterative path carries its ILU across bias points as the direct path
+// carries its LU; a resumed run rebuilds it from the Jacobian the cursor
+// records and ends with every point once and the numbers of an
+// uninterrupted iterative run (to 1e-10: GMRES solves to 1e-14 whichever
+// ILU preconditions it).
+TEST_F(KillResume, TheIterativePathIsExactAfterRandomKills) {
+  const std::vector<std::string> iterative{"--set", "solver.linear_solver=iterative"};
+  const fs::path reference = root_ / "iterative_reference";
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(run_and_signal(run_args(reference, false, iterative), -1, 0), 0);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::mt19937 random(20261222);
+  std::uniform_real_distribution<double> moment(0.0, seconds);
+  for (int trial = 0; trial < 8; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const fs::path dir = root_ / ("iterative" + std::to_string(trial));
+    run_and_signal(run_args(dir, false, iterative), moment(random), SIGKILL);
+    ASSERT_EQ(run_and_signal(run_args(dir, true, iterative), -1, 0), 0);
+    expect_same_results(reference, dir);
+    fs::remove_all(dir);
+  }
 }
 
 TEST_F(KillResume, TerminateSavesResultsLikeInterrupt) {

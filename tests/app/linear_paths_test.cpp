@@ -98,13 +98,36 @@ const Path kReuseAcross{"reuse_across", "", [](const nlohmann::json& l) {
                         }};
 
 // No solve may fall back to LU here: then the currents would be the direct
-// path's by construction.
-const Path kIterative{"iterative", "--set solver.linear_solver=iterative",
-                      [](const nlohmann::json& l) {
-                        EXPECT_EQ(l["factorizations"], 0);
-                        EXPECT_EQ(l["direct_fallbacks"], 0);
-                        EXPECT_GT(l["krylov_iterations"].get<long>(), 0);
-                      }};
+// path's by construction. The ILU is reused (reuse_factorization), so
+// there are fewer ILUs than solves.
+void expect_iterative_alone(const nlohmann::json& l) {
+  EXPECT_EQ(l["factorizations"], 0);
+  EXPECT_EQ(l["direct_fallbacks"], 0);
+  EXPECT_GT(l["krylov_iterations"].get<long>(), 0);
+}
+const Path kIterative{
+    "iterative", "--set solver.linear_solver=iterative", [](const nlohmann::json& l) {
+      expect_iterative_alone(l);
+      EXPECT_GT(l["incomplete_factorizations"].get<long>(), 0);
+      EXPECT_LT(l["incomplete_factorizations"].get<long>(), l["solves"].get<long>());
+    }};
+
+/// The iterative path as first built: a fresh ILU of every Jacobian.
+const Path kIterativeFreshIlu{
+    "iterative_fresh",
+    "--set solver.linear_solver=iterative --set solver.reuse_factorization=false",
+    [](const nlohmann::json& l) {
+      expect_iterative_alone(l);
+      EXPECT_EQ(l["incomplete_factorizations"], l["solves"]);
+    }};
+
+/// linear_solver = "auto" (the default) on a system above its threshold.
+const Path kAutomaticIterative{"auto_iterative", "--set solver.iterative_from_unknowns=1000",
+                               kIterative.check};
+
+/// The reused LU compressed by MUMPS's block low-rank factorization: GMRES
+/// corrects what the compression drops.
+const Path kBlockLowRank{"blr", "--set solver.blr_tolerance=1e-6", kReuseAcross.check};
 
 // GMRES must reach 1e-14 without the Krylov basis losing orthogonality:
 // with one Gram-Schmidt pass per step the short nMOS at CI size needs up
@@ -152,6 +175,37 @@ TEST(IterativeSolver, ShortNmosCurrentsMatchTheDirectPath) {
 
 TEST(IterativeSolver, ShortNmosStaysIterativeWithinSixtyIterationsPerSolve) {
   expect_same_currents(kShortNmos, kIterativeFewIterations);
+}
+
+TEST(IterativeSolver, ShortNmosWithAFreshIluEverySolveMatchesTheDirectPath) {
+  expect_same_currents(kShortNmos, kIterativeFreshIlu);
+}
+
+TEST(IterativeSolver, AutomaticChoiceAboveItsThresholdIsTheIterativePath) {
+  expect_same_currents(kShortNmos, kAutomaticIterative);
+}
+
+TEST(ReuseFactorization, BlockLowRankLuGivesTheDirectPathsCurrents) {
+  expect_same_currents(kShortNmos, kBlockLowRank);
+}
+
+/// run_report.json and the terminal say which path ran and why.
+TEST(LinearChoice, TheRunSaysWhichPathItTookAndWhy) {
+  for (const auto& [sets, method] : {std::pair<std::string, std::string>{"", "direct"},
+                                     {"--set solver.iterative_from_unknowns=100", "iterative"}}) {
+    SCOPED_TRACE(method);
+    const fs::path dir = test::fresh_dir("choice_" + method);
+    const auto run =
+        test::run_tessera("run " + test::deck_path("pn_diode.toml") +
+                          " --set output.fields=false " + sets + " -o " + dir.string());
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.output.find("linear solver: " + method + ":"), std::string::npos) << run.output;
+    const auto report = nlohmann::json::parse(test::read_text(dir / "run_report.json"));
+    EXPECT_EQ(report["solver"]["linear_solver"], method);
+    EXPECT_NE(report["solver"]["linear_solver_why"].get<std::string>().find("unknowns"),
+              std::string::npos);
+    fs::remove_all(dir);
+  }
 }
 
 }  // namespace
