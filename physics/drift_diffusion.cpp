@@ -100,9 +100,7 @@ class DriftDiffusion final : public NonlinearSystem {
   /// SG fluxes of edge k with the mobilities in `mu_n`, `mu_p`.
   detail::EdgeFlux flux(const std::vector<double>& x, const DeviceModel::Edge& e, double mu_n,
                         double mu_p) const {
-    const int sa = m_.semi_index[e.a], sb = m_.semi_index[e.b];
-    return detail::sg_flux(e, mu_n, mu_p, m_.Vt, x[e.a], x[e.b], x[n_of(sa)], x[n_of(sb)],
-                           x[p_of(sa)], x[p_of(sb)]);
+    return detail::state_flux(m_, x, e, mu_n, mu_p);
   }
 
   /// Adds ±Φ to the continuity rows of one end of an edge (sign +1: the

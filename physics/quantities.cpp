@@ -48,7 +48,7 @@ struct EdgeCurrents {
 /// coupling (1 cm) divided by the length, i.e. the current over the face
 /// area κL, for any κ, with the mobilities of this state.
 EdgeCurrents edge_currents(const DeviceModel& m, const std::vector<double>& x) {
-  const int N = m.mesh.n_nodes, S = static_cast<int>(m.semi_nodes.size());
+  const int N = m.mesh.n_nodes;
   detail::MobilityEvaluator mobility(m);
   mobility.prepare(x);
   detail::CarrierMobility mn, mp;
@@ -62,9 +62,7 @@ EdgeCurrents edge_currents(const DeviceModel& m, const std::vector<double>& x) {
     mobility.edge(x, k, false, mp);
     const double weight = unit.coupling * unit.length * unit.length;
     unit.coupling = 1.0;
-    const int sa = m.semi_index[unit.a], sb = m.semi_index[unit.b];
-    const detail::EdgeFlux f = detail::sg_flux(unit, mn.mu, mp.mu, m.Vt, x[unit.a], x[unit.b],
-                                               x[N + sa], x[N + sb], x[N + S + sa], x[N + S + sb]);
+    const detail::EdgeFlux f = detail::state_flux(m, x, unit, mn.mu, mp.mu);
     // Electrons flowing a -> b carry current b -> a.
     out.electrons.push_back({unit.a, unit.b, -constants::q * f.phi_n / unit.length, weight});
     out.holes.push_back({unit.a, unit.b, constants::q * f.phi_p / unit.length, weight});

@@ -106,8 +106,7 @@ TerminalCurrents basin_currents(const DeviceModel& m, const std::vector<double>&
     if (!cross_n && !cross_p) continue;
     mobility.edge(x, k, true, mn);
     mobility.edge(x, k, false, mp);
-    const detail::EdgeFlux f = detail::sg_flux(e, mn.mu, mp.mu, m.Vt, x[e.a], x[e.b], x[N + sa],
-                                               x[N + sb], x[N + S + sa], x[N + S + sb]);
+    const detail::EdgeFlux f = detail::state_flux(m, x, e, mn.mu, mp.mu);
     if (cross_n) {
       add_to(I, bn[sa], -constants::q * f.phi_n);
       add_to(I, bn[sb], constants::q * f.phi_n);

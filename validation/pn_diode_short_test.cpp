@@ -116,9 +116,11 @@ TEST_F(ShortDiode, AnodeAndCathodeAgreeToOnePartPerMillionAtEveryPoint) {
 // uneven 1.3 nm mesh 1.8% low). The contact nodes' balance moved by 15%.
 TEST_F(ShortDiode, CurrentAtPointOneVoltIsTheSameOnEveryFineMesh) {
   const double finest = runs_.front().anode;
-  for (const LowBias& r : runs_)
-    if (r.spacing_um <= 0.001 + 1e-12)
+  for (const LowBias& r : runs_) {
+    if (r.spacing_um <= 0.001 + 1e-12) {
       EXPECT_NEAR(r.anode / finest, 1.0, 5e-3) << "h = " << r.spacing_um << " um";
+    }
+  }
 }
 
 }  // namespace

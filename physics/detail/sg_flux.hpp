@@ -72,4 +72,14 @@ inline RecombinationRate net_recombination(const DeviceModel& m, int s, double n
   return total;
 }
 
+/// sg_flux of edge `e` at the drift-diffusion state x (ψ of every node,
+/// then n and p per semiconductor slot: docs/design.md, "physics/").
+inline EdgeFlux state_flux(const DeviceModel& m, const std::vector<double>& x,
+                           const DeviceModel::Edge& e, double mu_n, double mu_p) {
+  const std::size_t N = m.mesh.n_nodes, S = m.semi_nodes.size();
+  const std::size_t sa = m.semi_index[e.a], sb = m.semi_index[e.b];
+  return sg_flux(e, mu_n, mu_p, m.Vt, x[e.a], x[e.b], x[N + sa], x[N + sb], x[N + S + sa],
+                 x[N + S + sb]);
+}
+
 }  // namespace tessera::detail

@@ -17,8 +17,7 @@ TEST(LinearChoice, AutomaticTakesTheIterativePathFromTheThresholdUp) {
   EXPECT_EQ(choose_linear_method(options, 1000).method, LinearMethod::iterative);
   const std::string why = choose_linear_method(options, 999).why;
   EXPECT_NE(why.find("999 unknowns"), std::string::npos) << why;
-  EXPECT_NE(why.find("fewer than solver.iterative_from_unknowns = 1000"), std::string::npos)
-      << why;
+  EXPECT_NE(why.find("fewer than solver.iterative_from_unknowns = 1000"), std::string::npos) << why;
 }
 
 TEST(LinearChoice, ANamedPathIsKeptWhateverTheSize) {
