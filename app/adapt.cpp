@@ -66,8 +66,9 @@ int quantity_index(const Deck& deck) {
 
 }  // namespace
 
-AdaptHistory adapt_mesh(Deck& deck) {
-  AdaptHistory h;
+Adapted adapt_mesh(Deck& deck) {
+  Adapted out;
+  AdaptHistory& h = out.history;
   h.options = *deck.adapt;
   const AdaptOptions& o = h.options;
   std::vector<RefinementBox> solved = deck.mesh.cells.refine;
@@ -78,7 +79,7 @@ AdaptHistory adapt_mesh(Deck& deck) {
                  deck.mesh.cells.refine.size());
     // Refuses a mesh that is not well fitted (exit 2): every round's mesh
     // keeps the six checks at zero, or the run stops.
-    const MeshedDevice meshed = mesh_device(deck);
+    MeshedDevice meshed = mesh_device(deck);
     if (meshed.report.nodes > o.node_budget) {
       over_budget_nodes = meshed.report.nodes;
       h.stopped = "node_budget";
@@ -103,6 +104,7 @@ AdaptHistory adapt_mesh(Deck& deck) {
     h.rounds.push_back(r);
     h.final_round = round;
     solved = deck.mesh.cells.refine;
+    out.meshed = std::move(meshed);
     print_round(r, o);
     if (r.change && *r.change <= o.accuracy) {
       h.stopped = "converged";
@@ -122,7 +124,7 @@ AdaptHistory adapt_mesh(Deck& deck) {
   }
   print_stop(h, over_budget_nodes);
   deck.mesh.cells.refine = solved;
-  return h;
+  return out;
 }
 
 }  // namespace tessera::app

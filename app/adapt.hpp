@@ -6,23 +6,29 @@
 // fitted), solves it from scratch at the adapt points, compares the
 // currents with the previous round's, and turns the edges that the
 // indicator (refinement_indicators, physics/) flags into refinement boxes
-// of the boundary-first mesher. The run then meshes the final round's
-// refinement again (the mesher is deterministic) and writes its outputs
-// from that mesh.
+// of the boundary-first mesher. The run writes its outputs from the final
+// round's mesh.
 #include <optional>
 #include <vector>
 
+#include "app/pipeline.hpp"
 #include "io/io.hpp"
 
 namespace tessera::app {
 
+/// The rounds' history and the mesh of the last round solved, which the
+/// run's outputs use (none if no round was solved).
+struct Adapted {
+  AdaptHistory history;
+  std::optional<MeshedDevice> meshed;
+};
+
 /// Runs the rounds and leaves in deck.mesh.cells.refine the refinement of
-/// the last round solved, which the run's outputs then use.
-/// history.reached_target() is false when the rounds stopped before the
-/// currents settled (node budget, max_rounds, nothing left to refine, a
-/// solve that failed): `tessera run` then exits kNotConverged, with the
-/// last round's results kept.
-AdaptHistory adapt_mesh(Deck& deck);
+/// the last round solved. history.reached_target() is false when the
+/// rounds stopped before the currents settled (node budget, max_rounds,
+/// nothing left to refine, a solve that failed): `tessera run` then exits
+/// kNotConverged, with the last round's results kept.
+Adapted adapt_mesh(Deck& deck);
 
 /// What one round's solves found.
 struct RoundSolve {

@@ -175,13 +175,17 @@ int run_deck(const CommonArgs& args, Deck& deck, const fs::path& dir, bool overw
     prepare_output_dir(dir, overwrite, resume);
     start_run_log(path_under(dir, "run.log"), run_log_header(argc, argv, resume));
   }
-  // Adaptation first: its rounds leave the final refinement in the deck's
-  // options, which the run meshes again (deterministic) for its outputs.
+  // Adaptation first: the run's outputs use its last solved round's mesh.
   // Every process runs the rounds, as it runs the sweeps.
   std::optional<AdaptHistory> adapted;
-  if (deck.adapt) adapted = adapt_mesh(deck);
+  std::optional<MeshedDevice> adapted_mesh;
+  if (deck.adapt) {
+    Adapted a = adapt_mesh(deck);
+    adapted = std::move(a.history);
+    adapted_mesh = std::move(a.meshed);
+  }
   // Every process meshes, the same mesh: the mesher is deterministic.
-  MeshedDevice meshed = mesh_device(deck);
+  MeshedDevice meshed = adapted_mesh ? std::move(*adapted_mesh) : mesh_device(deck);
   const std::string mesh_hash = mesh_fingerprint(meshed.mesh);
   if (resume) check_same_mesh(dir, saved, mesh_hash, deck);
   if (writer) write_mesh_outputs(dir, meshed);
