@@ -19,14 +19,14 @@ namespace {
 
 /// How an Assembly's triplets map onto its CSR matrix: found once by a
 /// sort, then reused while the assembly lists the same (row, col) pairs in
-/// the same order, as every Newton iteration on one mesh does. The values
-/// are summed in the same order either way, so the matrix is the same to
-/// the bit; only the sort (a third of a Newton step's time on the short
-/// nMOS) is saved.
+/// the same order, as every Newton iteration on one mesh does; only the
+/// sort (a third of a Newton step's time on the short nMOS) is saved. The
+/// values are summed into their slots in the assembly's order, reading the
+/// triplets front to back (a gather in sorted order missed the cache on
+/// every entry), and the plan keeps 4 bytes per triplet.
 struct CsrPlan {
   std::vector<int> rows, cols;  ///< the triplets' positions the plan is for
-  std::vector<size_t> order;    ///< triplets sorted by (row, col)
-  std::vector<PetscInt> slot;   ///< per entry of `order`: its CSR value index
+  std::vector<int> slot;        ///< per triplet: its CSR value index
   std::vector<PetscInt> row_start, csr_cols;
   long generation = 0;  ///< counts the builds
 
@@ -39,7 +39,7 @@ struct CsrPlan {
     rows = a.rows;
     cols = a.cols;
     const std::vector<int>& global = d.global_of;
-    order.resize(a.rows.size());
+    std::vector<size_t> order(a.rows.size());
     std::iota(order.begin(), order.end(), size_t{0});
     std::sort(order.begin(), order.end(), [&](size_t i, size_t j) {
       const int ri = global[a.rows[i]], rj = global[a.rows[j]];
@@ -48,7 +48,7 @@ struct CsrPlan {
     const int n = d.local_rows;
     row_start.assign(n + 1, 0);
     csr_cols.clear();
-    slot.clear();
+    slot.assign(a.rows.size(), 0);
     int last_row = -1, last_col = -1;
     for (size_t k : order) {
       const int row = global[a.rows[k]] - d.row_begin, col = global[a.cols[k]];
@@ -60,7 +60,7 @@ struct CsrPlan {
         csr_cols.push_back(last_col);
         ++row_start[last_row + 1];
       }
-      slot.push_back(static_cast<PetscInt>(csr_cols.size()) - 1);
+      slot[k] = static_cast<int>(csr_cols.size()) - 1;
     }
     for (int r = 0; r < n; ++r) row_start[r + 1] += row_start[r];
   }
@@ -94,12 +94,8 @@ void scale_columns(const CsrPlan& plan, PetscScalar* values, std::vector<PetscSc
 /// unknown row_unknown[r].
 void fill_values(const Assembly& a, const CsrPlan& plan, const std::vector<int>& row_unknown,
                  PetscScalar* values, PetscScalar* rhs) {
-  // The first triplet of a slot sets it and the others add, as a sort would.
-  for (size_t i = 0; i < plan.order.size(); ++i) {
-    const double v = a.values[plan.order[i]];
-    double& entry = values[plan.slot[i]];
-    entry = i > 0 && plan.slot[i] == plan.slot[i - 1] ? entry + v : v;
-  }
+  std::fill(values, values + plan.csr_cols.size(), 0.0);
+  for (size_t k = 0; k < plan.slot.size(); ++k) values[plan.slot[k]] += a.values[k];
   const size_t n = plan.row_start.size() - 1;
   for (size_t r = 0; r < n; ++r) {
     double scale = 0;
