@@ -131,7 +131,7 @@ struct LinearSolver::Impl {
   VecScatter to_all = nullptr;
   Vec x_all = nullptr;
   std::vector<PetscScalar> local_values;  ///< parallel: the local rows' CSR values
-  bool block_ilu_set = false;             ///< parallel iterative: see use_block_ilu
+  bool subdomain_ilu_set = false;         ///< parallel iterative: see use_subdomain_ilu
   bool factored = false;                  ///< the PC holds the LU of an earlier matrix
   bool analysed = false;                  ///< the PC has ordered and analysed A's pattern
   long analyses = 0;
@@ -266,7 +266,7 @@ struct LinearSolver::Impl {
     PC pc;
     check(KSPGetPC(with, &pc), "KSPGetPC");
     const bool incomplete = with == ksp && iterative();
-    if (parallel && incomplete && !block_ilu_set) use_block_ilu(pc);
+    if (parallel && incomplete && !subdomain_ilu_set) use_subdomain_ilu(pc);
     if (PCSetUp(pc)) return false;
     const double seconds = seconds_since(t0);
     stats.seconds_factorization += seconds;
@@ -282,13 +282,17 @@ struct LinearSolver::Impl {
   }
 
   /// The iterative path in a parallel run: PETSc's ILU is sequential, so
-  /// each process's block of rows gets its own ILU (block Jacobi), with the
-  /// settings of the one-process ILU; the "sub_" options reach them.
-  void use_block_ilu(PC pc) {
+  /// each process's rows, overlapped by one layer of its neighbours' (an
+  /// additive Schwarz preconditioner), get their own ILU with the settings
+  /// of the one-process ILU; the "sub_" options reach them. Without the
+  /// overlap (block Jacobi) GMRES did not converge in 300 iterations on 24
+  /// of 41 solves of the short nMOS at CI size on 2 processes; with it, on
+  /// none (63 iterations per solve against 26 on one process).
+  void use_subdomain_ilu(PC pc) {
     PetscInt blocks = 0;
     KSP* sub = nullptr;
-    if (PCBJacobiGetSubKSP(pc, &blocks, nullptr, &sub)) return;
-    block_ilu_set = true;
+    if (PCASMGetSubKSP(pc, &blocks, nullptr, &sub)) return;
+    subdomain_ilu_set = true;
     for (PetscInt k = 0; k < blocks; ++k) {
       PC sub_pc;
       check(KSPSetType(sub[k], KSPPREONLY), "KSPSetType");
@@ -519,13 +523,20 @@ struct LinearSolver::Impl {
     PC pc;
     check(KSPGetPC(with, &pc), "KSPGetPC");
     if (parallel)
-      check(PCSetType(pc, PCBJACOBI), "PCSetType");  // ILU per block: use_block_ilu
+      use_additive_schwarz(pc);
     else
       set_ilu(pc);
     apply_options(with);
     return with;
   }
   static constexpr int kRestart = 100;
+
+  /// One subdomain per process, overlapping its neighbours' by one layer:
+  /// ILU on each, use_subdomain_ilu.
+  static void use_additive_schwarz(PC pc) {
+    check(PCSetType(pc, PCASM), "PCSetType");
+    check(PCASMSetOverlap(pc, 1), "PCASMSetOverlap");
+  }
   static constexpr double kReuseTolerance = 1e-10;
   /// As close to the LU's accuracy as GMRES gets: at 1e-10 the pn diode's
   /// currents below 1e-15 A end up to 7e-4 from the direct path's (the

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "io/run_state.hpp"
@@ -54,6 +55,19 @@ size_t count_occurrences(const std::string& text, const std::string& what) {
   return n;
 }
 
+/// The parallel iterative path solved every system by GMRES on its
+/// overlapping subdomains' ILU: no solve fell back to LU (then its
+/// currents would agree with one process's by construction).
+void expect_no_lu(const fs::path& dir, const Case& c) {
+  const auto report = nlohmann::json::parse(test::read_text(dir / "run_report.json"));
+  for (const auto& sweep : report["sweeps"]) {
+    if (sweep["name"] != c.sweep) continue;
+    EXPECT_EQ(sweep["linear"]["direct_fallbacks"], 0);
+    EXPECT_EQ(sweep["linear"]["factorizations"], 0);
+    EXPECT_GT(sweep["linear"]["incomplete_factorizations"].get<long>(), 0);
+  }
+}
+
 void expect_same_currents(const Case& c) {
   SCOPED_TRACE(c.deck);
   const fs::path root = test::fresh_dir("mpi_" + c.sweep);
@@ -77,11 +91,19 @@ void expect_same_currents(const Case& c) {
   const std::string log = test::read_text(root / "np2" / "run.log");
   EXPECT_EQ(count_occurrences(log, "sweep '" + c.sweep + "' point 1/"), 1u) << log;
   EXPECT_EQ(count_occurrences(two.output, "sweep '" + c.sweep + "' point 1/"), 1u) << two.output;
+  if (c.sets.find("linear_solver=iterative") != std::string::npos) expect_no_lu(root / "np2", c);
   fs::remove_all(root);
 }
 
 TEST(MpiRun, TwoProcessesGiveTheCurrentsOfOneOnTheShortNmos) {
   expect_same_currents({"nmos_idvg.toml", "idvg", "--set sweep.idvg.step=0.75 --set mc=0.5"});
+}
+
+TEST(MpiRun, TwoProcessesOnTheIterativePathGiveTheCurrentsOfOneWithoutLu) {
+  expect_same_currents(
+      {"nmos_idvg.toml", "idvg",
+       "--set sweep.idvg.step=0.5 --set mc=0.5 --set solver.linear_solver=iterative "
+       "--set 'sweep.idvg.outer.values=[\"Vd_low\"]'"});
 }
 
 TEST(MpiRun, TwoProcessesGiveTheCurrentsOfOneOnThePnDiode) {
