@@ -1,20 +1,35 @@
 include(GoogleTest)
 
-# One test executable per folder, mirroring the library folders.
+# One test executable per folder, mirroring the library folders. Every
+# argument after the folder is a library to link, but for LABELLED FILTER
+# LABEL: the tests matching the gtest filter FILTER get the CTest label
+# LABEL (ctest -L LABEL runs just them).
 function(tessera_test_folder folder)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LABELLED")
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT sources)
     return()
   endif()
   set(target tessera_${folder}_tests)
   add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE
     TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TESSERA_BINARY="$<TARGET_FILE:tessera>")
   add_dependencies(${target} tessera)
-  gtest_discover_tests(${target}
+  if(arg_LABELLED)
+    list(GET arg_LABELLED 0 filter)
+    list(GET arg_LABELLED 1 label)
+    gtest_discover_tests(${target} TEST_FILTER "${filter}"
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+      PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1" LABELS ${label}
+      DISCOVERY_TIMEOUT 60)
+    set(filter "-${filter}")
+  else()
+    set(filter "*")
+  endif()
+  gtest_discover_tests(${target} TEST_FILTER "${filter}"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1"
     DISCOVERY_TIMEOUT 60)
@@ -35,7 +50,10 @@ tessera_test_folder(physics tessera_physics)
 tessera_test_folder(solver tessera_solver PkgConfig::PETSC MPI::MPI_CXX)
 tessera_test_folder(io tessera_io nlohmann_json::nlohmann_json PkgConfig::HDF5 MPI::MPI_CXX ${VTK_LIBRARIES})
 tessera_test_folder(app tessera_io nlohmann_json::nlohmann_json PkgConfig::HDF5 MPI::MPI_CXX ${VTK_LIBRARIES})
-tessera_test_folder(decks tessera_io nlohmann_json::nlohmann_json)
+# One CTest per deck of decks/, labelled "deck" (tests/decks/every_deck_test.cpp):
+# ctest -L deck runs them all, ctest -R 'EveryDeck.*/pn_diode$' one.
+tessera_test_folder(decks tessera_io nlohmann_json::nlohmann_json
+  LABELLED "*EveryDeck.*" deck)
 
 # Comments cite the design inside the repository, by headings it has.
 add_test(NAME DesignReferences COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-design-refs)

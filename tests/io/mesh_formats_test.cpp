@@ -10,20 +10,12 @@
 #include "io/mesh_files.hpp"
 #include "tests/common/bad_meshes.hpp"
 #include "tests/common/devices.hpp"
+#include "tests/common/test_dirs.hpp"
 
 namespace tessera {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path fresh_directory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / ("tessera_formats_" + std::string(info->name()) +
-                                                    "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 fs::path write_text(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;
@@ -54,7 +46,7 @@ std::vector<Mesh> tensor_meshes() {
 }
 
 TEST(MeshFormats, MshVersion2RoundTrip) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("formats");
   for (const Mesh& mesh : tensor_meshes()) {
     write_msh(dir / "m.msh", mesh, MshVersion::v2_2);
     expect_same_mesh(mesh, read_msh(dir / "m.msh"));
@@ -62,7 +54,7 @@ TEST(MeshFormats, MshVersion2RoundTrip) {
 }
 
 TEST(MeshFormats, MshVersion4RoundTrip) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("formats");
   for (const Mesh& mesh : tensor_meshes()) {
     write_msh(dir / "m.msh", mesh, MshVersion::v4_1);
     expect_same_mesh(mesh, read_msh(dir / "m.msh"));
@@ -70,7 +62,7 @@ TEST(MeshFormats, MshVersion4RoundTrip) {
 }
 
 TEST(MeshFormats, TetgenRoundTripByAnyOfItsNames) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("formats");
   for (const Mesh& mesh : tensor_meshes()) {
     write_tetgen(dir / "m", mesh);
     for (const char* name : {"m", "m.node", "m.ele", "m.face"})
@@ -79,7 +71,7 @@ TEST(MeshFormats, TetgenRoundTripByAnyOfItsNames) {
 }
 
 TEST(MeshFormats, WritesLeaveNoTemporaryFiles) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("formats");
   const Mesh mesh = tensor_meshes().front();
   write_msh(dir / "m.msh", mesh);
   write_tetgen(dir / "m", mesh);
@@ -90,7 +82,7 @@ TEST(MeshFormats, WritesLeaveNoTemporaryFiles) {
 }
 
 TEST(MeshFormats, ScaleConvertsToMicrometres) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("formats");
   const Mesh mesh = tensor_meshes().front();
   write_msh(dir / "m.msh", mesh);
   const Mesh scaled = read_msh(dir / "m.msh", 1e3);  // as if the file were in mm
@@ -104,7 +96,7 @@ constexpr const char* kUnitTet =
     "$Nodes\n5\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n5 0 0 -1\n$EndNodes\n";
 
 TEST(MeshFormats, MshGroupsWithoutNamesAndTetrahedraWithoutGroup) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("formats");
   // Tetrahedron 1 is inverted; 2 is in no physical group; the triangle in group 3.
   const fs::path path =
       write_text(dir / "m.msh", std::string("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n") + kUnitTet +
@@ -129,7 +121,7 @@ TEST(MeshFormats, MshGroupsWithoutNamesAndTetrahedraWithoutGroup) {
 }
 
 TEST(MeshFormats, Msh4EntitiesParametricNodesAndSkippedElements) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("formats");
   const fs::path path = write_text(dir / "m.msh",
                                    "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
                                    "$PhysicalNames\n1\n3 5 \"bulk silicon\"\n$EndPhysicalNames\n"
@@ -161,7 +153,7 @@ TEST(MeshFormats, Msh4EntitiesParametricNodesAndSkippedElements) {
 }
 
 TEST(MeshFormats, TetgenZeroBasedAttributesAndMarkers) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("formats");
   write_text(dir / "t.node",
              "# zero-based\n5 3 0 1\n0 0 0 0 1\n1 1 0 0 1\n2 0 1 0 1\n"
              "3 0 0 1 1\n4 0 0 -1 1\n");
@@ -178,7 +170,7 @@ TEST(MeshFormats, TetgenZeroBasedAttributesAndMarkers) {
 }
 
 TEST(MeshFormats, OverlappingTetrahedraAreReadAndCountedByVerification) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("formats");
   // Three tetrahedra on the triangle 1 2 3: read, so that `inspect` can
   // name the overlap (non_manifold_faces) instead of stopping at it.
   const fs::path path =
@@ -209,7 +201,7 @@ TEST(MeshFormats, ExactlyFlatTetrahedronIsReadAndCountedByVerification) {
 }
 
 TEST(MeshFormats, SliverKeepsItsOrientationAndNegativeOnesAreTurned) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("formats");
   // Volume 1e-20 of the edge's cube: the old threshold (1e-12) refused it.
   const fs::path path = write_text(
       dir / "m.msh", std::string("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n") +
@@ -253,7 +245,7 @@ TEST(MeshFormats, MalformedFilesNameFileAndLine) {
 }
 
 TEST(MeshFormats, MissingFilesAreIoErrors) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("formats");
   EXPECT_THROW(read_mesh_file(dir / "absent.msh"), IoError);
   EXPECT_THROW(read_mesh_file(dir / "absent"), IoError);
   EXPECT_THROW(read_mesh_file(dir), IoError);

@@ -13,22 +13,13 @@
 #include "io/mesh_files.hpp"
 #include "tests/common/devices.hpp"
 #include "tests/common/prisms.hpp"
+#include "tests/common/test_dirs.hpp"
 #include "tests/common/tetgen_check.hpp"
 
 namespace tessera {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path fresh_directory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir =
-      fs::temp_directory_path() /
-      ("tessera_plc_export_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path);
@@ -53,7 +44,7 @@ std::istringstream poly_data(const fs::path& path) {
 TEST(PlcExport, PolyFacetsHolesAndRegionPoints) {
   const DeviceSpec device = test::layered_stack();
   const Plc plc = build_plc(device);
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("plc_export");
   write_plc_poly(dir / "plc.poly", plc, device);
 
   std::istringstream in = poly_data(dir / "plc.poly");
@@ -204,7 +195,7 @@ TEST(PlcExport, RegionInTwoPiecesGetsAPointInEach) {
 TEST(PlcExport, TetgenMeshesThinObliqueFilms) {
   if (!test::have_tetgen())
     GTEST_SKIP() << "the tetgen binary is not installed (apt-get install tetgen)";
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("plc_export");
   struct Case {
     double tilt;
     std::vector<double> films;
@@ -230,7 +221,7 @@ TEST(PlcExport, TetgenMeshesThinObliqueFilms) {
 
 TEST(PlcExport, GeoNamesRegionsAndKeepsHoles) {
   const DeviceSpec device = test::layered_stack();
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("plc_export");
   write_plc_geo(dir / "plc.geo", build_plc(device), device, 0.125);
   const std::string geo = read_text(dir / "plc.geo");
   EXPECT_NE(geo.find("DefineConstant[ lc = 0.125 ];"), std::string::npos);
@@ -252,7 +243,7 @@ TEST(PlcExport, GeoCavityIsAVolumeHole) {
   device.materials["SiO2"] = material_defaults("SiO2");
   device.regions.push_back({"outer", "Si", test::box({0, 0, 0}, {3, 3, 3})});
   device.regions.push_back({"inner", "SiO2", test::box({1, 1, 1}, {2, 2, 2})});
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("plc_export");
   write_plc_geo(dir / "plc.geo", build_plc(device), device, 0.5);
   const std::string geo = read_text(dir / "plc.geo");
   EXPECT_NE(geo.find("Volume(1) = {1, 2};"), std::string::npos) << geo;

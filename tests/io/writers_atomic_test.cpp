@@ -7,20 +7,12 @@
 #include <sstream>
 
 #include "io/writers.hpp"
+#include "tests/common/test_dirs.hpp"
 
 namespace tessera {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path fresh_directory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / ("tessera_atomic_" + std::string(info->name()) +
-                                                    "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -36,7 +28,7 @@ int n_entries(const fs::path& dir) {
 }
 
 TEST(WriteFileAtomically, WritesContentAndLeavesNoTemporary) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("atomic");
   write_file_atomically(dir / "a.txt", "hello\nworld\n");
   EXPECT_EQ(read_text(dir / "a.txt"), "hello\nworld\n");
   EXPECT_EQ(n_entries(dir), 1);
@@ -44,7 +36,7 @@ TEST(WriteFileAtomically, WritesContentAndLeavesNoTemporary) {
 }
 
 TEST(WriteFileAtomically, ReplacesLongerOldContent) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("atomic");
   write_file_atomically(dir / "state.json", std::string(10000, 'x'));
   write_file_atomically(dir / "state.json", "short");
   EXPECT_EQ(read_text(dir / "state.json"), "short");
@@ -53,7 +45,7 @@ TEST(WriteFileAtomically, ReplacesLongerOldContent) {
 }
 
 TEST(WriteFileAtomically, WritesBinaryAndEmptyContent) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("atomic");
   const std::string binary("a\0b\r\n\xff", 6);
   write_file_atomically(dir / "bin", binary);
   EXPECT_EQ(read_text(dir / "bin"), binary);
@@ -63,7 +55,7 @@ TEST(WriteFileAtomically, WritesBinaryAndEmptyContent) {
 }
 
 TEST(WriteFileAtomically, MissingDirectoryThrowsIoErrorNamingThePath) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("atomic");
   const fs::path target = dir / "no_such_dir" / "out.txt";
   try {
     write_file_atomically(target, "x");
@@ -76,7 +68,7 @@ TEST(WriteFileAtomically, MissingDirectoryThrowsIoErrorNamingThePath) {
 }
 
 TEST(WriteFileAtomically, FailedRenameKeepsTargetAndRemovesTemporary) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("atomic");
   // A non-empty directory cannot be replaced by a file: the rename fails
   // after the temporary was fully written.
   fs::create_directories(dir / "target" / "inside");

@@ -10,20 +10,12 @@
 #include <vector>
 
 #include "io/writers.hpp"
+#include "tests/common/test_dirs.hpp"
 
 namespace tessera {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path fresh_directory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / ("tessera_csv_" + std::string(info->name()) +
-                                                    "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::vector<std::string> read_lines(const fs::path& path) {
   std::ifstream in(path);
@@ -52,7 +44,7 @@ const std::vector<std::string> kContacts{"anode", "cathode"};
 const std::string kHeader = "V(anode),V(cathode),I(anode),I(cathode),newton_iterations";
 
 TEST(CsvCurveWriter, HeaderHasVoltageThenCurrentColumnsPerContact) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("csv");
   { CsvCurveWriter writer(dir / "iv.csv", kContacts, false); }
   const auto lines = read_lines(dir / "iv.csv");
   ASSERT_EQ(lines.size(), 1u);
@@ -62,7 +54,7 @@ TEST(CsvCurveWriter, HeaderHasVoltageThenCurrentColumnsPerContact) {
 }
 
 TEST(CsvCurveWriter, RowsParseBackToTwelveSignificantDigits) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("csv");
   const BiasPoint p = point(3, {0.123456789012345, 0}, {-1.23456789012345e-12, 1.5e-3}, 7);
   {
     CsvCurveWriter writer(dir / "iv.csv", kContacts, false);
@@ -83,7 +75,7 @@ TEST(CsvCurveWriter, RowsParseBackToTwelveSignificantDigits) {
 }
 
 TEST(CsvCurveWriter, EachRowIsOnDiskWhileTheWriterIsOpen) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("csv");
   CsvCurveWriter writer(dir / "iv.csv", kContacts, false);
   EXPECT_EQ(read_lines(dir / "iv.csv").size(), 1u);
   writer.append(point(0, {0, 0}, {1e-15, -1e-15}, 3));
@@ -98,7 +90,7 @@ TEST(CsvCurveWriter, EachRowIsOnDiskWhileTheWriterIsOpen) {
 }
 
 TEST(CsvCurveWriter, AppendKeepsHeaderAndRows) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("csv");
   {
     CsvCurveWriter writer(dir / "iv.csv", kContacts, false);
     writer.append(point(0, {0, 0}, {0, 0}, 2));
@@ -116,14 +108,14 @@ TEST(CsvCurveWriter, AppendKeepsHeaderAndRows) {
 }
 
 TEST(CsvCurveWriter, AppendToMissingFileWritesHeader) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("csv");
   { CsvCurveWriter writer(dir / "iv.csv", kContacts, true); }
   EXPECT_EQ(read_lines(dir / "iv.csv"), std::vector<std::string>{kHeader});
   fs::remove_all(dir);
 }
 
 TEST(CsvCurveWriter, WithoutAppendRewritesTheFile) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("csv");
   {
     CsvCurveWriter writer(dir / "iv.csv", kContacts, false);
     writer.append(point(0, {0, 0}, {0, 0}, 2));
@@ -134,14 +126,14 @@ TEST(CsvCurveWriter, WithoutAppendRewritesTheFile) {
 }
 
 TEST(CsvCurveWriter, AppendRefusesAFileWithOtherContacts) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("csv");
   { CsvCurveWriter writer(dir / "iv.csv", {"gate", "drain"}, false); }
   EXPECT_THROW(CsvCurveWriter(dir / "iv.csv", kContacts, true), IoError);
   fs::remove_all(dir);
 }
 
 TEST(CsvCurveWriter, AppendDropsAnIncompleteLastRow) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("csv");
   {
     std::ofstream out(dir / "iv.csv");
     out << kHeader << "\n0,0,0,0,2\n0.1,0,1e-";  // a crash in the middle of a row
@@ -158,7 +150,7 @@ TEST(CsvCurveWriter, AppendDropsAnIncompleteLastRow) {
 }
 
 TEST(CsvCurveWriter, UnopenableFileThrowsIoErrorNamingIt) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("csv");
   const fs::path path = dir / "missing" / "iv.csv";
   try {
     CsvCurveWriter writer(path, kContacts, false);
@@ -170,7 +162,7 @@ TEST(CsvCurveWriter, UnopenableFileThrowsIoErrorNamingIt) {
 }
 
 TEST(CsvCurveWriter, PointWithMismatchedVoltagesAndCurrentsIsRejected) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("csv");
   CsvCurveWriter writer(dir / "iv.csv", kContacts, false);
   EXPECT_THROW(writer.append(point(0, {0, 0}, {0}, 1)), std::invalid_argument);
   EXPECT_EQ(read_lines(dir / "iv.csv").size(), 1u);

@@ -6,33 +6,14 @@
 
 #include "io/deck.hpp"
 #include "io/writers.hpp"
+#include "tests/common/cube_mesh.hpp"
 
 namespace tessera {
 namespace {
 
-double orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const Vec3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const Vec3 v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const Vec3 w{d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-         u[2] * (v[0] * w[1] - v[1] * w[0]);
-}
-
 // A 1 µm silicon cube in six tetrahedra, contacts on its x = 0 and x = 1 faces.
 Mesh cube_mesh() {
-  Mesh mesh;
-  for (int i = 0; i < 8; ++i) {
-    mesh.points.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
-  }
-  const int axis_bit[3] = {1, 2, 4};
-  int order[3] = {0, 1, 2};
-  do {
-    const int a = axis_bit[order[0]], b = a + axis_bit[order[1]];
-    Tet t{0, a, b, 7};
-    const auto& p = mesh.points;
-    if (orientation(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) < 0) std::swap(t[1], t[2]);
-    mesh.tets.push_back(t);
-  } while (std::next_permutation(order, order + 3));
+  Mesh mesh = test::six_tet_cube();
   mesh.tet_region.assign(6, 0);
   mesh.regions = {{"bulk", "Si"}};
   mesh.contacts = {{"anode", {0, 2, 4, 6}}, {"cathode", {1, 3, 5, 7}}};

@@ -10,45 +10,18 @@
 #include <vector>
 
 #include "io/writers.hpp"
+#include "tests/common/cube_mesh.hpp"
+#include "tests/common/test_dirs.hpp"
 
 namespace tessera {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_directory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / ("tessera_h5_" + std::string(info->name()) +
-                                                    "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-double orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const Vec3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const Vec3 v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const Vec3 w{d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-         u[2] * (v[0] * w[1] - v[1] * w[0]);
-}
-
 // The unit cube split into six tetrahedra around its diagonal 0-7, scaled
 // so that coordinates are not all 0 or 1.
 Mesh cube_mesh() {
-  Mesh mesh;
-  for (int i = 0; i < 8; ++i) {
-    mesh.points.push_back({0.5 * (i & 1), 0.25 * ((i >> 1) & 1), 2.0 * ((i >> 2) & 1)});
-  }
-  const int axis_bit[3] = {1, 2, 4};
-  int order[3] = {0, 1, 2};
-  do {
-    const int a = axis_bit[order[0]], b = a + axis_bit[order[1]];
-    Tet t{0, a, b, 7};
-    const auto& p = mesh.points;
-    if (orientation(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) < 0) std::swap(t[1], t[2]);
-    mesh.tets.push_back(t);
-  } while (std::next_permutation(order, order + 3));
+  Mesh mesh = test::six_tet_cube({0.5, 0.25, 2.0});
   mesh.tet_region = {0, 0, 1, 1, 1, 0};
   mesh.regions = {{"silicon", "Si"}, {"oxide", "SiO2"}};
   mesh.contacts = {{"anode", {0, 2, 4, 6}}, {"cathode", {1, 3, 5, 7}}};
@@ -183,7 +156,7 @@ bool link_exists(hid_t file, const std::string& path) {
 class ResultsH5 : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fresh_directory();
+    dir_ = test::test_directory("h5");
     write_results_h5(dir_ / "results.h5", mesh_, sample_sweeps());
     file_ = H5Fopen((dir_ / "results.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     ASSERT_GE(file_, 0);
@@ -303,7 +276,7 @@ TEST(PointGroupName, IsZeroPaddedSoThatNamesSortAsNumbers) {
 }
 
 TEST(WriteResultsH5, VectorFieldsAreNByThreeAndEveryFieldHasUnits) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("h5");
   StoredSweep sweep{"iv", {"anode", "cathode"}, {}};
   StoredPoint point = stored_point(3, 0.3, 8, false);
   point.state = {1.0, 2.0};  // the maker below turns it into fields
@@ -336,7 +309,7 @@ TEST(WriteResultsH5, VectorFieldsAreNByThreeAndEveryFieldHasUnits) {
 }
 
 TEST(WriteResultsH5, ReplacesTheOldFileAndLeavesNoTemporary) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("h5");
   write_results_h5(dir / "results.h5", cube_mesh(), sample_sweeps());
   write_results_h5(dir / "results.h5", cube_mesh(), {});
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
@@ -349,7 +322,7 @@ TEST(WriteResultsH5, ReplacesTheOldFileAndLeavesNoTemporary) {
 }
 
 TEST(WriteResultsH5, MissingDirectoryThrowsIoErrorNamingTheFile) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("h5");
   const fs::path path = dir / "missing" / "results.h5";
   try {
     write_results_h5(path, cube_mesh(), {});
@@ -361,7 +334,7 @@ TEST(WriteResultsH5, MissingDirectoryThrowsIoErrorNamingTheFile) {
 }
 
 TEST(WriteResultsH5, SweepNameThatIsNoGroupNameIsRefused) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("h5");
   StoredSweep bad{"a/b", {"anode"}, {}};
   EXPECT_THROW(write_results_h5(dir / "results.h5", cube_mesh(), {bad}), IoError);
   EXPECT_FALSE(fs::exists(dir / "results.h5"));
@@ -370,7 +343,7 @@ TEST(WriteResultsH5, SweepNameThatIsNoGroupNameIsRefused) {
 }
 
 TEST(WriteResultsH5, DuplicatePointIndexThrowsIoError) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("h5");
   StoredSweep sweep{"iv", {"anode", "cathode"}, {}};
   sweep.points = {stored_point(0, 0.0, 8, true), stored_point(0, 0.0, 8, true)};
   EXPECT_THROW(write_results_h5(dir / "results.h5", cube_mesh(), {sweep}), IoError);

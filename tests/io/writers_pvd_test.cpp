@@ -11,20 +11,12 @@
 #include <sstream>
 
 #include "io/writers.hpp"
+#include "tests/common/test_dirs.hpp"
 
 namespace tessera {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path fresh_directory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / ("tessera_pvd_" + std::string(info->name()) +
-                                                    "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path);
@@ -50,7 +42,7 @@ std::vector<Listed> listed_datasets(const std::string& text) {
 }
 
 TEST(WritePvd, ListsEveryDatasetInOrder) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("pvd");
   write_pvd(dir / "iv.pvd", {{0.0, "iv_0000.vtu"}, {0.05, "iv_0001.vtu"}, {-1.25, "iv_0002.vtu"}});
   const std::string text = read_text(dir / "iv.pvd");
   EXPECT_EQ(text.rfind("<?xml", 0), 0u);
@@ -66,7 +58,7 @@ TEST(WritePvd, ListsEveryDatasetInOrder) {
 }
 
 TEST(WritePvd, IsWellFormedXmlWithEscapedNames) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("pvd");
   write_pvd(dir / "a.pvd", {{0.1, "fields/a&b_<1>.vtu"}, {0.2, "fields/\"q\".vtu"}});
   vtkNew<vtkXMLDataParser> parser;
   parser->SetFileName((dir / "a.pvd").c_str());
@@ -87,7 +79,7 @@ TEST(WritePvd, IsWellFormedXmlWithEscapedNames) {
 }
 
 TEST(WritePvd, RewriteReplacesTheList) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("pvd");
   write_pvd(dir / "iv.pvd", {{0.0, "a.vtu"}, {0.1, "b.vtu"}});
   write_pvd(dir / "iv.pvd", {{0.0, "a.vtu"}, {0.1, "b.vtu"}, {0.2, "c.vtu"}});
   EXPECT_EQ(listed_datasets(read_text(dir / "iv.pvd")).size(), 3u);

@@ -17,45 +17,18 @@
 #include <stdexcept>
 
 #include "io/writers.hpp"
+#include "tests/common/cube_mesh.hpp"
+#include "tests/common/test_dirs.hpp"
 
 namespace tessera {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_directory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / ("tessera_vtu_" + std::string(info->name()) +
-                                                    "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-double orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const Vec3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const Vec3 v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const Vec3 w{d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-         u[2] * (v[0] * w[1] - v[1] * w[0]);
-}
-
 // The unit cube split into six tetrahedra around its diagonal 0-7 (node i
 // sits at (i&1, i>>1&1, i>>2&1)); the first three in region 0, the rest in 1.
 Mesh cube_mesh() {
-  Mesh mesh;
-  for (int i = 0; i < 8; ++i) {
-    mesh.points.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
-  }
-  const int axis_bit[3] = {1, 2, 4};
-  int order[3] = {0, 1, 2};
-  do {
-    const int a = axis_bit[order[0]], b = a + axis_bit[order[1]];
-    Tet t{0, a, b, 7};
-    const auto& p = mesh.points;
-    if (orientation(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) < 0) std::swap(t[1], t[2]);
-    mesh.tets.push_back(t);
-  } while (std::next_permutation(order, order + 3));
+  Mesh mesh = test::six_tet_cube();
   mesh.tet_region = {0, 0, 0, 1, 1, 1};
   mesh.regions = {{"silicon", "Si"}, {"oxide", "SiO2"}};
   return mesh;
@@ -80,7 +53,7 @@ vtkSmartPointer<vtkUnstructuredGrid> read_vtu(const fs::path& path) {
 }
 
 TEST(WriteVtu, ReadsBackWithPointsCellsAndArrays) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("vtu");
   const Mesh mesh = cube_mesh();
   const NodeFields fields = sample_fields(mesh);
   write_vtu(dir / "point.vtu", mesh, fields);
@@ -121,7 +94,7 @@ TEST(WriteVtu, ReadsBackWithPointsCellsAndArrays) {
 }
 
 TEST(WriteVtu, WritesMeshFlagsAsCellData) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("vtu");
   const Mesh mesh = cube_mesh();
   MeshFlags flags;
   flags.non_delaunay = {0, 1, 0, 0, 0, 0};
@@ -153,7 +126,7 @@ TEST(WriteVtu, WritesMeshFlagsAsCellData) {
 }
 
 TEST(WriteVtu, ReplacesAnExistingFile) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("vtu");
   const Mesh mesh = cube_mesh();
   write_vtu(dir / "point.vtu", mesh, sample_fields(mesh));
   NodeFields other;
@@ -168,7 +141,7 @@ TEST(WriteVtu, ReplacesAnExistingFile) {
 }
 
 TEST(WriteVtu, VectorsHaveThreeComponentsAndUnitsAndBiasAreFieldData) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("vtu");
   Mesh mesh = cube_mesh();
   mesh.contacts = {{"anode", {0, 2, 4, 6}}, {"cathode", {1, 3, 5, 7}}};
   NodeFields fields = sample_fields(mesh);
@@ -225,7 +198,7 @@ TEST(WriteVtu, VectorsHaveThreeComponentsAndUnitsAndBiasAreFieldData) {
 }
 
 TEST(WriteVtu, VectorFieldOfScalarLengthIsRejected) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("vtu");
   NodeFields bad;
   bad.names = {"E"};
   bad.values = {std::vector<double>(8, 0.0)};
@@ -235,7 +208,7 @@ TEST(WriteVtu, VectorFieldOfScalarLengthIsRejected) {
 }
 
 TEST(WriteVtu, FieldOfWrongLengthIsRejected) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("vtu");
   NodeFields bad;
   bad.names = {"psi"};
   bad.values = {std::vector<double>(7, 0.0)};
@@ -245,7 +218,7 @@ TEST(WriteVtu, FieldOfWrongLengthIsRejected) {
 }
 
 TEST(WriteVtu, MissingDirectoryThrowsIoError) {
-  const fs::path dir = fresh_directory();
+  const fs::path dir = test::test_directory("vtu");
   EXPECT_THROW(write_vtu(dir / "missing" / "a.vtu", cube_mesh(), NodeFields{}), IoError);
   fs::remove_all(dir);
 }
