@@ -12,7 +12,8 @@
 #include <optional>
 #include <vector>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
+#include "io/writers.hpp"
 
 namespace tessera::app {
 

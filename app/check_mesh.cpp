@@ -5,6 +5,8 @@
 
 #include "app/commands.hpp"
 #include "app/pipeline.hpp"
+#include "io/mesh_files.hpp"
+#include "io/paths.hpp"
 
 namespace tessera::app {
 

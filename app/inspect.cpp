@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/pipeline.hpp"
+#include "io/mesh_files.hpp"
 
 namespace tessera::app {
 

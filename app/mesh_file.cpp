@@ -9,6 +9,7 @@
 
 #include "app/pipeline.hpp"
 #include "io/detail/deck_suggest.hpp"
+#include "io/mesh_files.hpp"
 
 namespace tessera::app {
 
@@ -88,10 +89,10 @@ void check_unused_groups(const DeviceSpec& device, const std::string& file,
   if (unused.empty() || by_box.empty()) return;
   for (const std::string& contact : by_box)
     if (const auto group = io_detail::closest_match(contact, unused))
-      throw MeshError(
-          file + ": surface group '" + *group + "' names no contact of the deck; did you mean '" +
-          contact + "'? (contacts: " + join_names(contacts) + "); without a group of its name, '" +
-          contact + "' would be taken from its box instead; rename the group");
+      throw MeshError(file + ": surface group '" + *group + "' names no contact of the deck" +
+                      io_detail::did_you_mean_name(contact) +
+                      " (contacts: " + join_names(contacts) + "); without a group of its name, '" +
+                      contact + "' would be taken from its box instead; rename the group");
   std::fprintf(stderr,
                "warning: %s: contact %s has no surface group of its name and is taken from its "
                "box; the file's surface group %s names no contact of the deck\n",

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/pipeline.hpp"
+#include "io/paths.hpp"
+#include "io/writers.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -3,7 +3,8 @@
 // Steps the subcommands share.
 #include <filesystem>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
+#include "io/errors.hpp"
 
 namespace tessera::app {
 

@@ -25,6 +25,7 @@
 #include "app/run_summary.hpp"
 #include "app/sweep_recorder.hpp"
 #include "device/build_info.hpp"
+#include "io/paths.hpp"
 
 namespace tessera::app {
 

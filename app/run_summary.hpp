@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "io/io.hpp"
+#include "io/writers.hpp"
 
 namespace tessera::app {
 

@@ -14,6 +14,10 @@
 #include "app/commands.hpp"
 #include "app/pipeline.hpp"
 #include "app/study_jobs.hpp"
+#include "io/paths.hpp"
+#include "io/run_state.hpp"
+#include "io/study_results.hpp"
+#include "io/writers.hpp"
 
 namespace tessera::app {
 

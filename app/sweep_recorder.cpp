@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "io/paths.hpp"
 #include "solver/extract.hpp"
 
 namespace tessera::app {

@@ -6,7 +6,9 @@
 #include <map>
 #include <optional>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
+#include "io/run_state.hpp"
+#include "io/writers.hpp"
 
 namespace tessera::app {
 

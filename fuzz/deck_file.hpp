@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The fuzzers' one bridge to load_deck, which reads decks from a path only
-// (io/io.hpp has no in-memory entry point): each input is written to one
+// (io/deck.hpp has no in-memory entry point): each input is written to one
 // temporary file per process, rewritten for every input. Per process, so
 // that libFuzzer's -jobs/-workers and several harnesses never share it.
 #include <unistd.h>

@@ -17,7 +17,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
 #include "mesher/mesher.hpp"
 
 namespace tessera::fuzz {

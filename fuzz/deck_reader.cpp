@@ -6,7 +6,8 @@
 #include <cstdint>
 
 #include "fuzz/deck_file.hpp"
-#include "io/io.hpp"
+#include "io/deck.hpp"
+#include "io/errors.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string& path = tessera::fuzz::write_deck(data, size);

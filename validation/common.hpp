@@ -4,7 +4,7 @@
 // constants taken from what a run used.
 #include <string>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
 #include "validation/theory/mos_theory.hpp"
 
 namespace tessera::validation {

@@ -5,13 +5,11 @@
 #include "io/detail/deck_box.hpp"
 #include "io/detail/deck_gates.hpp"
 #include "io/detail/deck_sections.hpp"
+#include "io/detail/deck_words.hpp"
 
 namespace tessera::io_detail {
 
 namespace {
-
-const std::vector<std::string> kContactTypes{"ohmic", "gate"};
-const std::vector<ContactKind> kContactKinds{ContactKind::ohmic, ContactKind::gate};
 
 /// The regions of material kind `kind`. Nullopt when some region's box or
 /// material is unknown (already reported), so the answer would be a guess.
@@ -64,9 +62,7 @@ void check_touches_its_region(TableReader& contact, const std::string& name, con
 }
 
 std::optional<ContactKind> read_kind(TableReader& contact) {
-  const std::optional<std::size_t> type = contact.choice("type", kContactTypes, 0);
-  if (!type) return std::nullopt;
-  return kContactKinds[*type];
+  return read_word(contact, "type", contact_type_words, ContactKind::ohmic);
 }
 
 }  // namespace

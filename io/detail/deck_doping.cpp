@@ -7,15 +7,12 @@
 #include "io/detail/deck_box.hpp"
 #include "io/detail/deck_sections.hpp"
 #include "io/detail/deck_suggest.hpp"
+#include "io/detail/deck_words.hpp"
 
 namespace tessera::io_detail {
 
 namespace {
 
-const std::vector<std::string> kSpecies{"donor", "acceptor"};
-const std::vector<std::string> kShapes{"uniform", "gaussian", "erfc"};
-const std::vector<ProfileShape> kShapeValues{ProfileShape::uniform, ProfileShape::gaussian,
-                                             ProfileShape::erfc};
 const std::vector<std::string> kAxes{"x", "y", "z"};
 
 /// The region a profile names, if it exists and is a semiconductor; null
@@ -70,8 +67,10 @@ void read_doping(TableReader& root, DeviceDraft& draft) {
       profile.region = *name;
       region = doping_region(doping, *name, draft);
     }
-    const std::optional<std::size_t> species = doping.required_choice("species", kSpecies);
-    const std::optional<std::size_t> shape = doping.choice("profile", kShapes, 0);
+    const std::optional<DopingSpecies> species =
+        read_required_word(doping, "species", doping_species_words);
+    const std::optional<ProfileShape> shape =
+        read_word(doping, "profile", doping_profile_words, ProfileShape::uniform);
     const std::optional<double> peak = doping.required_number("peak", Bound::non_negative);
     const std::optional<Box> window = read_box(doping, "box", BoxShape::may_be_flat, false);
     const std::optional<std::size_t> axis = doping.choice("depth_axis", kAxes, 2);
@@ -79,8 +78,8 @@ void read_doping(TableReader& root, DeviceDraft& draft) {
     doping.number_into("lateral", profile.lateral, Bound::non_negative);
     doping.report_key_problems();
 
-    if (species) profile.species = *species == 0 ? DopingSpecies::donor : DopingSpecies::acceptor;
-    if (shape) profile.shape = kShapeValues[*shape];
+    if (species) profile.species = *species;
+    if (shape) profile.shape = *shape;
     if (peak) profile.peak = *peak;
     if (axis) profile.depth_axis = static_cast<int>(*axis);
     // Without a box the window is the whole region, or the whole device.

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // [mesh] and its per-axis tables [mesh.x], [mesh.y], [mesh.z].
 #include "io/detail/deck_sections.hpp"
+#include "io/detail/deck_words.hpp"
 
 namespace tessera::io_detail {
 
 namespace {
 
-const std::vector<std::string> kMeshTypes{"tensor", "boundary_first", "file"};
 const std::vector<std::string> kAxisKeys{"x", "y", "z"};
 
 std::vector<double> read_lines(TableReader& axis) {
@@ -79,8 +79,8 @@ MesherOptions read_mesh(TableReader& root) {
   const toml::table* table = root.required_subtable("mesh");
   if (table == nullptr) return options;
   TableReader mesh(root.values(), *table, root.child_name("mesh"));
-  // kMeshTypes is in the order of enum MeshType.
-  options.type = static_cast<MeshType>(mesh.choice("type", kMeshTypes, 0).value_or(0));
+  options.type =
+      read_word(mesh, "type", mesh_type_words, MeshType::tensor).value_or(MeshType::tensor);
   if (options.type == MeshType::tensor)
     for (std::size_t axis = 0; axis < kAxisKeys.size(); ++axis)
       options.axes[axis] =

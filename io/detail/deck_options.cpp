@@ -4,6 +4,7 @@
 
 #include "io/detail/deck_sections.hpp"
 #include "io/detail/deck_suggest.hpp"
+#include "io/detail/deck_words.hpp"
 
 namespace tessera::io_detail {
 
@@ -21,9 +22,9 @@ SolverOptions read_solver(TableReader& root) {
     options.newton.reuse_across_solves = *across;
   if (std::optional<int> its = solver.integer_in("reuse_max_iterations", 1, 500))
     options.newton.reuse_max_iterations = *its;
-  if (std::optional<std::size_t> linear =
-          solver.choice("linear_solver", {"direct", "iterative"}, 0))
-    options.newton.linear = static_cast<LinearMethod>(*linear);
+  if (std::optional<LinearMethod> linear =
+          read_word(solver, "linear_solver", linear_solver_words, LinearMethod::direct))
+    options.newton.linear = *linear;
   if (std::optional<int> levels = solver.integer_in("ilu_levels", 0, 8))
     options.newton.ilu_levels = *levels;
   if (std::optional<int> its = solver.integer_in("iterative_max_iterations", 1, 10000))

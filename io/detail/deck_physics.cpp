@@ -4,27 +4,11 @@
 #include <utility>
 
 #include "io/detail/deck_sections.hpp"
+#include "io/detail/deck_words.hpp"
 
 namespace tessera::io_detail {
 
 namespace {
-
-/// The words a key allows, each with the value it selects.
-template <typename Value>
-using Words = std::vector<std::pair<std::string, Value>>;
-
-const Words<MobilityModel> kMobilityModels{{"constant", MobilityModel::constant},
-                                           {"masetti", MobilityModel::masetti},
-                                           {"caughey_thomas", MobilityModel::caughey_thomas}};
-const Words<SurfaceMobility> kSurfaceMobilities{{"none", SurfaceMobility::none},
-                                                {"lombardi", SurfaceMobility::lombardi}};
-const Words<SurfaceField> kSurfaceFields{{"interface_normal", SurfaceField::interface_normal},
-                                         {"transverse", SurfaceField::transverse}};
-const Words<HighFieldMobility> kHighFieldModels{{"none", HighFieldMobility::none},
-                                                {"canali", HighFieldMobility::canali}};
-const Words<DrivingForce> kDrivingForces{{"field", DrivingForce::field},
-                                         {"quasi_fermi", DrivingForce::quasi_fermi}};
-const Words<bool> kBandgapNarrowing{{"none", false}, {"slotboom", true}};
 
 const std::vector<std::string> kRecombinationModels{"srh", "auger"};
 
@@ -33,15 +17,7 @@ const std::vector<std::string> kRecombinationModels{"srh", "auger"};
 template <typename Value>
 void choice_into(TableReader& physics, std::string_view key, const Words<Value>& words,
                  Value& target) {
-  std::vector<std::string> allowed;
-  std::size_t fallback = 0;
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    allowed.push_back(words[i].first);
-    if (words[i].second == target) fallback = i;
-  }
-  if (std::optional<std::size_t> index = physics.choice(key, allowed, fallback)) {
-    target = words[*index].second;
-  }
+  if (std::optional<Value> value = read_word(physics, key, words, target)) target = *value;
 }
 
 /// `recombination`: the models listed, each at most once. When the key is
@@ -72,16 +48,16 @@ PhysicsOptions read_physics(TableReader& root) {
   const toml::table* table = root.subtable("physics");
   if (table == nullptr) return options;
   TableReader physics(root.values(), *table, root.child_name("physics"));
-  choice_into(physics, "mobility", kMobilityModels, options.mobility);
-  choice_into(physics, "surface_mobility", kSurfaceMobilities, options.surface_mobility);
-  choice_into(physics, "surface_field", kSurfaceFields, options.surface_field);
-  choice_into(physics, "high_field", kHighFieldModels, options.high_field);
-  choice_into(physics, "driving_force", kDrivingForces, options.driving_force);
+  choice_into(physics, "mobility", mobility_words, options.mobility);
+  choice_into(physics, "surface_mobility", surface_mobility_words, options.surface_mobility);
+  choice_into(physics, "surface_field", surface_field_words, options.surface_field);
+  choice_into(physics, "high_field", high_field_words, options.high_field);
+  choice_into(physics, "driving_force", driving_force_words, options.driving_force);
   read_recombination(physics, options);
   if (std::optional<bool> dependent = physics.boolean("srh_doping_dependent")) {
     options.srh_doping_dependent = *dependent;
   }
-  choice_into(physics, "bandgap_narrowing", kBandgapNarrowing, options.bandgap_narrowing);
+  choice_into(physics, "bandgap_narrowing", bandgap_narrowing_words, options.bandgap_narrowing);
   physics.report_key_problems();
   return options;
 }

@@ -5,8 +5,8 @@
 // are legal but do nothing or look mistyped are warnings.
 #include <toml++/toml.h>
 
+#include "io/deck.hpp"
 #include "io/detail/deck_problems.hpp"
-#include "io/io.hpp"
 
 namespace tessera::io_detail {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "device/device.hpp"
+#include "io/deck.hpp"
 #include "io/detail/deck_table.hpp"
-#include "io/io.hpp"
 #include "mesher/mesher.hpp"
 #include "physics/physics.hpp"
 #include "solver/solver.hpp"

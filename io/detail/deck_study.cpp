@@ -3,6 +3,7 @@
 // (docs/deck.md). The names are checked here, with the deck, so that a
 // study never starts a variant it cannot name.
 #include "io/detail/deck_study.hpp"
+#include "io/paths.hpp"
 
 #include <set>
 

@@ -10,6 +10,7 @@
 #include "io/detail/deck_study.hpp"
 #include "io/detail/deck_suggest.hpp"
 #include "io/detail/deck_sweeps.hpp"
+#include "io/paths.hpp"
 
 namespace tessera::io_detail {
 

@@ -73,7 +73,11 @@ std::optional<std::string> closest_match(std::string_view word,
 
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
   std::optional<std::string> match = closest_match(word, candidates);
-  return match ? "; did you mean '" + *match + "'?" : std::string();
+  return match ? did_you_mean_name(*match) : std::string();
+}
+
+std::string did_you_mean_name(std::string_view name) {
+  return "; did you mean '" + std::string(name) + "'?";
 }
 
 std::string quoted_list(const std::vector<std::string>& words) {

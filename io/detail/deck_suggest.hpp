@@ -19,7 +19,12 @@ std::optional<std::string> closest_match(std::string_view word,
                                          const std::vector<std::string>& candidates);
 
 /// "; did you mean 'X'?" for the closest candidate, or "" when none is close.
+/// Every message that suggests a name ends its clause this way.
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
+
+/// "; did you mean 'NAME'?": the suggestion itself, for a caller that has
+/// chosen the name (or needs the match for more than the message).
+std::string did_you_mean_name(std::string_view name);
 
 /// "'a', 'b', 'c'" (or "none" when empty).
 std::string quoted_list(const std::vector<std::string>& words);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "io/detail/deck_sections.hpp"
+#include "io/paths.hpp"
 
 namespace tessera::io_detail {
 

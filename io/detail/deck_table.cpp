@@ -161,7 +161,7 @@ void TableReader::report_key_problems() const {
     if (std::find(schema_.begin(), schema_.end(), word) != schema_.end()) continue;
     std::string message = "unknown key '" + word + "' in " + name_;
     if (std::optional<std::string> match = closest_match(word, schema_)) {
-      message += "; did you mean '" + *match + "'?";
+      message += did_you_mean_name(*match);
       misspelt.push_back(*match);
     } else {
       message += " (known keys: " + quoted_list(schema_) + ")";

@@ -5,6 +5,7 @@
 
 #include "device/build_info.hpp"
 #include "io/deck.hpp"
+#include "io/detail/deck_words.hpp"
 #include "io/detail/json_report.hpp"
 #include "io/writers.hpp"
 
@@ -12,18 +13,6 @@ namespace tessera {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-const char* mobility_name(MobilityModel model) {
-  switch (model) {
-    case MobilityModel::constant:
-      return "constant";
-    case MobilityModel::masetti:
-      return "masetti";
-    case MobilityModel::caughey_thomas:
-      return "caughey_thomas";
-  }
-  return "unknown";
-}
 
 const char* kind_name(MaterialKind kind) {
   switch (kind) {
@@ -66,7 +55,7 @@ Json semiconductor_constants(const Material& m, const PhysicsOptions& physics, d
   out["ni_cm3"] = intrinsic_density(m, T);
   out["ni_source"] = m.ni ? "deck" : "band_gap, Nc, Nv";
   out["trap_level_eV"] = m.trap_level;
-  out["mobility"] = {{"model", mobility_name(physics.mobility)},
+  out["mobility"] = {{"model", word_for(mobility_words, physics.mobility)},
                      {"electrons", mobility_parameters(physics.mobility, m.electrons)},
                      {"holes", mobility_parameters(physics.mobility, m.holes)}};
   out["srh"] = {{"tau_n_s", m.electrons.tau_srh}, {"tau_p_s", m.holes.tau_srh}};
@@ -211,7 +200,7 @@ std::string run_report_json(const Deck& deck, const MeshReport& mesh_report,
   out["device"] = {{"name", deck.device.name}, {"temperature_K", model.temperature}};
   out["mesh"] = detail::mesh_report_object(mesh_report);
   out["parameters"] = parameters_object(deck, model);
-  out["physics"] = {{"mobility", mobility_name(model.options.mobility)},
+  out["physics"] = {{"mobility", word_for(mobility_words, model.options.mobility)},
                     {"srh", model.options.srh}};
   out["solver"] = solver_object(deck.solver);
   out["sweeps"] = Json::array();

@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
+#include "io/study_results.hpp"
 
 namespace tessera::io_detail {
 

@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "io/io.hpp"
+#include "io/deck.hpp"
+#include "io/errors.hpp"
 
 namespace tessera::test {
 

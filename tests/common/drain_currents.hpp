@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "io/io.hpp"
+#include "io/run_state.hpp"
 
 namespace tessera::test {
 
