@@ -11,6 +11,10 @@ endif()
 
 option(TESSERA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TESSERA_BUILD_BENCH "Build the benchmark helpers in bench/" ON)
+option(TESSERA_CONTRACTS "Check TESSERA_ASSERT contracts (device/contracts.hpp) in any build type" OFF)
+if(TESSERA_CONTRACTS)
+  add_compile_definitions(TESSERA_CONTRACTS)
+endif()
 
 include(cmake/dependencies.cmake)
 

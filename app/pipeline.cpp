@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace tessera::app {
@@ -104,13 +105,26 @@ void check_mesh_size(const Deck& deck) {
   throw InputError(text);
 }
 
+namespace {
+
+/// The mesher's counts per stage go to stderr when TESSERA_MESH_DEBUG is
+/// set (docs/design.md, "Commands"): the switch is read here, not in the
+/// mesher.
+CellOptions with_debug_log(CellOptions options) {
+  if (std::getenv("TESSERA_MESH_DEBUG"))
+    options.debug_log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  return options;
+}
+
+}  // namespace
+
 MeshedDevice mesh_device(const Deck& deck, bool for_solving) {
   check_mesh_size(deck);
   MeshedDevice out;
   auto t0 = std::chrono::steady_clock::now();
   BoundaryFirstLog log;
   if (deck.mesh.type == MeshType::boundary_first)
-    out.mesh = build_boundary_first_mesh(deck.device, deck.mesh.cells, &log);
+    out.mesh = build_boundary_first_mesh(deck.device, with_debug_log(deck.mesh.cells), &log);
   else if (deck.mesh.type == MeshType::file)
     out.mesh = read_deck_mesh(deck.device, deck.mesh);
   else

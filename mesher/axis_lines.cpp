@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "device/contracts.hpp"
 #include "mesher/mesher.hpp"
 
 namespace tessera {
@@ -45,7 +46,8 @@ void fill_segment(double a, double b, const AxisOptions& options, std::vector<do
 
 std::vector<double> axis_lines(double lo, double hi, const std::vector<double>& region_bounds,
                                const AxisOptions& options) {
-  if (!(options.max_spacing > 0)) throw MeshError("mesh: max_spacing must be > 0");
+  // A zero spacing would never end; load_deck reads only positive ones.
+  TESSERA_ASSERT(options.max_spacing > 0, "axis_lines: max_spacing must be > 0");
   std::vector<double> fixed{lo, hi};
   auto add_inside = [&](double x) {
     if (x > lo && x < hi) fixed.push_back(x);

@@ -11,6 +11,8 @@
 #include <optional>
 #include <set>
 
+#include "device/contracts.hpp"
+#include "mesher/contracts.hpp"
 #include "mesher/detail/boundary_triangulation.hpp"
 #include "mesher/detail/cells.hpp"
 #include "mesher/detail/centre_repair.hpp"
@@ -192,6 +194,21 @@ struct Attempt {
   long violations() const { return quality.violations(); }
 };
 
+/// The counts of one attempt, for CellOptions::debug_log.
+std::string describe_attempt(const detail::CellTree& cells,
+                             const detail::BoundaryTriangulation& boundary, size_t interior) {
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "boundary-first: %zu cells, %zu boundary points, %zu boundary triangles, %ld "
+                "Gabriel splits, %ld polygon points dropped, %ld repair points (%ld triangles "
+                "left encroached), %zu layer points inside + %ld on walls, %zu interior points",
+                cells.leaves().size(), boundary.points.size(), boundary.triangles.size(),
+                boundary.gabriel_splits, boundary.interior_points_dropped, boundary.repair_points,
+                boundary.repair_unresolved, boundary.layer_points.size(),
+                boundary.layer_points_on_boundary, interior);
+  return text;
+}
+
 /// Boundary triangulation (with the points verification asked for), the
 /// forbidden region, interior points, Delaunay and labelling.
 Attempt mesh_from_boundary(const DeviceSpec& device, const Plc& plc, const detail::CellTree& cells,
@@ -211,15 +228,7 @@ Attempt mesh_from_boundary(const DeviceSpec& device, const Plc& plc, const detai
                              boundary.stacks, layered));
   const std::vector<Vec3> interior = interior_points(device, cells, boundary, forbidden);
   clock.lap("forbidden_region");
-  if (std::getenv("TESSERA_MESH_DEBUG"))
-    std::fprintf(stderr,
-                 "boundary-first: %zu cells, %zu boundary points, %zu boundary triangles, %ld "
-                 "Gabriel splits, %ld polygon points dropped, %ld repair points (%ld triangles "
-                 "left encroached), %zu layer points inside + %ld on walls, %zu interior points\n",
-                 cells.leaves().size(), boundary.points.size(), boundary.triangles.size(),
-                 boundary.gabriel_splits, boundary.interior_points_dropped, boundary.repair_points,
-                 boundary.repair_unresolved, boundary.layer_points.size(),
-                 boundary.layer_points_on_boundary, interior.size());
+  if (options.debug_log) options.debug_log(describe_attempt(cells, boundary, interior.size()));
   Mesh& mesh = a.mesh;
   mesh.plc = plc;
   mesh.points = boundary.points;
@@ -259,8 +268,11 @@ Mesh build_boundary_first_mesh(const DeviceSpec& spec, const CellOptions& cell_o
   StageClock clock(log ? &log->timings : nullptr);
   Plc plc = build_plc(device);
   put_on_lattice(plc, quantum);
+  TESSERA_ASSERT(is_valid(plc), "step 1, the PLC: " + describe_problems(plc_problems(plc)));
   clock.lap("plc");
   const detail::CellTree cells(device, options, root_lines(device, options));
+  TESSERA_ASSERT(is_valid(cells),
+                 "step 2, the cells: " + describe_problems(cell_tree_problems(cells)));
   clock.lap("cells");
   const std::vector<detail::LayeredInterface> layers =
       detail::resolve_layers(device, plc, options.layers);
@@ -276,9 +288,10 @@ Mesh build_boundary_first_mesh(const DeviceSpec& spec, const CellOptions& cell_o
     const std::vector<detail::PolygonPoint> more =
         a.violations() > 0 ? detail::centre_repair_points(a.mesh, a.boundary)
                            : std::vector<detail::PolygonPoint>{};
-    if (std::getenv("TESSERA_MESH_DEBUG"))
-      std::fprintf(stderr, "centre repair round %d: %ld violations, %zu points asked for\n", round,
-                   a.violations(), more.size());
+    if (options.debug_log)
+      options.debug_log("centre repair round " + std::to_string(round) + ": " +
+                        std::to_string(a.violations()) + " violations, " +
+                        std::to_string(more.size()) + " points asked for");
     if (!best || a.violations() < best->violations()) best = std::move(a);
     // Points asked for before and asked for again did not change the mesh
     // (the triangulator dropped or could not place them: a point between
@@ -302,6 +315,8 @@ Mesh build_boundary_first_mesh(const DeviceSpec& spec, const CellOptions& cell_o
     log->quality = best->quality;
     log->flags = std::move(best->flags);
   }
+  TESSERA_ASSERT(is_valid(best->mesh),
+                 "the mesh handed on: " + describe_problems(mesh_problems(best->mesh)));
   return std::move(best->mesh);
 }
 

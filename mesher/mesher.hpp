@@ -6,6 +6,7 @@
 // Units: coordinates in µm. Tetrahedra are positively oriented
 // (det[b-a, c-a, d-a] > 0).
 #include <array>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -136,6 +137,11 @@ struct CellOptions {
   /// Interfaces that get layered mesh; empty: none (the deck's
   /// `mesh.layers = false` empties it).
   std::vector<LayerOptions> layers;
+  /// Where the mesher's counts per stage and repair round go, one line a
+  /// call (no newline); empty: nowhere. `tessera` sets it to print to
+  /// stderr when TESSERA_MESH_DEBUG is set, so that no library code reads
+  /// the environment or prints.
+  std::function<void(const std::string&)> debug_log;
 };
 
 enum class MeshType { tensor, boundary_first, file };

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "device/contracts.hpp"
 #include "solver/detail/linear_solver.hpp"
 #include "solver/detail/parallel.hpp"
 #include "solver/solver.hpp"
@@ -246,14 +247,14 @@ std::vector<PlannedPoint> plan_points(const DeviceModel& model, const SweepSpec&
   std::vector<double> base(model.contact_names.size(), 0.0);
   for (const auto& [name, value] : sweep.hold) {
     const int c = model.contact_index(name);
-    if (c < 0)
-      throw InputError("sweep '" + sweep.name + "': hold names unknown contact '" + name + "'");
+    TESSERA_ASSERT(c >= 0, "sweep '" + sweep.name + "': hold names unknown contact '" + name +
+                               "' (load_deck checks every contact a sweep names)");
     base[c] = value;
   }
   const int outer = sweep.outer_contact.empty() ? -1 : model.contact_index(sweep.outer_contact);
-  if (!sweep.outer_contact.empty() && outer < 0)
-    throw InputError("sweep '" + sweep.name + "': unknown outer contact '" + sweep.outer_contact +
-                     "'");
+  TESSERA_ASSERT(sweep.outer_contact.empty() || outer >= 0,
+                 "sweep '" + sweep.name + "': unknown outer contact '" + sweep.outer_contact +
+                     "' (load_deck checks every contact a sweep names)");
   const std::vector<double> rows = outer < 0 ? std::vector<double>{0.0} : sweep.outer_values;
   std::vector<PlannedPoint> plan;
   for (size_t r = 0; r < rows.size(); ++r)
@@ -307,8 +308,8 @@ std::string format_duration(double seconds) {
 SweepCursor start_cursor(const DeviceModel& model, const SweepSpec& sweep,
                          std::vector<double> state) {
   const int swept = model.contact_index(sweep.contact);
-  if (swept < 0)
-    throw InputError("sweep '" + sweep.name + "': unknown contact '" + sweep.contact + "'");
+  TESSERA_ASSERT(swept >= 0, "sweep '" + sweep.name + "': unknown contact '" + sweep.contact +
+                                 "' (load_deck checks every contact a sweep names)");
   SweepCursor cursor;
   cursor.voltages = model.contact_voltage;
   cursor.row_start_voltages = model.contact_voltage;
@@ -336,8 +337,8 @@ void check_equilibrium_biases(const DeviceModel& model, const SweepSpec& sweep,
 
 void check_sweep(const DeviceModel& model, const SweepSpec& sweep) {
   const int swept = model.contact_index(sweep.contact);
-  if (swept < 0)
-    throw InputError("sweep '" + sweep.name + "': unknown contact '" + sweep.contact + "'");
+  TESSERA_ASSERT(swept >= 0, "sweep '" + sweep.name + "': unknown contact '" + sweep.contact +
+                                 "' (load_deck checks every contact a sweep names)");
   check_equilibrium_biases(model, sweep, plan_points(model, sweep, swept));
 }
 
@@ -345,8 +346,8 @@ SweepResult run_sweep(DeviceModel& model, const SweepSpec& sweep, SweepCursor& c
                       const SolverOptions& options, const CursorCallback& on_point) {
   const auto t0 = std::chrono::steady_clock::now();
   const int swept = model.contact_index(sweep.contact);
-  if (swept < 0)
-    throw InputError("sweep '" + sweep.name + "': unknown contact '" + sweep.contact + "'");
+  TESSERA_ASSERT(swept >= 0, "sweep '" + sweep.name + "': unknown contact '" + sweep.contact +
+                                 "' (load_deck checks every contact a sweep names)");
   const std::vector<PlannedPoint> plan = plan_points(model, sweep, swept);
   check_equilibrium_biases(model, sweep, plan);
   detail::partition_nodes(model);

@@ -3,9 +3,11 @@ include(GoogleTest)
 # One test executable per folder, mirroring the library folders. Every
 # argument after the folder is a library to link, but for LABELLED FILTER
 # LABEL: the tests matching the gtest filter FILTER get the CTest label
-# LABEL (ctest -L LABEL runs just them).
+# LABEL (ctest -L LABEL runs just them); and WITHOUT_BINARY: the tests never
+# run the tessera binary, so building them does not build it (the mesher's
+# tests alone in build-debug/, scripts/test-debug).
 function(tessera_test_folder folder)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LABELLED")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "WITHOUT_BINARY" "" "LABELLED")
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT sources)
     return()
@@ -17,7 +19,9 @@ function(tessera_test_folder folder)
   target_compile_definitions(${target} PRIVATE
     TESSERA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TESSERA_BINARY="$<TARGET_FILE:tessera>")
-  add_dependencies(${target} tessera)
+  if(NOT arg_WITHOUT_BINARY)
+    add_dependencies(${target} tessera)
+  endif()
   if(arg_LABELLED)
     list(GET arg_LABELLED 0 filter)
     list(GET arg_LABELLED 1 label)
@@ -44,7 +48,7 @@ add_executable(tessera_stress ${CMAKE_CURRENT_SOURCE_DIR}/stress/stress_structur
 target_link_libraries(tessera_stress PRIVATE tessera_test_structures)
 
 tessera_test_folder(device tessera_device)
-tessera_test_folder(mesher tessera_mesher tessera_test_structures)
+tessera_test_folder(mesher tessera_mesher tessera_test_structures WITHOUT_BINARY)
 tessera_test_folder(discretization tessera_discretization Eigen3::Eigen)
 tessera_test_folder(physics tessera_physics)
 tessera_test_folder(solver tessera_solver PkgConfig::PETSC MPI::MPI_CXX)
