@@ -55,7 +55,7 @@ Json semiconductor_constants(const Material& m, const PhysicsOptions& physics, d
   out["ni_cm3"] = intrinsic_density(m, T);
   out["ni_source"] = m.ni ? "deck" : "band_gap, Nc, Nv";
   out["trap_level_eV"] = m.trap_level;
-  out["mobility"] = {{"model", word_for(mobility_words, physics.mobility)},
+  out["mobility"] = {{"model", io_detail::word_for(io_detail::mobility_words, physics.mobility)},
                      {"electrons", mobility_parameters(physics.mobility, m.electrons)},
                      {"holes", mobility_parameters(physics.mobility, m.holes)}};
   out["srh"] = {{"tau_n_s", m.electrons.tau_srh}, {"tau_p_s", m.holes.tau_srh}};
@@ -200,8 +200,9 @@ std::string run_report_json(const Deck& deck, const MeshReport& mesh_report,
   out["device"] = {{"name", deck.device.name}, {"temperature_K", model.temperature}};
   out["mesh"] = detail::mesh_report_object(mesh_report);
   out["parameters"] = parameters_object(deck, model);
-  out["physics"] = {{"mobility", word_for(mobility_words, model.options.mobility)},
-                    {"srh", model.options.srh}};
+  out["physics"] = {
+      {"mobility", io_detail::word_for(io_detail::mobility_words, model.options.mobility)},
+      {"srh", model.options.srh}};
   out["solver"] = solver_object(deck.solver);
   out["sweeps"] = Json::array();
   for (const auto& s : sweeps) {

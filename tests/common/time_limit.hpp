@@ -19,9 +19,17 @@ inline constexpr double kSanitizerSlowdown = 1;
 inline constexpr double kSanitizerSlowdown = 1;
 #endif
 
-/// `seconds` in this build: scaled by kSanitizerSlowdown.
+/// Without NDEBUG (scripts/test-debug: -O1, contracts and CGAL's own
+/// assertions on) the mesher runs a few times slower still.
+#if !defined(NDEBUG)
+inline constexpr double kAssertionSlowdown = 5;
+#else
+inline constexpr double kAssertionSlowdown = 1;
+#endif
+
+/// `seconds` in this build: scaled by kSanitizerSlowdown and kAssertionSlowdown.
 inline double time_limit(double seconds) {
-  return seconds * kSanitizerSlowdown;
+  return seconds * kSanitizerSlowdown * kAssertionSlowdown;
 }
 
 }  // namespace tessera::test
