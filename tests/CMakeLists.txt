@@ -55,7 +55,7 @@ tessera_test_folder(solver tessera_solver PkgConfig::PETSC MPI::MPI_CXX)
 tessera_test_folder(io tessera_io nlohmann_json::nlohmann_json PkgConfig::HDF5 MPI::MPI_CXX ${VTK_LIBRARIES})
 tessera_test_folder(app tessera_io nlohmann_json::nlohmann_json PkgConfig::HDF5 MPI::MPI_CXX ${VTK_LIBRARIES})
 # One CTest per deck of decks/, labelled "deck" (tests/decks/every_deck_test.cpp):
-# ctest -L deck runs them all, ctest -R 'EveryDeck.*/pn_diode$' one.
+# ctest -L deck runs them all, ctest -R 'EveryDeck.*/pn_diode( |$)' one.
 tessera_test_folder(decks tessera_io nlohmann_json::nlohmann_json
   LABELLED "*EveryDeck.*" deck)
 
