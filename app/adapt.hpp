@@ -12,7 +12,8 @@
 #include <vector>
 
 #include "app/pipeline.hpp"
-#include "io/io.hpp"
+#include "io/deck.hpp"
+#include "io/writers.hpp"
 
 namespace tessera::app {
 

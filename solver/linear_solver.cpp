@@ -674,18 +674,6 @@ LinearChoice choose_linear_method(const NewtonOptions& options, int unknowns) {
                                     threshold + " (solver.linear_solver = \"auto\")"};
 }
 
-std::string linear_method_name(LinearMethod method) {
-  switch (method) {
-    case LinearMethod::direct:
-      return "direct";
-    case LinearMethod::iterative:
-      return "iterative";
-    case LinearMethod::automatic:
-      break;
-  }
-  return "auto";
-}
-
 std::string linear_method_description(LinearMethod method, const NewtonOptions& options) {
   const std::string blr = options.blr_tolerance > 0
                               ? " (block low-rank, " + std::to_string(options.blr_tolerance) + ")"

@@ -106,8 +106,6 @@ LinearChoice choose_linear_method(const NewtonOptions& options, int unknowns);
 /// The path in words for the terminal and run_report.json, e.g. "GMRES with
 /// ILU(1), its ILU reused" or "GMRES with a reused MUMPS LU".
 std::string linear_method_description(LinearMethod method, const NewtonOptions& options);
-/// "direct" or "iterative" (the deck's words).
-std::string linear_method_name(LinearMethod method);
 
 struct NewtonResult {
   bool converged = false;

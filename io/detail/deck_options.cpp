@@ -4,6 +4,7 @@
 
 #include "io/detail/deck_sections.hpp"
 #include "io/detail/deck_suggest.hpp"
+#include "io/detail/deck_words.hpp"
 
 namespace tessera::io_detail {
 
@@ -21,9 +22,9 @@ SolverOptions read_solver(TableReader& root) {
     options.newton.reuse_across_solves = *across;
   if (std::optional<int> its = solver.integer_in("reuse_max_iterations", 1, 500))
     options.newton.reuse_max_iterations = *its;
-  if (std::optional<std::size_t> linear =
-          solver.choice("linear_solver", {"direct", "iterative", "auto"}, 2))
-    options.newton.linear = static_cast<LinearMethod>(*linear);
+  if (std::optional<LinearMethod> linear =
+          read_word(solver, "linear_solver", linear_solver_words, LinearMethod::automatic))
+    options.newton.linear = *linear;
   if (std::optional<int> from = solver.integer_in("iterative_from_unknowns", 1, 1000000000))
     options.newton.iterative_from_unknowns = *from;
   if (std::optional<double> blr = solver.number("blr_tolerance", Bound::non_negative)) {

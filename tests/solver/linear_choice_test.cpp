@@ -32,8 +32,6 @@ TEST(LinearChoice, ANamedPathIsKeptWhateverTheSize) {
 
 TEST(LinearChoice, TheDescriptionNamesWhatIsReused) {
   NewtonOptions options;
-  EXPECT_EQ(linear_method_name(LinearMethod::iterative), "iterative");
-  EXPECT_EQ(linear_method_name(LinearMethod::direct), "direct");
   const std::string iterative = linear_method_description(LinearMethod::iterative, options);
   EXPECT_NE(iterative.find("ILU(1) reused"), std::string::npos) << iterative;
   options.blr_tolerance = 1e-8;
