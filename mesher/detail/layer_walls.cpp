@@ -291,17 +291,10 @@ bool Triangulator::refine_under_free_stacks(const Snapshot& snap,
   // the end, 1.8 nm from the silicon's end face, had 8 triangles of that
   // face refined; 56 tetrahedra and 176 faces outside, all in the film).
   // The stack is cut there instead.
-  const auto in_band = [&](const Vec3& p) {
-    return std::any_of(wedges_.begin(), wedges_.end(), [&](const Wedge& w) {
-      const std::vector<int>& chain = edges_[w.edge].chain;
-      return !w.rows.empty() && distance_to_segment(p, registry_.at(chain.front()),
-                                                    registry_.at(chain.back())) < band_reach(w);
-    });
-  };
   const auto refinable = [&](int t, const LayerStack& s) {
     const Tri& tri = snap.triangles[t];
     return !layered[snap.polygon[t]] && std::count(tri.begin(), tri.end(), s.vertex) == 0 &&
-           std::none_of(tri.begin(), tri.end(), [&](int v) { return in_band(snap.points[v]); });
+           std::none_of(tri.begin(), tri.end(), [&](int v) { return in_a_band(snap.points[v]); });
   };
   const ForbiddenRegion spheres(snap.points, snap.triangles);
   std::set<int> encroached;

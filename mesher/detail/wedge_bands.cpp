@@ -591,7 +591,10 @@ void Triangulator::fit_wedge_rows() {
     if (own) splits = own_cap_splits(w, splits);
     if (!splits.empty()) add_cap_splits_as_rows(w, splits);
     if (own && !splits.empty()) end_band_before_next_split(w, all);
-    set_row_offsets(w, splits);
+    // Every split, not only those taken as rows: a row that one face took
+    // from its split meets the other face's split at the same distance,
+    // which was not its own (nearer another band on that face).
+    set_row_offsets(w, all);
     if (w.exact_offset) w.offsets = {{*w.exact_offset, Vec3{0, 0, 0}}};
     kept.push_back(std::move(w));
     if (kept.back().faces[1] >= 0) mirror_end_chains(kept.back());

@@ -21,8 +21,13 @@
 namespace tessera::detail {
 
 /// Wedges below this dihedral angle get mirrored rows: at 60 degrees a
-/// prism between rows r and 2r has its circumcentre on its outer face.
-constexpr double kSharpWedgeDegrees = 55;
+/// prism between rows r and 2r has its circumcentre on its outer face (rows
+/// grow by 1.02 / cos, 1.92 at 58). Faces meeting at a little more than 55
+/// without rows encroach each other as sharper ones do: a recessed field
+/// oxide's top corner at 55.05 degrees (sti_recessed seed 36) had its
+/// sidewall's cell row 4.75 nm from the corner under the sparse top's obtuse
+/// triangles, 4 faces outside; repair of either face cascaded.
+constexpr double kSharpWedgeDegrees = 58;
 
 /// The region of a wedge between faces a and b, which share an edge, and
 /// the angle inside it (radians), if both faces bound that region, it lies

@@ -62,14 +62,13 @@ TEST(IsolationDecks, RecessedLocosIsWellFittedAt60Degrees) {
         std::string("recessed LOCOS, theta 60, layers ") + layers);
 }
 
-// Not yet: at the study's size (mc = 0.8), 20 degrees, 8 faces of the
-// silicon at the end faces keep their circumcentres outside: a corner of
-// the end face 1.8 nm from the sidewall's cap edge, kept because a finer
-// neighbour cell's clearance allows it, makes faces with the sidewall's
-// points a column away whose circumcentres lie across the sidewall.
-// Taking the coarsest cell's clearance fixed it but broke LOCOS at mc 0.5
-// (IsolationStructures.LocosBeakUndersideRowsStayCoplanar).
-TEST(IsolationDecks, DISABLED_RecessedLocosIsWellFittedAtTheStudysSize) {
+// At the study's size (mc = 0.8), 20 degrees, 8 faces of the silicon at
+// the end faces had their circumcentres 1.4 nm outside: a corner of the end
+// face 1.8 nm from the sidewall's cap edge, inside the sphere of an obtuse
+// sidewall triangle's edge, made faces with the sidewall's points a column
+// away whose circumcentres lay across the sidewall. Boundary repair now
+// refines such a triangle for points of faces at right angles to it.
+TEST(IsolationDecks, RecessedLocosIsWellFittedAtTheStudysSize) {
   test::expect_all_six_zero(mesh_deck("nmos_recessed_locos.toml", {"theta=20", "mc=0.8"}),
                             "recessed LOCOS, theta 20, mc 0.8");
 }

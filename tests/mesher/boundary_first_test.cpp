@@ -174,15 +174,17 @@ void expect_oxide_wedge_tip_well_fitted(double degrees) {
 }
 
 TEST(BoundaryFirst, OxideWedgeTipInSiliconIsWellFitted) {
-  for (int whole = 3; whole <= 60; ++whole)
-    if (whole != 27) expect_oxide_wedge_tip_well_fitted(whole);
+  for (int whole = 3; whole <= 60; ++whole) expect_oxide_wedge_tip_well_fitted(whole);
 }
 
-// Known regression of the wedge rows that let a tip sharing its face take
-// its own cap splits (own_cap_splits, wedge_bands.cpp), which made 13
-// stress cases well fitted: at 27 degrees one boundary face in the middle
-// of the width is missing. Enable when fixed.
-TEST(BoundaryFirst, DISABLED_OxideWedgeTipInSiliconIsWellFittedAt27Degrees) {
+// At 27 degrees the wedge's upper face, which leaves the silicon's top,
+// carries the second tip's band too, so its cap split at a cell plane was
+// not its own row (own_cap_splits); the row the lower face took from its
+// split there had the upper face's offset rounded from the distance, a
+// quantum off the split, and moved it: four points of two rows not on one
+// plane, a sliver dropped as flat, one face missing and a crack. Rows take
+// every split's exact offset (set_row_offsets).
+TEST(BoundaryFirst, OxideWedgeTipInSiliconIsWellFittedAt27Degrees) {
   expect_oxide_wedge_tip_well_fitted(27);
 }
 

@@ -142,6 +142,19 @@ TEST(Structures, StiTopCornersTakeShellsAtTheirCaps) {
   expect_well_fitted("sti_flush", {36u, 39u, 9u});
 }
 
+// A recessed field oxide's top corner against a sidewall 34.9 degrees
+// from the vertical (sti_recessed seed 36): a wedge of 55.05 degrees, just
+// over the old limit for rows, whose sidewall had a cell row 4.75 nm from
+// the corner under the sparse top's obtuse triangles (4 faces 0.18 nm
+// outside). Wedges below 58 degrees take rows now. A LOCOS beak of 58.5
+// degrees (locos_gate_oxide seed 17) has none, and boundary repair must not
+// refine its faces for each other's points (it cascaded: 21,000
+// violations).
+TEST(Structures, FieldOxideCornersJustOver55DegreesAreWellFitted) {
+  expect_well_fitted("sti_recessed", {36u});
+  expect_well_fitted("locos_gate_oxide", {17u});
+}
+
 // Films that bend: over a kink (seeds 5, 3, 1: slopes -14.8/1.5, -6.1/10.8
 // and 36.7/12.2 degrees, no layers; 2: -27.0/20.9 with layers) and over a
 // step (seeds 7, 5, 1: risers at 0.5, 2.8 and 50.9 degrees; 8: 22.9 with
