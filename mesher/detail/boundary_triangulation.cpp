@@ -270,43 +270,13 @@ Triangulator::Snapshot Triangulator::snapshot() const {
 bool Triangulator::repair_round() {
   const Snapshot snap = snapshot();
   const ForbiddenRegion spheres(snap.points, snap.triangles);
-  const std::vector<char> of_prisms = points_of_prisms(snap);
-  const std::vector<char> layered = layered_polygons(all_layers_);
-  const std::vector<std::vector<int>> on =
-      polygons_at_points(snap.points.size(), snap.triangles, snap.polygon);
-  const auto of_a_prism = [&](int t) {
-    const int q = snap.polygon[t];
-    const Tri& tri = snap.triangles[t];
-    return layered[q] || follower_[q] ||
-           std::any_of(tri.begin(), tri.end(), [&](int v) { return in_a_band(snap.points[v]); });
-  };
   std::set<int> encroached;
-  for (size_t i = 0; i < snap.points.size(); ++i) {
-    const Vec3& p = snap.points[i];
+  for (const Vec3& p : snap.points)
     for (int t : spheres.triangles_containing(p)) encroached.insert(t);
-    if (of_prisms[i]) continue;
-    for (int t : spheres.triangles_encroached(p))
-      if (!of_a_prism(t) && off_plane(snap.polygon[t], p) &&
-          at_right_angles(on[i], snap.polygon[t]))
-        encroached.insert(t);
-  }
   long unresolved = 0;
   const long refined = refine_triangles(snap, encroached, &unresolved);
   result_.repair_unresolved = unresolved;
   return refined > 0;
-}
-
-std::vector<char> Triangulator::points_of_prisms(const Snapshot& snap) const {
-  const std::vector<char> layered = layered_polygons(all_layers_);
-  std::vector<char> out(snap.points.size(), 0);
-  for (size_t t = 0; t < snap.triangles.size(); ++t)
-    if (follower_[snap.polygon[t]] || layered[snap.polygon[t]])
-      for (int v : snap.triangles[t]) out[v] = 1;
-  return out;
-}
-
-bool Triangulator::off_plane(int polygon, const Vec3& p) const {
-  return std::abs(work_[polygon].frame.height(p)) > 1e-9 * cells_.local_size(p);
 }
 
 bool Triangulator::in_a_band(const Vec3& p) const {
@@ -314,13 +284,6 @@ bool Triangulator::in_a_band(const Vec3& p) const {
     const std::vector<int>& chain = edges_[w.edge].chain;
     return !w.rows.empty() && distance_to_segment(p, registry_.at(chain.front()),
                                                   registry_.at(chain.back())) < band_reach(w);
-  });
-}
-
-bool Triangulator::at_right_angles(const std::vector<int>& polygons, int polygon) const {
-  const Vec3& n = work_[polygon].frame.normal;
-  return !polygons.empty() && std::all_of(polygons.begin(), polygons.end(), [&](int q) {
-    return std::abs(dot(work_[q].frame.normal, n)) <= 1e-9;
   });
 }
 

@@ -489,35 +489,12 @@ class Triangulator {
   /// a boundary point strictly inside the diametral sphere of another
   /// polygon's triangle (faces meeting at an edge, an oblique wall beside an
   /// axis-aligned cap) can keep that triangle out of the Delaunay
-  /// tetrahedralization. A point of a face at right angles to the
-  /// triangle's, inside the sphere of its edge opposite an obtuse angle,
-  /// sees that edge at more than a right angle: a face it makes with the
-  /// edge has its circumcentre across the triangle's plane, in the region
-  /// on the other side, as interior points would if the forbidden region
-  /// did not hold those spheres (recessed LOCOS at 20 degrees, mc 0.8: a
-  /// cap's cell corner 1.8 nm from the sidewall's cap edge, in the sphere
-  /// of an obtuse sidewall triangle's edge; 8 faces 1.4 nm outside). Not
-  /// at acute angles, where refining either face encroaches the other
-  /// (sharp wedges take rows instead; on a LOCOS beak of 58.5 degrees,
-  /// locos_gate_oxide seed 17, it cascaded: 21,000 violations), nor at
-  /// a film's or a layer's prisms, whose stacks lie in their leaders' edge
-  /// spheres by design, nor in a band of rows (refining the silicon's end
-  /// face at a gate oxide's end put 12-22 faces outside the oxide on the
-  /// shipped nmos_oblique).
-  /// The triangle's circumcentre joins its polygon, or, where the centre
-  /// would encroach a subsegment, that subsegment is split (Ruppert's
-  /// rule). Returns whether anything was added.
+  /// tetrahedralization. The triangle's circumcentre joins its polygon, or,
+  /// where the centre would encroach a subsegment, that subsegment is split
+  /// (Ruppert's rule). Returns whether anything was added.
   bool repair_round();
-  /// Per snapshot point, whether it lies on a layered face (a film's
-  /// leader too) or a film's far face or strip: the feet and tops of
-  /// prisms.
-  std::vector<char> points_of_prisms(const Snapshot& snap) const;
-  /// Whether p lies off the polygon's plane (relative tolerance).
-  bool off_plane(int polygon, const Vec3& p) const;
   /// Whether p lies within a band of rows (a wedge's tip, a film's end).
   bool in_a_band(const Vec3& p) const;
-  /// Whether every one of `polygons` is at right angles to `polygon`.
-  bool at_right_angles(const std::vector<int>& polygons, int polygon) const;
 
   /// Places each triangle's circumcentre in its polygon (or splits the
   /// subsegment it encroaches), except in a follower (which follows its

@@ -50,7 +50,8 @@ TEST(DeckWords, EveryWordIsDocumented) {
 
 TEST(DeckWords, ReportsWriteTheWordTheDeckReads) {
   EXPECT_EQ(word_for(mobility_words, MobilityModel::caughey_thomas), "caughey_thomas");
-  EXPECT_EQ(words_of(linear_solver_words), (std::vector<std::string>{"direct", "iterative"}));
+  EXPECT_EQ(words_of(linear_solver_words),
+            (std::vector<std::string>{"direct", "iterative", "auto"}));
 }
 
 }  // namespace
